@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.25)
+project(tcvol VERSION 0.1 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(TCVOL_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(TCVOL_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(TCVOL_BUILD_UI "Build the GLFW/ImGui viewer and the OSMesa headless path" ON)
+option(TCVOL_NATIVE "Tune for this machine's CPU (-march=native)" OFF)
+
+# Warnings and fixed floating-point behaviour, shared by every target of ours.
+add_library(tcvol_options INTERFACE)
+target_compile_options(tcvol_options INTERFACE
+  -Wall -Wextra -Wno-unused-parameter
+  -fno-fast-math -ffp-contract=off)
+if(TCVOL_NATIVE)
+  target_compile_options(tcvol_options INTERFACE -march=native)
+endif()
+if(TCVOL_SANITIZE)
+  target_compile_options(tcvol_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(tcvol_options INTERFACE -fsanitize=address,undefined)
+endif()
+target_compile_definitions(tcvol_options INTERFACE
+  TCVOL_ASSET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/assets")
+
+find_package(OpenMP REQUIRED)
+find_package(glm REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+
+add_subdirectory(renderer)
+add_subdirectory(io)
+add_subdirectory(lod)
+if(TCVOL_BUILD_UI)
+  add_subdirectory(ui)
+endif()
+add_subdirectory(app)
+add_subdirectory(bench)
+
+if(TCVOL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,5 @@
+#include "app/commands.h"
+
+namespace tcvol {
+int runMain(int, char**) { return 0; }
+}  // namespace tcvol

@@ -1,0 +1,1 @@
+# bench: peers (VolPack) are added by the benchmark issue

@@ -1,0 +1,13 @@
+#include "io/volume_io.h"
+
+#include "io/builtin_datasets.h"
+
+namespace tcvol {
+
+// Placeholder dispatch: built-ins only until the readers land.
+Volume loadVolume(const std::string& spec, const RawOptions&) {
+  if (isBuiltin(spec)) return makeBuiltin(spec.substr(8));
+  throw Error("cannot read '" + spec + "': file readers not built yet");
+}
+
+}  // namespace tcvol

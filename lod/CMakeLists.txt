@@ -1,0 +1,7 @@
+file(GLOB TCVOL_LOD_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(TCVOL_LOD_SOURCES)
+  add_library(tcvol_lod STATIC ${TCVOL_LOD_SOURCES})
+else()
+  add_library(tcvol_lod INTERFACE)
+endif()
+target_link_libraries(tcvol_lod INTERFACE tcvol_renderer)

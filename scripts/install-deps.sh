@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages tcvol needs to build, test, view and benchmark.
+# Works as root or as a user with sudo; installs only what is missing.
+set -euo pipefail
+
+PACKAGES=(
+  build-essential cmake ninja-build pkg-config git
+  libgtest-dev libgmock-dev libbenchmark-dev
+  libglm-dev libglfw3-dev libimgui-dev libosmesa6-dev libgl-dev
+  libteem-dev libnifti2-dev zlib1g-dev
+  libstb-dev libcli11-dev nlohmann-json3-dev
+  mricron-data libvolpack1-dev
+  xvfb xauth
+)
+# Optional peer for the benchmark only (large); set TCVOL_WITH_VTK=1 to install it.
+if [ "${TCVOL_WITH_VTK:-0}" = 1 ]; then PACKAGES+=(python3-vtk9 python3-numpy); fi
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#PACKAGES[@]} packages present"
+  exit 0
+fi
+
+if [ "$(id -u)" -eq 0 ]; then SUDO=(); else
+  command -v sudo >/dev/null || { echo "install-deps: need root or sudo to install: ${missing[*]}" >&2; exit 1; }
+  SUDO=(sudo)
+fi
+echo "install-deps: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+"${SUDO[@]}" apt-get update -qq
+"${SUDO[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -1,0 +1,12 @@
+# One test binary: every tests/test_*.cpp, each concept's test beside its name.
+find_package(GTest REQUIRED)
+file(GLOB TCVOL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+add_executable(tcvol_tests ${TCVOL_TEST_SOURCES})
+target_link_libraries(tcvol_tests PRIVATE tcvol_app GTest::gtest_main)
+target_compile_definitions(tcvol_tests PRIVATE
+  TCVOL_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output"
+  TCVOL_BINARY="$<TARGET_FILE:tcvol>")
+include(GoogleTest)
+gtest_discover_tests(tcvol_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+# CLI-level tests (exit codes, no output file on failure) live in tests/cli_tests.cmake.
+include(${CMAKE_CURRENT_SOURCE_DIR}/cli_tests.cmake OPTIONAL)

@@ -1,0 +1,1 @@
+# ui: added by the viewer issue
