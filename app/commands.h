@@ -1,11 +1,31 @@
 #pragma once
-// The tcvol subcommands: each takes its parsed arguments and returns an exit status.
-// Errors are thrown as tcvol::Error and turned into one-line messages by main().
+// The tcvol subcommands. Each file app/*_command.cpp registers one subcommand with its
+// options and returns the function that runs it. Errors are thrown as tcvol::Error and
+// turned into a one-line message and a non-zero exit status by runMain().
+#include <functional>
 #include <string>
-#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "app/options.h"
+#include "renderer/frame_stats.h"
+#include "renderer/settings.h"
 
 namespace tcvol {
 
+struct Command {
+  CLI::App* sub = nullptr;
+  std::function<int()> run;
+};
+
 int runMain(int argc, char** argv);
+
+Command addRenderCommand(CLI::App& app);
+Command addInfoCommand(CLI::App& app);
+Command addCompareCommand(CLI::App& app);
+
+nlohmann::json settingsJson(const Settings& s);
+nlohmann::json frameJson(const FrameStats& f);
 
 }  // namespace tcvol

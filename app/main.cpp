@@ -1,1 +1,4 @@
-int main() { return 0; }
+// tcvol: thin main; everything happens in runMain (app/commands.cpp).
+#include "app/commands.h"
+
+int main(int argc, char** argv) { return tcvol::runMain(argc, argv); }

@@ -11,3 +11,8 @@ Volume loadVolume(const std::string& spec, const RawOptions&) {
 }
 
 }  // namespace tcvol
+
+namespace tcvol {
+Dims parseDims(const std::string& t) { throw Error("--dims not supported yet: " + t); }
+glm::dvec3 parseSpacing(const std::string& t) { throw Error("--spacing not supported yet: " + t); }
+}  // namespace tcvol

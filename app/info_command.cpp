@@ -1,0 +1,32 @@
+// tcvol info: what a volume holds.
+#include <cstdio>
+
+#include "app/commands.h"
+#include "io/volume_io.h"
+
+namespace tcvol {
+
+namespace {
+int runInfo(const SceneOptions& opt) {
+  Volume v = loadVolume(opt.volume, opt.raw());
+  std::printf("%s: %lldx%lldx%lld %s, spacing %g,%g,%g, range [%g, %g], window [%g, %g], non-finite %zu\n",
+              opt.volume.c_str(), static_cast<long long>(v.nx()), static_cast<long long>(v.ny()),
+              static_cast<long long>(v.nz()), voxelTypeName(v.type()), v.spacing().x, v.spacing().y, v.spacing().z,
+              v.dataMin(), v.dataMax(), v.windowLo(), v.windowHi(), v.nonFiniteCount());
+  return 0;
+}
+
+}  // namespace
+
+Command addInfoCommand(CLI::App& app) {
+  auto opt = std::make_shared<SceneOptions>();
+  auto* info = app.add_subcommand("info", "print a volume's dims, type, spacing, value range and histogram");
+  info->add_option("file", opt->volume, "volume file or builtin:NAME")->required();
+  info->add_option("--dims", opt->dims, "raw files: NXxNYxNZ");
+  info->add_option("--type", opt->type, "raw files: u8|u16|i16|f32");
+  info->add_option("--spacing", opt->spacing, "voxel spacing SX,SY,SZ");
+  info->add_option("--endian", opt->endian, "raw files: little|big");
+  return {info, [opt] { return runInfo(*opt); }};
+}
+
+}  // namespace tcvol

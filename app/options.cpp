@@ -1,0 +1,73 @@
+#include "app/options.h"
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "renderer/transfer_function.h"
+
+namespace tcvol {
+
+RawOptions SceneOptions::raw() const {
+  RawOptions r;
+  if (!dims.empty()) r.dims = parseDims(dims);
+  if (!type.empty()) r.type = parseVoxelType(type);
+  if (!spacing.empty()) r.spacing = parseSpacing(spacing);
+  if (endian == "big") r.bigEndian = true;
+  else if (endian != "little") throw Error("--endian must be little or big");
+  return r;
+}
+
+void addSceneOptions(CLI::App& app, SceneOptions& sc, bool volumeRequired) {
+  auto* v = app.add_option("--volume,-v", sc.volume, "volume file (.nrrd .nhdr .nii .nii.gz .den .raw) or builtin:NAME");
+  if (volumeRequired) v->required();
+  app.add_option("--tf", sc.tf, "transfer function file or preset name (default: the dataset's preset)");
+  app.add_option("--dims", sc.dims, "raw files: NXxNYxNZ");
+  app.add_option("--type", sc.type, "raw files: u8|u16|i16|f32");
+  app.add_option("--spacing", sc.spacing, "voxel spacing SX,SY,SZ (overrides the file's)");
+  app.add_option("--endian", sc.endian, "raw files: little|big")->check(CLI::IsMember({"little", "big"}));
+  app.add_option("--window", sc.window, "value window LO,HI for normalisation");
+}
+
+void addSettingsOptions(CLI::App& app, Settings& s, std::string& sizeText, std::string& modeText) {
+  app.add_option("--size", sizeText, "image size WxH")->default_str("512x512");
+  app.add_option("--azimuth", s.camera.azimuth, "azimuth (degrees)");
+  app.add_option("--elevation", s.camera.elevation, "elevation (degrees)");
+  app.add_option("--roll", s.camera.roll, "roll (degrees)");
+  app.add_option("--zoom", s.camera.zoom, "zoom (1: the whole box fits)")->check(CLI::PositiveNumber);
+  app.add_option("--pan-x", s.camera.panX, "pan right (pixels)");
+  app.add_option("--pan-y", s.camera.panY, "pan down (pixels)");
+  app.add_flag("--shading", s.shading, "Phong head-light shading (the contract, section 3)");
+  app.add_option("--mode", modeText, "fast | brute | reference")->default_str("fast");
+  app.add_option("--step", s.step, "sample step in units of L0 (fast: 0.5, reference: 1/16)")->check(CLI::NonNegativeNumber);
+  app.add_option("--ert", s.ert, "early ray termination opacity, (0, 1]")->check(CLI::Range(1e-6, 1.0));
+  app.add_option("--threads", s.threads, "threads (0: every core)")->check(CLI::Range(0, 1024));
+  app.add_option("--level", s.level, "level of detail (0: full resolution)")->check(CLI::NonNegativeNumber);
+  app.add_option("--budget", s.budgetMs, "frame budget in ms (0: none)")->check(CLI::NonNegativeNumber);
+}
+
+void applySettingsText(Settings& s, const std::string& sizeText, const std::string& modeText) {
+  if (!sizeText.empty()) {
+    int w = 0, h = 0;
+    char x = 0, extra = 0;
+    std::istringstream in(sizeText);
+    if (!(in >> w >> x >> h) || x != 'x' || (in >> extra) || w < 1 || h < 1 || w > 16384 || h > 16384)
+      throw Error("--size must be WxH with 1 <= W, H <= 16384, got '" + sizeText + "'");
+    s.width = w;
+    s.height = h;
+  }
+  if (!modeText.empty()) s.mode = parseRenderMode(modeText.c_str());
+  for (double a : {s.camera.azimuth, s.camera.elevation, s.camera.roll, s.camera.panX, s.camera.panY})
+    if (!std::isfinite(a)) throw Error("camera angles and pan must be finite");
+}
+
+std::string defaultTransferFunction(const std::string& spec) {
+  std::string name = spec.rfind("builtin:", 0) == 0 ? spec.substr(8) : std::filesystem::path(spec).stem().string();
+  for (auto& p : TransferFunction::presetNames())
+    if (p == name) return p;
+  for (auto& p : TransferFunction::presetNames())  // ch2.nii.gz -> "ch2"
+    if (name.rfind(p, 0) == 0) return p;
+  return "grey-ramp";
+}
+
+}  // namespace tcvol

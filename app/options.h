@@ -1,0 +1,30 @@
+#pragma once
+// Command-line options shared by render, view and bench: the scene (volume, TF, window) and
+// every field of Settings, registered once so the subcommands agree on names and defaults.
+#include <optional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "io/volume_io.h"
+#include "renderer/settings.h"
+
+namespace tcvol {
+
+struct SceneOptions {
+  std::string volume = "builtin:efield";
+  std::string tf;  // empty: the dataset's preset or grey-ramp
+  std::string dims, type, spacing, endian = "little", window;
+  RawOptions raw() const;
+};
+
+void addSceneOptions(CLI::App& app, SceneOptions& scene, bool volumeRequired);
+// Registers --size, --azimuth ... --threads and the acceleration flags. `sizeText` receives
+// --size WxH, applied by applySettingsText().
+void addSettingsOptions(CLI::App& app, Settings& s, std::string& sizeText, std::string& modeText);
+void applySettingsText(Settings& s, const std::string& sizeText, const std::string& modeText);
+
+// The default TF for a volume spec: its preset if one has the dataset's name, else grey-ramp.
+std::string defaultTransferFunction(const std::string& volumeSpec);
+
+}  // namespace tcvol

@@ -1,0 +1,141 @@
+// tcvol render: one image or an orbit of frames, PNG / PFM / stats JSON.
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "app/commands.h"
+#include "app/scene.h"
+#include "renderer/fast_renderer.h"
+#include "renderer/reference_renderer.h"
+
+namespace tcvol {
+
+nlohmann::json settingsJson(const Settings& s) {
+  return {{"width", s.width},
+          {"height", s.height},
+          {"azimuth", s.camera.azimuth},
+          {"elevation", s.camera.elevation},
+          {"roll", s.camera.roll},
+          {"zoom", s.camera.zoom},
+          {"pan_x", s.camera.panX},
+          {"pan_y", s.camera.panY},
+          {"shading", s.shading},
+          {"mode", renderModeName(s.mode)},
+          {"step", s.effectiveStep()},
+          {"ert", s.mode == RenderMode::Reference ? 1.0 : s.ert},
+          {"threads", resolveThreads(s.threads)},
+          {"optimal_interpolation", s.optimalInterpolation},
+          {"adaptive_depth", s.adaptiveDepth},
+          {"density_threshold", s.densityThreshold},
+          {"image_region", s.imageRegion},
+          {"color_threshold", s.colorThreshold},
+          {"empty_skip", s.emptySkip},
+          {"simd", s.simd},
+          {"level", s.level},
+          {"budget_ms", s.budgetMs},
+          {"lod_scale", s.lodScale},
+          {"stereo", stereoModeName(s.stereo)},
+          {"eye_separation", s.eyeSeparation}};
+}
+
+nlohmann::json frameJson(const FrameStats& f) {
+  return {{"ms", f.ms},
+          {"classify_ms", f.classifyMs},
+          {"projection_ms", f.projectionMs},
+          {"traversal_ms", f.traversalMs},
+          {"predicted_ms", f.predictedMs},
+          {"samples", f.samples},
+          {"viable_pixels", f.viablePixels},
+          {"cast_pixels", f.castPixels},
+          {"boundary_cells", f.boundaryCells},
+          {"level", f.level}};
+}
+
+namespace {
+
+int runRender(const SceneOptions& opt, Settings s, int frames, double orbitDeg, const std::string& png,
+              const std::string& pfm, const std::string& statsPath) {
+  if (frames < 1) throw Error("--frames must be at least 1");
+  Scene scene = loadScene(opt);
+  std::unique_ptr<FastRenderer> fast;
+  std::unique_ptr<ReferenceRenderer> ref;
+  if (s.level > 0) throw Error("--level > 0 needs the level-of-detail hierarchy, not built in this version");
+  if (s.mode == RenderMode::Reference) ref = std::make_unique<ReferenceRenderer>(scene.volume);
+  else {
+    fast = std::make_unique<FastRenderer>(std::make_shared<Grid>(normalisedGrid(scene.volume)));
+    fast->setTransferFunction(scene.tf);
+  }
+  std::vector<FrameStats> stats;
+  Image first, img;
+  for (int f = 0; f < frames; ++f) {
+    Settings fs = s;
+    fs.camera.azimuth = s.camera.azimuth + f * orbitDeg;
+    Camera cam = Camera::make(fs.camera, scene.volume.halfExtent(), fs.width, fs.height);
+    FrameStats st = ref ? ref->render(fs, cam, scene.tf, img) : fast->render(fs, cam, img);
+    if (fast) st.boundaryCells = fast->boundaryCells().cellCount;
+    stats.push_back(st);
+    if (f == 0) first = img;
+  }
+  std::vector<double> ms;
+  for (auto& st : stats) ms.push_back(st.ms);
+  std::sort(ms.begin(), ms.end());
+  const double median = ms.size() % 2 ? ms[ms.size() / 2] : 0.5 * (ms[ms.size() / 2 - 1] + ms[ms.size() / 2]);
+
+  if (!png.empty()) writeImageAtomically(first, png, false);
+  if (!pfm.empty()) writeImageAtomically(first, pfm, true);
+  if (!statsPath.empty()) {
+    nlohmann::json j;
+    j["volume"] = scene.volumeSpec;
+    j["tf"] = scene.tfSpec;
+    j["dims"] = {scene.volume.nx(), scene.volume.ny(), scene.volume.nz()};
+    j["settings"] = settingsJson(s);
+    j["settings"]["frames"] = frames;
+    j["settings"]["orbit_deg"] = orbitDeg;
+    j["median_ms"] = median;
+    j["frames"] = nlohmann::json::array();
+    for (auto& st : stats) j["frames"].push_back(frameJson(st));
+    std::string tmp = statsPath + ".tcvol-tmp";
+    {
+      std::ofstream out(tmp);
+      out << j.dump(2) << '\n';
+      if (!out) throw Error("cannot write stats '" + statsPath + "'");
+    }
+    std::rename(tmp.c_str(), statsPath.c_str());
+  }
+  std::printf("rendered %d frame(s) of %s at %dx%d (%s): median %.2f ms\n", frames, scene.volumeSpec.c_str(), s.width,
+              s.height, renderModeName(s.mode), median);
+  if (!png.empty()) std::printf("image: %s\n", png.c_str());
+  if (!pfm.empty()) std::printf("float image: %s\n", pfm.c_str());
+  if (!statsPath.empty()) std::printf("stats: %s\n", statsPath.c_str());
+  return 0;
+}
+
+}  // namespace
+
+Command addRenderCommand(CLI::App& app) {
+  struct State {
+    SceneOptions scene;
+    Settings settings;
+    std::string size, mode, png, pfm, stats;
+    int frames = 1;
+    double orbit = 10;
+  };
+  auto st = std::make_shared<State>();
+  auto* render = app.add_subcommand("render", "render images to PNG / PFM with frame statistics");
+  addSceneOptions(*render, st->scene, true);
+  addSettingsOptions(*render, st->settings, st->size, st->mode);
+  render->add_option("--frames", st->frames, "number of frames (azimuth advances by --orbit per frame)")->check(CLI::Range(1, 100000));
+  render->add_option("--orbit", st->orbit, "azimuth step per frame, degrees")->default_val(10);
+  render->add_option("--out", st->png, "PNG of the first frame");
+  render->add_option("--pfm", st->pfm, "float PFM of the first frame");
+  render->add_option("--stats", st->stats, "frame statistics as JSON");
+  return {render, [st] {
+            applySettingsText(st->settings, st->size, st->mode);
+            return runRender(st->scene, st->settings, st->frames, st->orbit, st->png, st->pfm, st->stats);
+          }};
+}
+
+}  // namespace tcvol

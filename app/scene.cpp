@@ -1,0 +1,46 @@
+#include "app/scene.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+#include "renderer/image.h"
+
+namespace tcvol {
+
+Scene loadScene(const SceneOptions& opt) {
+  Scene s;
+  s.volumeSpec = opt.volume;
+  s.volume = loadVolume(opt.volume, opt.raw());
+  if (!opt.window.empty()) {
+    double lo, hi;
+    char c = 0, extra = 0;
+    std::istringstream in(opt.window);
+    if (!(in >> lo >> c >> hi) || c != ',' || (in >> extra)) throw Error("--window must be LO,HI, got '" + opt.window + "'");
+    s.volume.setWindow(lo, hi);
+  }
+  s.tfSpec = opt.tf.empty() ? defaultTransferFunction(opt.volume) : opt.tf;
+  s.tf = TransferFunction::fromSpec(s.tfSpec);
+  if (s.volume.nonFiniteCount() > 0)
+    std::fprintf(stderr, "tcvol: warning: %zu non-finite voxels (NaN/Inf) in '%s' are treated as 0\n",
+                 s.volume.nonFiniteCount(), opt.volume.c_str());
+  return s;
+}
+
+void writeImageAtomically(const Image& img, const std::string& path, bool pfm) {
+  namespace fs = std::filesystem;
+  fs::path target(path);
+  fs::path tmp = target;
+  tmp += ".tcvol-tmp";
+  try {
+    if (pfm) writePfm(img, tmp.string());
+    else writePng(img, tmp.string());
+    fs::rename(tmp, target);
+  } catch (...) {
+    std::error_code ec;
+    fs::remove(tmp, ec);
+    throw;
+  }
+}
+
+}  // namespace tcvol

@@ -1,0 +1,22 @@
+#pragma once
+// A loaded scene: the volume (with its window applied) and the transfer function.
+#include <string>
+
+#include "app/options.h"
+#include "renderer/transfer_function.h"
+#include "renderer/volume.h"
+
+namespace tcvol {
+
+struct Scene {
+  std::string volumeSpec, tfSpec;
+  Volume volume;
+  TransferFunction tf;
+};
+
+Scene loadScene(const SceneOptions& opt);
+// Writes through a temporary file renamed into place, so a failure never leaves a partial
+// file nor destroys the one that was there.
+void writeImageAtomically(const class Image& img, const std::string& path, bool pfm);
+
+}  // namespace tcvol

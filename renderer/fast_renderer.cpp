@@ -1,0 +1,73 @@
+#include "renderer/fast_renderer.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+
+#include "renderer/traversal.h"
+
+namespace tcvol {
+namespace {
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+}  // namespace
+
+int resolveThreads(int requested) { return requested > 0 ? requested : std::max(1, omp_get_num_procs()); }
+
+FastRenderer::FastRenderer(std::shared_ptr<const Grid> grid) : grid_(std::move(grid)) {
+  ranges_ = CellRanges::build(*grid_);
+  setTransferFunction(tf_);
+}
+
+double FastRenderer::setTransferFunction(const TransferFunction& tf) {
+  auto t0 = Clock::now();
+  tf_ = tf;
+  bins_.build(tf_);
+  cells_ = BoundaryCells::build(ranges_, bins_);
+  table_.stepRatio = -1;  // force a rebuild at the next frame
+  return msSince(t0);
+}
+
+FrameStats FastRenderer::render(const Settings& s, const Camera& cam, Image& out) {
+  auto t0 = Clock::now();
+  FrameStats st;
+  st.level = s.level;
+  const int threads = resolveThreads(s.threads);
+  const Grid& g = *grid_;
+  const double L0 = std::min({g.spacing.x, g.spacing.y, g.spacing.z});
+  const double ratio = s.effectiveStep();
+  if (table_.stepRatio != ratio) table_.build(tf_, ratio);
+  if (s.shading && gradient_.empty()) gradient_ = gradientField(g);
+
+  TraversalParams p;
+  p.grid = &g;
+  p.gradient = s.shading ? gradient_.data() : nullptr;
+  p.table = &table_;
+  p.camera = cam;
+  p.delta = ratio * L0;
+  p.ert = static_cast<float>(s.ert);
+  p.shading = s.shading;
+  std::copy(s.background, s.background + 3, p.background);
+
+  const DepthBuffers* depth = nullptr;
+  if (s.mode == RenderMode::Fast) {
+    auto tp = Clock::now();
+    ProjectionTemplate tpl = ProjectionTemplate::build(cam, g);
+    depth_.reset(cam.width, cam.height);
+    projectBoundaryCells(cells_, tpl, depth_, threads);
+    st.projectionMs = msSince(tp);
+    st.boundaryCells = cells_.cellCount;
+    depth = &depth_;
+  }
+  auto tt = Clock::now();
+  TraversalCounts c = traverseImage(p, depth, out, threads);
+  st.traversalMs = msSince(tt);
+  st.samples = c.samples;
+  st.castPixels = c.castPixels;
+  st.viablePixels = c.viablePixels;
+  st.ms = msSince(t0);
+  return st;
+}
+
+}  // namespace tcvol

@@ -1,0 +1,49 @@
+#pragma once
+// The boundary-cell ray caster for one grid (a volume or one LOD level): per-grid data built
+// once (cell value ranges, gradients on demand), boundary cells rebuilt when the TF changes,
+// then per frame: template, projection into Zn / Zf, traversal of the viable pixels.
+// RenderMode::Brute runs the same sampling over every pixel and the whole box.
+#include <memory>
+#include <vector>
+
+#include "renderer/boundary_cells.h"
+#include "renderer/camera.h"
+#include "renderer/frame_stats.h"
+#include "renderer/grid.h"
+#include "renderer/image.h"
+#include "renderer/projection.h"
+#include "renderer/settings.h"
+#include "renderer/transfer_function.h"
+
+namespace tcvol {
+
+int resolveThreads(int requested);  // 0 -> every core
+
+class FastRenderer {
+ public:
+  explicit FastRenderer(std::shared_ptr<const Grid> grid);
+
+  const Grid& grid() const { return *grid_; }
+  // Rebuilds the boundary cells (cheap: the per-cell ranges are kept). Returns its ms.
+  double setTransferFunction(const TransferFunction& tf);
+  const BoundaryCells& boundaryCells() const { return cells_; }
+  const TransferFunction& transferFunction() const { return tf_; }
+
+  // Renders with `cam` (made from the original volume's extent, which every level shares).
+  // Uses s.mode (Fast or Brute), s.effectiveStep(), s.ert, s.shading, s.threads.
+  FrameStats render(const Settings& s, const Camera& cam, Image& out);
+  // The depth buffers of the last fast frame (tests and the bench read them).
+  const DepthBuffers& depth() const { return depth_; }
+
+ private:
+  std::shared_ptr<const Grid> grid_;
+  CellRanges ranges_;
+  TransferFunction tf_;
+  OpacityBins bins_;
+  BoundaryCells cells_;
+  std::vector<float> gradient_;
+  TfTable table_;
+  DepthBuffers depth_;
+};
+
+}  // namespace tcvol

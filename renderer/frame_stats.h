@@ -1,0 +1,20 @@
+#pragma once
+// What one frame cost: returned by every renderer, read by the controller, the bench and the UI.
+#include <cstdint>
+
+namespace tcvol {
+
+struct FrameStats {
+  double ms = 0;            // wall time of the whole frame
+  double classifyMs = 0;    // boundary-cell rebuild, when the TF changed (else 0)
+  double projectionMs = 0;  // boundary cells -> Zn / Zf
+  double traversalMs = 0;   // ray casting of viable pixels
+  double predictedMs = 0;   // what the controller expected (0 without one)
+  std::uint64_t samples = 0;        // samples taken (classified and composited)
+  std::uint64_t viablePixels = 0;   // pixels whose [Zn, Zf] is not empty
+  std::uint64_t castPixels = 0;     // pixels whose ray was cast (adaptive image sampling casts fewer)
+  std::uint64_t boundaryCells = 0;  // boundary cells projected
+  int level = 0;
+};
+
+}  // namespace tcvol

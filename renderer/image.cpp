@@ -1,0 +1,106 @@
+#include "renderer/image.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <memory>
+
+#include <stb_image_write.h>
+
+#include "renderer/error.h"
+
+namespace tcvol {
+
+void writePng(const Image& img, const std::string& path) {
+  std::vector<std::uint8_t> rgb(static_cast<std::size_t>(img.width) * img.height * 3);
+  for (std::size_t i = 0, n = rgb.size() / 3; i < n; ++i)
+    for (int c = 0; c < 3; ++c) {
+      float x = std::clamp(img.rgba[i * 4 + c], 0.f, 1.f);
+      rgb[i * 3 + c] = static_cast<std::uint8_t>(std::lround(255.f * x));
+    }
+  if (!stbi_write_png(path.c_str(), img.width, img.height, 3, rgb.data(), img.width * 3))
+    throw Error("cannot write PNG '" + path + "'");
+}
+
+void writePfm(const Image& img, const std::string& path) {
+  std::ofstream f(path, std::ios::binary);
+  if (!f) throw Error("cannot write PFM '" + path + "'");
+  f << "PF\n" << img.width << ' ' << img.height << "\n-1.0\n";
+  std::vector<float> row(static_cast<std::size_t>(img.width) * 3);
+  for (int y = img.height - 1; y >= 0; --y) {
+    for (int x = 0; x < img.width; ++x)
+      for (int c = 0; c < 3; ++c) row[x * 3 + c] = img.pixel(x, y)[c];
+    f.write(reinterpret_cast<const char*>(row.data()), static_cast<std::streamsize>(row.size() * sizeof(float)));
+  }
+  if (!f) throw Error("cannot write PFM '" + path + "'");
+}
+
+Image readPfm(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw Error("cannot open PFM '" + path + "'");
+  std::string magic;
+  int w = 0, h = 0;
+  double scale = 0;
+  f >> magic >> w >> h >> scale;
+  f.get();
+  if (!f || (magic != "PF" && magic != "Pf") || w <= 0 || h <= 0 || w > 65536 || h > 65536 || scale == 0)
+    throw Error("'" + path + "' is not a PFM image");
+  const int ch = magic == "PF" ? 3 : 1;
+  Image img(w, h);
+  std::vector<float> row(static_cast<std::size_t>(w) * ch);
+  for (int y = h - 1; y >= 0; --y) {
+    if (!f.read(reinterpret_cast<char*>(row.data()), static_cast<std::streamsize>(row.size() * sizeof(float))))
+      throw Error("PFM '" + path + "' is truncated");
+    if (scale > 0)  // big endian data
+      for (auto& v : row) {
+        std::uint32_t b;
+        std::memcpy(&b, &v, 4);
+        b = __builtin_bswap32(b);
+        std::memcpy(&v, &b, 4);
+      }
+    for (int x = 0; x < w; ++x) {
+      float* p = img.pixel(x, y);
+      for (int c = 0; c < 3; ++c) p[c] = row[x * ch + (ch == 3 ? c : 0)];
+      p[3] = 1;
+    }
+  }
+  return img;
+}
+
+Image sideBySide(const Image& l, const Image& r) {
+  Image out(l.width + r.width, std::max(l.height, r.height));
+  for (int y = 0; y < out.height; ++y) {
+    for (int x = 0; x < l.width && y < l.height; ++x) std::memcpy(out.pixel(x, y), l.pixel(x, y), 16);
+    for (int x = 0; x < r.width && y < r.height; ++x) std::memcpy(out.pixel(l.width + x, y), r.pixel(x, y), 16);
+  }
+  return out;
+}
+
+Image anaglyph(const Image& l, const Image& r) {
+  Image out(l.width, l.height);
+  for (int y = 0; y < l.height; ++y)
+    for (int x = 0; x < l.width; ++x) {
+      const float* a = l.pixel(x, y);
+      const float* b = r.pixel(x, y);
+      float la = 0.299f * a[0] + 0.587f * a[1] + 0.114f * a[2];
+      float lb = 0.299f * b[0] + 0.587f * b[1] + 0.114f * b[2];
+      float* o = out.pixel(x, y);
+      o[0] = la;  // left eye behind the red filter
+      o[1] = lb;
+      o[2] = lb;
+      o[3] = 1;
+    }
+  return out;
+}
+
+Image diffImage(const Image& a, const Image& b, float gain) {
+  Image out(a.width, a.height);
+  for (std::size_t i = 0; i < out.rgba.size(); ++i) out.rgba[i] = std::min(1.f, gain * std::abs(a.rgba[i] - b.rgba[i]));
+  for (std::size_t i = 3; i < out.rgba.size(); i += 4) out.rgba[i] = 1;
+  return out;
+}
+
+}  // namespace tcvol

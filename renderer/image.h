@@ -1,0 +1,29 @@
+#pragma once
+// A float RGBA image in linear [0, 1] (rendering-model.md, section 7), row 0 at the top.
+#include <string>
+#include <vector>
+
+namespace tcvol {
+
+struct Image {
+  int width = 0, height = 0;
+  std::vector<float> rgba;  // 4 floats a pixel
+
+  Image() = default;
+  Image(int w, int h) : width(w), height(h), rgba(static_cast<std::size_t>(w) * h * 4, 0.f) {}
+  float* pixel(int x, int y) { return &rgba[(static_cast<std::size_t>(y) * width + x) * 4]; }
+  const float* pixel(int x, int y) const { return &rgba[(static_cast<std::size_t>(y) * width + x) * 4]; }
+};
+
+// 8-bit PNG of round(255 clamp(C)), no gamma (stb_image_write). Alpha dropped.
+void writePng(const Image& img, const std::string& path);
+// Portable float map (colour "PF", little endian, bottom row first as the format says).
+void writePfm(const Image& img, const std::string& path);
+Image readPfm(const std::string& path);
+// Side by side / red-cyan compositions for stereo and for test diffs.
+Image sideBySide(const Image& left, const Image& right);
+Image anaglyph(const Image& left, const Image& right);
+// |a - b| per channel, scaled by `gain`, for writing diff images.
+Image diffImage(const Image& a, const Image& b, float gain = 10.f);
+
+}  // namespace tcvol

@@ -1,0 +1,45 @@
+#pragma once
+// Projection of boundary cells into the depth buffers Zn / Zf with a projection template
+// (seed 2.1). In parallel projection every cell has the same footprint: the template lists,
+// relative to floor() of the cell origin's projected position, every pixel whose ray can
+// cross the cell for any sub-pixel phase, with the near/far ray parameters of that crossing
+// (minimum / maximum over the phase square), so Zn / Zf always cover the crossing.
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "renderer/boundary_cells.h"
+#include "renderer/camera.h"
+#include "renderer/grid.h"
+
+namespace tcvol {
+
+struct TemplateEntry {
+  int dx, dy;
+  float tNear, tFar;  // offsets from the cell origin's ray parameter
+};
+
+struct ProjectionTemplate {
+  // Projected position (x, y, t) of the cell origin (i, j, k) = p0 + i a + j b + k c.
+  glm::dvec3 p0, a, b, c;
+  std::vector<TemplateEntry> entries;
+  static ProjectionTemplate build(const Camera& cam, const Grid& g);
+};
+
+struct DepthBuffers {
+  int width = 0, height = 0;
+  std::vector<float> zn, zf;  // ray parameter t; zn > zf marks a pixel with nothing to cast
+  void reset(int w, int h);
+  bool viable(int x, int y) const {
+    std::size_t i = static_cast<std::size_t>(y) * width + x;
+    return zn[i] <= zf[i];
+  }
+};
+
+// Projects every boundary cell. `threads` > 1 partitions the cells into contiguous subsets of
+// equal count, each into its own partial buffers, merged once by min / max (order-free, so
+// the result is identical for any thread count).
+void projectBoundaryCells(const BoundaryCells& cells, const ProjectionTemplate& tpl, DepthBuffers& depth, int threads);
+
+}  // namespace tcvol

@@ -1,0 +1,136 @@
+#include "renderer/reference_renderer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "renderer/fast_renderer.h"
+
+namespace tcvol {
+
+ReferenceRenderer::ReferenceRenderer(const Volume& vol) {
+  n_[0] = static_cast<int>(vol.nx());
+  n_[1] = static_cast<int>(vol.ny());
+  n_[2] = static_cast<int>(vol.nz());
+  spacing_ = vol.spacing();
+  const std::int64_t n = static_cast<std::int64_t>(vol.voxelCount());
+  v_.resize(static_cast<std::size_t>(n));
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) v_[i] = vol.value(static_cast<std::size_t>(i));
+}
+
+namespace {
+
+struct Corner {
+  std::size_t base;
+  double f[3];
+};
+
+inline Corner locate(const int n[3], const glm::dvec3& p) {
+  Corner c;
+  int idx[3];
+  for (int a = 0; a < 3; ++a) {
+    double x = std::min(std::max(p[a], 0.0), static_cast<double>(n[a] - 1));
+    int i = std::min(static_cast<int>(x), n[a] - 2);
+    idx[a] = i;
+    c.f[a] = x - i;
+  }
+  c.base = static_cast<std::size_t>(idx[0]) + static_cast<std::size_t>(n[0]) * (idx[1] + static_cast<std::size_t>(n[1]) * idx[2]);
+  return c;
+}
+
+inline double trilinear(const double* v, std::size_t sy, std::size_t sz, std::size_t stride, const Corner& c) {
+  auto at = [&](int dx, int dy, int dz) { return v[(c.base + dx + sy * dy + sz * dz) * stride]; };
+  const double fx = c.f[0], fy = c.f[1], fz = c.f[2];
+  double c00 = at(0, 0, 0) * (1 - fx) + at(1, 0, 0) * fx;
+  double c10 = at(0, 1, 0) * (1 - fx) + at(1, 1, 0) * fx;
+  double c01 = at(0, 0, 1) * (1 - fx) + at(1, 0, 1) * fx;
+  double c11 = at(0, 1, 1) * (1 - fx) + at(1, 1, 1) * fx;
+  double c0 = c00 * (1 - fy) + c10 * fy, c1 = c01 * (1 - fy) + c11 * fy;
+  return c0 * (1 - fz) + c1 * fz;
+}
+
+}  // namespace
+
+FrameStats ReferenceRenderer::render(const Settings& s, const Camera& cam, const TransferFunction& tf, Image& out) {
+  auto t0 = std::chrono::steady_clock::now();
+  FrameStats st;
+  const int W = cam.width, H = cam.height;
+  if (out.width != W || out.height != H) out = Image(W, H);
+  const bool hasCells = n_[0] > 1 && n_[1] > 1 && n_[2] > 1;
+  if (s.shading && grad_.empty() && hasCells) {
+    // Central differences at voxel centres, one-sided on the border (the contract, 3).
+    grad_.resize(v_.size() * 3);
+#pragma omp parallel for schedule(static)
+    for (int k = 0; k < n_[2]; ++k)
+      for (int j = 0; j < n_[1]; ++j)
+        for (int i = 0; i < n_[0]; ++i) {
+          const int c[3] = {i, j, k};
+          std::size_t idx = i + static_cast<std::size_t>(n_[0]) * (j + static_cast<std::size_t>(n_[1]) * k);
+          for (int a = 0; a < 3; ++a) {
+            int lo[3] = {i, j, k}, hi[3] = {i, j, k};
+            double denom = 2 * spacing_[a];
+            if (c[a] == 0) { hi[a] = 1; denom = spacing_[a]; }
+            else if (c[a] == n_[a] - 1) { lo[a] = n_[a] - 2; denom = spacing_[a]; }
+            else { lo[a] = c[a] - 1; hi[a] = c[a] + 1; }
+            auto at = [&](const int* q) { return v_[q[0] + static_cast<std::size_t>(n_[0]) * (q[1] + static_cast<std::size_t>(n_[1]) * q[2])]; };
+            grad_[idx * 3 + a] = (at(hi) - at(lo)) / denom;
+          }
+        }
+  }
+  const double L0 = std::min({spacing_.x, spacing_.y, spacing_.z});
+  const double ratio = s.effectiveStep();
+  const double delta = ratio * L0;
+  const glm::dvec3 h((n_[0] - 1) * 0.5 * spacing_.x, (n_[1] - 1) * 0.5 * spacing_.y, (n_[2] - 1) * 0.5 * spacing_.z);
+  const glm::dvec3 origin = -h;
+  const glm::dvec3 inv = 1.0 / spacing_;
+  const glm::dvec3 light = -cam.w;
+  const std::size_t sy = static_cast<std::size_t>(n_[0]), sz = sy * n_[1];
+  std::uint64_t samples = 0, cast = 0;
+#pragma omp parallel for num_threads(resolveThreads(s.threads)) schedule(dynamic, 1) reduction(+ : samples, cast)
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      double C[3] = {0, 0, 0}, A = 0, tIn, tOut;
+      const glm::dvec3 o = cam.rayOrigin(x + 0.5, y + 0.5);
+      if (hasCells && intersectBox(o, cam.w, h, tIn, tOut)) {
+        ++cast;
+        const double anchor = tIn + 0.5 * delta;
+        const long nEnd = static_cast<long>(std::floor((tOut - anchor) / delta));
+        for (long n = 0; n <= nEnd; ++n) {
+          const glm::dvec3 p = (o + (anchor + n * delta) * cam.w - origin) * inv;
+          const Corner c = locate(n_, p);
+          const double v = trilinear(v_.data(), sy, sz, 1, c);
+          auto rgba = tf.eval(v);
+          ++samples;
+          const double alpha = correctOpacity(rgba[3], ratio);
+          if (alpha <= 0) continue;
+          double col[3] = {rgba[0], rgba[1], rgba[2]};
+          if (s.shading) {
+            glm::dvec3 g;
+            for (int a = 0; a < 3; ++a) g[a] = trilinear(grad_.data() + a, sy, sz, 3, c);
+            const double len = std::sqrt(g.x * g.x + g.y * g.y + g.z * g.z);
+            if (len >= 1e-6) {
+              const double ndl = std::abs(glm::dot(g, light)) / len;
+              const double spec = 0.2 * std::pow(ndl, 20.0);
+              for (double& cc : col) cc = cc * (0.3 + 0.7 * ndl) + spec;
+            }
+          }
+          const double wgt = (1 - A) * alpha;
+          for (int k = 0; k < 3; ++k) C[k] += wgt * col[k];
+          A += wgt;
+        }
+      }
+      float* q = out.pixel(x, y);
+      for (int k = 0; k < 3; ++k) q[k] = static_cast<float>(C[k] + (1 - A) * s.background[k]);
+      q[3] = static_cast<float>(A);
+    }
+  st.samples = samples;
+  st.castPixels = cast;
+  st.viablePixels = cast;
+  st.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return st;
+}
+
+}  // namespace tcvol

@@ -1,0 +1,34 @@
+#pragma once
+// Shared helpers for image tests: compare with a tolerance and, on failure, leave the
+// image, the reference and the diff in the test output folder.
+#include <filesystem>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "renderer/image.h"
+#include "renderer/metrics.h"
+
+namespace tcvol::test {
+
+inline std::filesystem::path outputDir() {
+  std::filesystem::path p(TCVOL_TEST_OUTPUT_DIR);
+  std::filesystem::create_directories(p);
+  return p;
+}
+
+// Asserts PSNR >= minPsnr; on failure writes NAME.png, NAME-ref.png, NAME-diff.png.
+inline ::testing::AssertionResult psnrAtLeast(const Image& img, const Image& ref, double minPsnr, const std::string& name) {
+  ImageError e = compareImages(img, ref);
+  if (e.psnr >= minPsnr) return ::testing::AssertionSuccess() << name << ": " << e.psnr << " dB";
+  auto dir = outputDir();
+  writePng(img, (dir / (name + ".png")).string());
+  writePng(ref, (dir / (name + "-ref.png")).string());
+  writePng(diffImage(img, ref), (dir / (name + "-diff.png")).string());
+  return ::testing::AssertionFailure() << name << ": PSNR " << e.psnr << " dB < " << minPsnr << " (max err " << e.maxAbs
+                                       << "); images in " << dir.string();
+}
+
+inline bool identical(const Image& a, const Image& b) { return a.width == b.width && a.height == b.height && a.rgba == b.rgba; }
+
+}  // namespace tcvol::test
