@@ -12,8 +12,6 @@ CellRanges CellRanges::build(const Grid& g) {
   const std::size_t n = static_cast<std::size_t>(r.cx) * r.cy * r.cz;
   r.lo.resize(n);
   r.hi.resize(n);
-  // Outward rounding: a sample's interpolated value may stray from [min, max] by rounding.
-  constexpr float kEps = 1e-5f;
 #pragma omp parallel for schedule(static)
   for (int k = 0; k < r.cz; ++k)
     for (int j = 0; j < r.cy; ++j)
@@ -25,8 +23,8 @@ CellRanges CellRanges::build(const Grid& g) {
           mx = std::max(mx, x);
         }
         std::size_t idx = r.index(i, j, k);
-        r.lo[idx] = static_cast<std::uint16_t>(OpacityBins::binOf(mn - kEps));
-        r.hi[idx] = static_cast<std::uint16_t>(OpacityBins::binOf(mx + kEps));
+        r.lo[idx] = static_cast<std::uint16_t>(OpacityBins::entryLo(mn));
+        r.hi[idx] = static_cast<std::uint16_t>(OpacityBins::entryHi(mx));
       }
   return r;
 }

@@ -11,7 +11,7 @@
 
 namespace tcvol {
 
-// Per-cell value range as opacity-bin indices, rounded outward; built once per grid.
+// Per-cell value range as TF-table entry indices, rounded outward; built once per grid.
 struct CellRanges {
   int cx = 0, cy = 0, cz = 0;
   std::vector<std::uint16_t> lo, hi;

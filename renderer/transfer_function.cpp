@@ -123,16 +123,23 @@ void TfTable::build(const TransferFunction& tf, double ratio) {
   }
 }
 
-int OpacityBins::binOf(float v) {
-  int b = static_cast<int>(std::floor(v * static_cast<float>(TfTable::kBins)));
-  return std::clamp(b, 0, TfTable::kBins - 1);
+// A sample interpolated from values in [lo, hi] may stray from it by a few ulps of rounding:
+// widen by a relative 1e-6 (exact zeros stay exact, so all-zero cells stay empty).
+int OpacityBins::entryLo(float v) {
+  double x = (static_cast<double>(v) - std::abs(static_cast<double>(v)) * 1e-6) * TfTable::kBins;
+  return std::clamp(static_cast<int>(std::floor(x)), 0, TfTable::kBins);
+}
+
+int OpacityBins::entryHi(float v) {
+  double x = (static_cast<double>(v) + std::abs(static_cast<double>(v)) * 1e-6) * TfTable::kBins;
+  return std::clamp(static_cast<int>(std::ceil(x)), 0, TfTable::kBins);
 }
 
 void OpacityBins::build(const TransferFunction& tf) {
-  prefix.assign(TfTable::kBins + 1, 0);
-  for (int b = 0; b < TfTable::kBins; ++b) {
-    bool opaque = tf.opaqueSomewhere(static_cast<double>(b) / TfTable::kBins, static_cast<double>(b + 1) / TfTable::kBins);
-    prefix[b + 1] = prefix[b] + (opaque ? 1 : 0);
+  prefix.assign(TfTable::kBins + 2, 0);
+  for (int e = 0; e <= TfTable::kBins; ++e) {
+    bool opaque = tf.eval(static_cast<double>(e) / TfTable::kBins)[3] > 0;
+    prefix[e + 1] = prefix[e] + (opaque ? 1 : 0);
   }
 }
 

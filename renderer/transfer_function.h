@@ -49,13 +49,15 @@ struct TfTable {
   void build(const TransferFunction& tf, double stepRatio);
 };
 
-// Which bins of [b / kBins, (b+1) / kBins] hold any opacity, with a prefix count, so that a
-// value range [lo, hi] is tested for emptiness with one subtraction.
+// Which table entries carry opacity, with a prefix count, so that a cell is tested for
+// emptiness with one subtraction: the fast path's alpha on a value range [lo, hi] can only be
+// non-zero if an entry in [entryLo(lo), entryHi(hi)] is (it interpolates between entries).
 struct OpacityBins {
-  std::vector<int> prefix;  // kBins + 1 entries: prefix[b] = number of opaque bins < b
+  std::vector<int> prefix;  // kBins + 2 entries: prefix[e] = number of opaque entries < e
   void build(const TransferFunction& tf);
-  static int binOf(float v);  // floor(v * kBins), clamped to [0, kBins - 1]
-  bool anyOpaque(int binLo, int binHi) const { return prefix[binHi + 1] - prefix[binLo] > 0; }
+  static int entryLo(float v);  // floor(v * kBins), rounded outward, clamped to [0, kBins]
+  static int entryHi(float v);  // ceil(v * kBins), rounded outward, clamped to [0, kBins]
+  bool anyOpaque(int lo, int hi) const { return prefix[hi + 1] - prefix[lo] > 0; }
 };
 
 }  // namespace tcvol
