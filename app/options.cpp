@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <sstream>
 
 #include "renderer/transfer_function.h"
@@ -42,6 +43,14 @@ void addSettingsOptions(CLI::App& app, Settings& s, std::string& sizeText, std::
   app.add_option("--step", s.step, "sample step in units of L0 (fast: 0.5, reference: 1/16)")->check(CLI::NonNegativeNumber);
   app.add_option("--ert", s.ert, "early ray termination opacity, (0, 1]")->check(CLI::Range(1e-6, 1.0));
   app.add_option("--threads", s.threads, "threads (0: every core)")->check(CLI::Range(0, 1024));
+  app.add_option("--optimal-interpolation", s.optimalInterpolation, "samples on voxel layers (bilinear there), true|false");
+  app.add_option("--adaptive-depth", s.adaptiveDepth, "lerp between layer samples that differ little, true|false");
+  app.add_option("--density-threshold", s.densityThreshold, "adaptive depth sampling threshold")->check(CLI::Range(0.0, 1.0));
+  app.add_option("--image-region", s.imageRegion, "adaptive image sampling region side I (1: off)")->check(CLI::Range(1, 64));
+  app.add_option("--color-threshold", s.colorThreshold, "adaptive image sampling colour threshold")->check(CLI::Range(0.0, 1.0));
+  app.add_option("--empty-skip", s.emptySkip, "skip samples in empty cells inside [Zn, Zf], true|false");
+  app.add_option("--schedule", s.schedule, "traversal schedule: balanced|dynamic")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, Schedule>{{"balanced", Schedule::Balanced}, {"dynamic", Schedule::Dynamic}}));
   app.add_option("--level", s.level, "level of detail (0: full resolution)")->check(CLI::NonNegativeNumber);
   app.add_option("--budget", s.budgetMs, "frame budget in ms (0: none)")->check(CLI::NonNegativeNumber);
 }

@@ -34,6 +34,7 @@ nlohmann::json settingsJson(const Settings& s) {
           {"color_threshold", s.colorThreshold},
           {"empty_skip", s.emptySkip},
           {"simd", s.simd},
+          {"schedule", scheduleName(s.schedule)},
           {"level", s.level},
           {"budget_ms", s.budgetMs},
           {"lod_scale", s.lodScale},

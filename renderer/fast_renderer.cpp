@@ -36,7 +36,8 @@ FrameStats FastRenderer::render(const Settings& s, const Camera& cam, Image& out
   const int threads = resolveThreads(s.threads);
   const Grid& g = *grid_;
   const double L0 = std::min({g.spacing.x, g.spacing.y, g.spacing.z});
-  const double ratio = s.effectiveStep();
+  const SampleLattice lattice = chooseLattice(cam, g, s);
+  const double ratio = lattice.delta / L0;
   if (table_.stepRatio != ratio) table_.build(tf_, ratio);
   if (s.shading && gradient_.empty()) gradient_ = gradientField(g);
 
@@ -45,9 +46,15 @@ FrameStats FastRenderer::render(const Settings& s, const Camera& cam, Image& out
   p.gradient = s.shading ? gradient_.data() : nullptr;
   p.table = &table_;
   p.camera = cam;
-  p.delta = ratio * L0;
+  p.lattice = lattice;
   p.ert = static_cast<float>(s.ert);
   p.shading = s.shading;
+  p.adaptiveDepth = s.adaptiveDepth;
+  p.densityThreshold = static_cast<float>(s.densityThreshold);
+  p.imageRegion = s.mode == RenderMode::Fast ? s.imageRegion : 1;
+  p.colorThreshold = static_cast<float>(s.colorThreshold);
+  p.schedule = s.schedule;
+  p.nonEmpty = s.mode == RenderMode::Fast && s.emptySkip ? cells_.nonEmpty.data() : nullptr;
   std::copy(s.background, s.background + 3, p.background);
 
   const DepthBuffers* depth = nullptr;

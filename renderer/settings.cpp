@@ -39,4 +39,12 @@ StereoMode parseStereoMode(const char* name) {
   throw Error(std::string("unknown stereo mode '") + name + "' (expected off, anaglyph or side-by-side)");
 }
 
+const char* scheduleName(Schedule s) { return s == Schedule::Balanced ? "balanced" : "dynamic"; }
+
+Schedule parseSchedule(const char* name) {
+  if (!std::strcmp(name, "balanced")) return Schedule::Balanced;
+  if (!std::strcmp(name, "dynamic")) return Schedule::Dynamic;
+  throw Error(std::string("unknown schedule '") + name + "' (expected balanced or dynamic)");
+}
+
 }  // namespace tcvol

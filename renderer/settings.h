@@ -7,11 +7,16 @@ namespace tcvol {
 
 enum class RenderMode { Fast, Brute, Reference };
 enum class StereoMode { Off, Anaglyph, SideBySide };
+// How traversal rows are shared among threads: contiguous blocks of equal predicted work
+// (the seed's scheme) or OpenMP's dynamic schedule of single rows.
+enum class Schedule { Balanced, Dynamic };
 
 const char* renderModeName(RenderMode m);
 RenderMode parseRenderMode(const char* name);  // "fast" | "brute" | "reference"; throws Error
 const char* stereoModeName(StereoMode m);
 StereoMode parseStereoMode(const char* name);  // "off" | "anaglyph" | "side-by-side"
+const char* scheduleName(Schedule s);
+Schedule parseSchedule(const char* name);  // "balanced" | "dynamic"
 
 struct Settings {
   // Image and camera.
@@ -35,6 +40,7 @@ struct Settings {
   double colorThreshold = 0.0;
   bool emptySkip = false;
   bool simd = false;
+  Schedule schedule = Schedule::Dynamic;
 
   // Level of detail and the time-critical controller.
   int level = 0;          // fixed level when budgetMs == 0

@@ -2,24 +2,91 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace tcvol {
+
+SampleLattice chooseLattice(const Camera& cam, const Grid& g, const Settings& s) {
+  SampleLattice lat;
+  const double L0 = std::min({g.spacing.x, g.spacing.y, g.spacing.z});
+  const double target = s.effectiveStep() * L0;
+  lat.delta = target;
+  if (!s.optimalInterpolation) return lat;
+  int axis = 0;
+  double best = -1;
+  for (int a = 0; a < 3; ++a) {
+    double rate = std::abs(cam.w[a]) / g.spacing[a];  // layers crossed per unit t
+    if (rate > best * (1 + 1e-12)) {
+      best = rate;
+      axis = a;
+    }
+  }
+  lat.optimal = true;
+  lat.axis = axis;
+  lat.deltaLayer = 1.0 / best;
+  lat.perLayer = std::max(2, static_cast<int>(std::ceil(lat.deltaLayer / target - 1e-9)));
+  lat.delta = lat.deltaLayer / lat.perLayer;
+  return lat;
+}
+
 namespace {
 
-// Per-frame constants in voxel-index space.
 struct Frame {
   const float* v;
   const float* grad;
+  const std::uint8_t* cells;
   const float* tf;
-  int nx, ny, nz;
-  std::size_t sy, sz;  // strides
-  float maxX, maxY, maxZ;
-  glm::dvec3 origin, invSpacing, halfExtent;
-  glm::dvec3 w;
-  double delta;
+  int n[3];
+  std::size_t vs[3];  // voxel strides
+  std::size_t cs[3];  // cell strides
+  float maxc[3];
+  glm::dvec3 origin, invSpacing, halfExtent, w, dw;
+  SampleLattice lat;
   float ert;
-  glm::vec3 light;  // head-light l = h = -w
+  glm::vec3 light;
+  bool adaptive;
+  float dens;
 };
+
+struct Accum {
+  float C[3] = {0, 0, 0};
+  float A = 0;
+};
+
+struct Counts {
+  std::uint64_t samples = 0, cast = 0, viable = 0;
+};
+
+// Classify, shade and composite one sample; true once the ray is opaque enough to stop.
+template <bool Shade>
+inline bool composite(const Frame& F, float val, const float* g, Accum& acc) {
+  float tv = std::min(std::max(val, 0.f), 1.f) * static_cast<float>(TfTable::kBins);
+  int bi = static_cast<int>(tv);
+  if (bi > TfTable::kBins - 1) bi = TfTable::kBins - 1;
+  const float bf = tv - static_cast<float>(bi);
+  const float* e = F.tf + bi * 4;
+  const float alpha = e[3] + bf * (e[7] - e[3]);
+  if (alpha <= 0.f) return false;
+  float r = e[0] + bf * (e[4] - e[0]), gg = e[1] + bf * (e[5] - e[1]), b = e[2] + bf * (e[6] - e[2]);
+  if constexpr (Shade) {
+    const float len = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+    if (len >= 1e-6f) {
+      const float ndl = std::abs(g[0] * F.light.x + g[1] * F.light.y + g[2] * F.light.z) / len;
+      const float n2 = ndl * ndl, n4 = n2 * n2, n8 = n4 * n4, n16 = n8 * n8;
+      const float spec = 0.2f * (n16 * n4);  // ks |n.h|^20 with h = l (head-light)
+      const float diff = 0.3f + 0.7f * ndl;
+      r = r * diff + spec;
+      gg = gg * diff + spec;
+      b = b * diff + spec;
+    }
+  }
+  const float wgt = (1.f - acc.A) * alpha;
+  acc.C[0] += wgt * r;
+  acc.C[1] += wgt * gg;
+  acc.C[2] += wgt * b;
+  acc.A += wgt;
+  return acc.A >= F.ert;
+}
 
 inline void cellOf(float p, float maxP, int n, int& i0, float& f) {
   p = std::min(std::max(p, 0.f), maxP);
@@ -29,80 +96,276 @@ inline void cellOf(float p, float maxP, int n, int& i0, float& f) {
   f = p - static_cast<float>(i);
 }
 
+// Bilinear in the plane spanned by strides su (frac fu) and sv (frac fv), `comps` interleaved.
+inline float bilinear(const float* c, std::size_t su, std::size_t sv, float fu, float fv) {
+  const float a = c[0] + fu * (c[su] - c[0]);
+  const float b = c[sv] + fu * (c[sv + su] - c[sv]);
+  return a + fv * (b - a);
+}
+
+// Plain lattice: t = tIn + (n + 1/2) delta, trilinear everywhere.
 template <bool Shade>
-inline void castRay(const Frame& F, const glm::dvec3& o, double tLo, double tHi, double tIn, float out[4],
-                    std::uint64_t& samples) {
-  const double anchor = tIn + 0.5 * F.delta;
-  const double nLo = std::ceil((tLo - anchor) / F.delta), nHi = std::floor((tHi - anchor) / F.delta);
-  float C[3] = {0, 0, 0}, A = 0;
-  if (nHi >= nLo) {
-    // Sample n sits at base + n * step in voxel-index coordinates.
-    const glm::dvec3 b = (o + anchor * F.w - F.origin) * F.invSpacing;
-    const glm::dvec3 s = F.delta * F.w * F.invSpacing;
-    const float bx = static_cast<float>(b.x), by = static_cast<float>(b.y), bz = static_cast<float>(b.z);
-    const float stx = static_cast<float>(s.x), sty = static_cast<float>(s.y), stz = static_cast<float>(s.z);
-    const long n0 = static_cast<long>(nLo), n1 = static_cast<long>(nHi);
-    long n = n0;
-    for (; n <= n1; ++n) {
-      const float fn = static_cast<float>(n);
-      int i, j, k;
-      float fx, fy, fz;
-      cellOf(bx + fn * stx, F.maxX, F.nx, i, fx);
-      cellOf(by + fn * sty, F.maxY, F.ny, j, fy);
-      cellOf(bz + fn * stz, F.maxZ, F.nz, k, fz);
-      const std::size_t base = static_cast<std::size_t>(i) + F.sy * j + F.sz * k;
-      const float* c = F.v + base;
-      const float c00 = c[0] + fx * (c[1] - c[0]);
-      const float c10 = c[F.sy] + fx * (c[F.sy + 1] - c[F.sy]);
-      const float c01 = c[F.sz] + fx * (c[F.sz + 1] - c[F.sz]);
-      const float c11 = c[F.sz + F.sy] + fx * (c[F.sz + F.sy + 1] - c[F.sz + F.sy]);
-      const float c0 = c00 + fy * (c10 - c00), c1 = c01 + fy * (c11 - c01);
-      const float val = c0 + fz * (c1 - c0);
-      // Classification: linear between table entries.
-      float tv = std::min(std::max(val, 0.f), 1.f) * static_cast<float>(TfTable::kBins);
-      int bi = static_cast<int>(tv);
-      if (bi > TfTable::kBins - 1) bi = TfTable::kBins - 1;
-      const float bf = tv - static_cast<float>(bi);
-      const float* e = F.tf + bi * 4;
-      const float alpha = e[3] + bf * (e[7] - e[3]);
-      if (alpha <= 0.f) continue;
-      float r = e[0] + bf * (e[4] - e[0]), g = e[1] + bf * (e[5] - e[1]), bl = e[2] + bf * (e[6] - e[2]);
-      if constexpr (Shade) {
-        float gr[3];
-        for (int a = 0; a < 3; ++a) {
-          const float* q = F.grad + base * 3 + a;
-          const std::size_t sy3 = F.sy * 3, sz3 = F.sz * 3;
-          const float g00 = q[0] + fx * (q[3] - q[0]);
-          const float g10 = q[sy3] + fx * (q[sy3 + 3] - q[sy3]);
-          const float g01 = q[sz3] + fx * (q[sz3 + 3] - q[sz3]);
-          const float g11 = q[sz3 + sy3] + fx * (q[sz3 + sy3 + 3] - q[sz3 + sy3]);
-          const float g0 = g00 + fy * (g10 - g00), g1 = g01 + fy * (g11 - g01);
-          gr[a] = g0 + fz * (g1 - g0);
+void castPlain(const Frame& F, const glm::dvec3& o, double tLo, double tHi, double tIn, Accum& acc, Counts& cnt) {
+  const double d = F.lat.delta;
+  const double anchor = tIn + 0.5 * d;
+  const double nLo = std::ceil((tLo - anchor) / d), nHi = std::floor((tHi - anchor) / d);
+  if (nHi < nLo) return;
+  const glm::dvec3 b = (o + anchor * F.w - F.origin) * F.invSpacing;
+  const glm::dvec3 s = d * F.dw;
+  const float bx = static_cast<float>(b.x), by = static_cast<float>(b.y), bz = static_cast<float>(b.z);
+  const float sx = static_cast<float>(s.x), sy = static_cast<float>(s.y), sz = static_cast<float>(s.z);
+  const long n0 = static_cast<long>(nLo), n1 = static_cast<long>(nHi);
+  std::uint64_t taken = 0;
+  for (long n = n0; n <= n1; ++n) {
+    const float fn = static_cast<float>(n);
+    int i, j, k;
+    float fx, fy, fz;
+    cellOf(bx + fn * sx, F.maxc[0], F.n[0], i, fx);
+    cellOf(by + fn * sy, F.maxc[1], F.n[1], j, fy);
+    cellOf(bz + fn * sz, F.maxc[2], F.n[2], k, fz);
+    // A sample in an empty cell has zero opacity exactly: skip it.
+    if (F.cells && !F.cells[i + F.cs[1] * j + F.cs[2] * k]) continue;
+    ++taken;
+    const std::size_t base = i + F.vs[1] * j + F.vs[2] * k;
+    const float* c = F.v + base;
+    const float v0 = bilinear(c, 1, F.vs[1], fx, fy), v1 = bilinear(c + F.vs[2], 1, F.vs[1], fx, fy);
+    const float val = v0 + fz * (v1 - v0);
+    float g[3];
+    if constexpr (Shade) {
+      const float* q = F.grad + base * 3;
+      for (int a = 0; a < 3; ++a) {
+        const float g0 = bilinear(q + a, 3, 3 * F.vs[1], fx, fy), g1 = bilinear(q + a + 3 * F.vs[2], 3, 3 * F.vs[1], fx, fy);
+        g[a] = g0 + fz * (g1 - g0);
+      }
+    }
+    if (composite<Shade>(F, val, g, acc)) break;
+  }
+  cnt.samples += taken;
+}
+
+// Optimal interpolation (seed 2.2): samples n sit at layer coordinate c0 + sigma n / m along
+// the reference axis; every m-th is on a layer (bilinear), the others trilinear between the
+// two layers, or (adaptive depth) the lerp of the neighbouring layer samples when those
+// differ by less than the density threshold.
+template <bool Shade>
+void castOptimal(const Frame& F, const glm::dvec3& o, double tLo, double tHi, Accum& acc, Counts& cnt) {
+  const int A = F.lat.axis, U = (A + 1) % 3, V = (A + 2) % 3;
+  const int m = F.lat.perLayer;
+  const int N = F.n[A];
+  const double d = F.lat.delta;
+  const glm::dvec3 p0 = (o - F.origin) * F.invSpacing;
+  const bool up = F.dw[A] > 0;
+  const double c0 = up ? 0.0 : N - 1.0;
+  const double tA = (c0 - p0[A]) / F.dw[A];
+  const long nMax = static_cast<long>(m) * (N - 1);
+  const long n0 = std::max(0L, static_cast<long>(std::ceil((tLo - tA) / d)));
+  const long n1 = std::min(nMax, static_cast<long>(std::floor((tHi - tA) / d)));
+  if (n1 < n0) return;
+  const float bu = static_cast<float>(p0[U] + tA * F.dw[U]), bv = static_cast<float>(p0[V] + tA * F.dw[V]);
+  const float su = static_cast<float>(d * F.dw[U]), sv = static_cast<float>(d * F.dw[V]);
+  const std::size_t vA = F.vs[A], vU = F.vs[U], vV = F.vs[V];
+  const std::size_t cA = F.cs[A], cU = F.cs[U], cV = F.cs[V];
+  const float invM = 1.f / static_cast<float>(m);
+
+  // The layer sample cache for adaptive depth: value (and gradient) at n = layerN.
+  struct LayerSample {
+    long n = -1;
+    bool valid = false;
+    float v = 0, g[3] = {0, 0, 0};
+  };
+  LayerSample left, right;
+
+  // In-plane cell and fractions of sample n.
+  auto plane = [&](long n, int& iu, float& fu, int& iv, float& fv) {
+    const float fn = static_cast<float>(n);
+    cellOf(bu + fn * su, F.maxc[U], F.n[U], iu, fu);
+    cellOf(bv + fn * sv, F.maxc[V], F.n[V], iv, fv);
+  };
+  // Value and gradient on layer L at in-plane (iu + fu, iv + fv).
+  auto onLayer = [&](int L, int iu, float fu, int iv, float fv, float& val, float* g) {
+    const std::size_t base = L * vA + iu * vU + iv * vV;
+    val = bilinear(F.v + base, vU, vV, fu, fv);
+    if constexpr (Shade) {
+      const float* q = F.grad + base * 3;
+      for (int a = 0; a < 3; ++a) g[a] = bilinear(q + a, 3 * vU, 3 * vV, fu, fv);
+    }
+  };
+  auto layerOf = [&](long n) { return up ? static_cast<int>(n / m) : N - 1 - static_cast<int>(n / m); };
+  auto cellEmpty = [&](int cA_, int iu, int iv) { return F.cells && !F.cells[cA_ * cA + iu * cU + iv * cV]; };
+  auto evalLayer = [&](long n, LayerSample& ls) {
+    int iu, iv;
+    float fu, fv;
+    plane(n, iu, fu, iv, fv);
+    const int L = layerOf(n);
+    ls.n = n;
+    ls.valid = true;
+    onLayer(L, iu, fu, iv, fv, ls.v, ls.g);
+  };
+
+  std::uint64_t taken = 0;
+  for (long n = n0; n <= n1; ++n) {
+    const long r = n % m;
+    float val, g[3];
+    if (r == 0) {
+      int iu, iv;
+      float fu, fv;
+      plane(n, iu, fu, iv, fv);
+      const int L = layerOf(n);
+      const int cell = std::min(L, N - 2);
+      if (F.adaptive) {
+        if (cellEmpty(cell, iu, iv)) {
+          left.valid = false;
+          continue;
         }
-        const float len = std::sqrt(gr[0] * gr[0] + gr[1] * gr[1] + gr[2] * gr[2]);
-        if (len >= 1e-6f) {
-          const float ndl = std::abs(gr[0] * F.light.x + gr[1] * F.light.y + gr[2] * F.light.z) / len;
-          const float n2 = ndl * ndl, n4 = n2 * n2, n8 = n4 * n4, n16 = n8 * n8;
-          const float spec = n16 * n4;  // ndl^20 (l = h: the head-light)
-          const float diff = 0.3f + 0.7f * ndl;
-          r = r * diff + 0.2f * spec;
-          g = g * diff + 0.2f * spec;
-          bl = bl * diff + 0.2f * spec;
+        if (right.n == n) left = right;
+        else evalLayer(n, left), ++taken;
+        val = left.v;
+        std::copy(left.g, left.g + 3, g);
+      } else {
+        if (cellEmpty(cell, iu, iv)) continue;
+        ++taken;
+        onLayer(L, iu, fu, iv, fv, val, g);
+      }
+    } else {
+      int iu, iv;
+      float fu, fv;
+      plane(n, iu, fu, iv, fv);
+      const long k = n / m;
+      // Between layers: the lower-index layer of the pair and the fraction toward the other.
+      const int lower = up ? static_cast<int>(k) : N - 2 - static_cast<int>(k);
+      const float fr = static_cast<float>(r) * invM;
+      const float fa = up ? fr : 1.f - fr;
+      if (cellEmpty(lower, iu, iv)) continue;
+      bool done = false;
+      if (F.adaptive && left.valid && left.n == k * m && (k + 1) * m <= n1) {
+        if (right.n != (k + 1) * m) evalLayer((k + 1) * m, right), ++taken;
+        if (std::abs(right.v - left.v) < F.dens) {
+          val = left.v + fr * (right.v - left.v);
+          for (int a = 0; a < 3; ++a) g[a] = left.g[a] + fr * (right.g[a] - left.g[a]);
+          done = true;
         }
       }
-      const float wgt = (1.f - A) * alpha;
-      C[0] += wgt * r;
-      C[1] += wgt * g;
-      C[2] += wgt * bl;
-      A += wgt;
-      if (A >= F.ert) { ++n; break; }
+      if (!done) {
+        ++taken;
+        float v0, v1, g0[3], g1[3];
+        onLayer(lower, iu, fu, iv, fv, v0, g0);
+        onLayer(lower + 1, iu, fu, iv, fv, v1, g1);
+        val = v0 + fa * (v1 - v0);
+        for (int a = 0; a < 3; ++a) g[a] = g0[a] + fa * (g1[a] - g0[a]);
+      }
     }
-    samples += static_cast<std::uint64_t>(n - n0);
+    if (composite<Shade>(F, val, g, acc)) break;
   }
-  out[0] = C[0];
-  out[1] = C[1];
-  out[2] = C[2];
-  out[3] = A;
+  cnt.samples += taken;
+}
+
+// One pixel: its ray, clipped to the box and to [Zn, Zf]. A pixel is viable when its
+// [Zn, Zf] is not empty (every pixel, for brute force).
+void castPixel(const Frame& F, const TraversalParams& p, const DepthBuffers* depth, int x, int y, float* out,
+               Counts& cnt) {
+  Accum acc;
+  double tIn, tOut, tLo = -1e300, tHi = 1e300;
+  bool go = true;
+  if (depth) {
+    const std::size_t i = static_cast<std::size_t>(y) * depth->width + x;
+    go = depth->zn[i] <= depth->zf[i];
+    tLo = depth->zn[i];
+    tHi = depth->zf[i];
+  }
+  cnt.viable += go;
+  const glm::dvec3 o = p.camera.rayOrigin(x + 0.5, y + 0.5);
+  go = go && F.n[0] > 1 && F.n[1] > 1 && F.n[2] > 1 && intersectBox(o, F.w, F.halfExtent, tIn, tOut);
+  if (go) {
+    tLo = std::max(tLo, tIn);
+    tHi = std::min(tHi, tOut);
+    ++cnt.cast;
+    if (F.lat.optimal) {
+      if (p.shading) castOptimal<true>(F, o, tLo, tHi, acc, cnt);
+      else castOptimal<false>(F, o, tLo, tHi, acc, cnt);
+    } else {
+      if (p.shading) castPlain<true>(F, o, tLo, tHi, tIn, acc, cnt);
+      else castPlain<false>(F, o, tLo, tHi, tIn, acc, cnt);
+    }
+  }
+  for (int c = 0; c < 3; ++c) out[c] = acc.C[c] + (1.f - acc.A) * p.background[c];
+  out[3] = acc.A;
+}
+
+bool viableAt(const DepthBuffers* depth, int x, int y) {
+  if (!depth) return true;
+  const std::size_t i = static_cast<std::size_t>(y) * depth->width + x;
+  return depth->zn[i] <= depth->zf[i];
+}
+
+// Row blocks for the balanced schedule: contiguous ranges of `rows` with equal predicted work
+// (the sum of Zf - Zn over viable pixels, plus one per row so empty rows are cheap, not free).
+std::vector<int> balancedBlocks(const std::vector<int>& rows, const DepthBuffers* depth, int W, int blocks) {
+  std::vector<double> work(rows.size());
+  double total = 0;
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    double w = 1;
+    if (depth)
+      for (int x = 0; x < W; ++x) {
+        const std::size_t i = static_cast<std::size_t>(rows[r]) * W + x;
+        if (depth->zn[i] <= depth->zf[i]) w += 1 + (depth->zf[i] - depth->zn[i]);
+      }
+    else w += W;
+    work[r] = w;
+    total += w;
+  }
+  std::vector<int> bounds(blocks + 1, static_cast<int>(rows.size()));
+  bounds[0] = 0;
+  double acc = 0;
+  int b = 1;
+  for (std::size_t r = 0; r < rows.size() && b < blocks; ++r) {
+    acc += work[r];
+    while (b < blocks && acc >= total * b / blocks) bounds[b++] = static_cast<int>(r + 1);
+  }
+  return bounds;
+}
+
+// Runs body(row) for every row in `rows` on `threads` threads with the chosen schedule.
+template <class Body>
+Counts forRows(const std::vector<int>& rows, const DepthBuffers* depth, int W, int threads, Schedule sched, Body body) {
+  std::uint64_t samples = 0, cast = 0, viable = 0;
+  const int nRows = static_cast<int>(rows.size());
+  if (sched == Schedule::Balanced && threads > 1) {
+    std::vector<int> bounds = balancedBlocks(rows, depth, W, threads);
+#pragma omp parallel for num_threads(threads) schedule(static, 1) reduction(+ : samples, cast, viable)
+    for (int b = 0; b < threads; ++b) {
+      Counts c;
+      for (int r = bounds[b]; r < bounds[b + 1]; ++r) body(rows[r], c);
+      samples += c.samples;
+      cast += c.cast;
+      viable += c.viable;
+    }
+  } else {
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1) reduction(+ : samples, cast, viable)
+    for (int r = 0; r < nRows; ++r) {
+      Counts c;
+      body(rows[r], c);
+      samples += c.samples;
+      cast += c.cast;
+      viable += c.viable;
+    }
+  }
+  Counts out;
+  out.samples = samples;
+  out.cast = cast;
+  out.viable = viable;
+  return out;
+}
+
+bool similar(const float* const* corners, int count, float threshold) {
+  for (int c = 0; c < 4; ++c) {
+    float lo = corners[0][c], hi = lo;
+    for (int k = 1; k < count; ++k) {
+      lo = std::min(lo, corners[k][c]);
+      hi = std::max(hi, corners[k][c]);
+    }
+    if (hi - lo > threshold) return false;
+  }
+  return true;
 }
 
 }  // namespace
@@ -111,58 +374,103 @@ TraversalCounts traverseImage(const TraversalParams& p, const DepthBuffers* dept
   const Grid& g = *p.grid;
   const int W = p.camera.width, H = p.camera.height;
   if (out.width != W || out.height != H) out = Image(W, H);
+  threads = std::max(1, threads);
   Frame F;
   F.v = g.v.data();
   F.grad = p.gradient;
+  F.cells = p.nonEmpty;
   F.tf = p.table->rgba.data();
-  F.nx = g.nx;
-  F.ny = g.ny;
-  F.nz = g.nz;
-  F.sy = static_cast<std::size_t>(g.nx);
-  F.sz = static_cast<std::size_t>(g.nx) * g.ny;
-  F.maxX = static_cast<float>(g.nx - 1);
-  F.maxY = static_cast<float>(g.ny - 1);
-  F.maxZ = static_cast<float>(g.nz - 1);
+  F.n[0] = g.nx;
+  F.n[1] = g.ny;
+  F.n[2] = g.nz;
+  F.vs[0] = 1;
+  F.vs[1] = static_cast<std::size_t>(g.nx);
+  F.vs[2] = static_cast<std::size_t>(g.nx) * g.ny;
+  F.cs[0] = 1;
+  F.cs[1] = static_cast<std::size_t>(g.cx());
+  F.cs[2] = static_cast<std::size_t>(g.cx()) * g.cy();
+  for (int a = 0; a < 3; ++a) F.maxc[a] = static_cast<float>(F.n[a] - 1);
   F.origin = g.origin();
   F.invSpacing = 1.0 / g.spacing;
   F.halfExtent = g.halfExtent();
   F.w = p.camera.w;
-  F.delta = p.delta;
+  F.dw = p.camera.w * F.invSpacing;
+  F.lat = p.lattice;
   F.ert = p.ert;
   F.light = glm::vec3(-p.camera.w);
-  const bool hasCells = g.nx > 1 && g.ny > 1 && g.nz > 1;
-  TraversalCounts total;
-  std::uint64_t samples = 0, cast = 0, viable = 0;
-#pragma omp parallel for num_threads(std::max(1, threads)) schedule(dynamic, 1) reduction(+ : samples, cast, viable)
+  F.adaptive = p.adaptiveDepth && p.lattice.optimal;
+  F.dens = p.densityThreshold;
+
+  const int step = p.imageRegion > 1 ? p.imageRegion - 1 : 1;
+  // Full regions cover x, y in [0, lastX], [0, lastY]; pixels beyond are cast directly.
+  const int lastX = ((W - 1) / step) * step, lastY = ((H - 1) / step) * step;
+  auto isCorner = [&](int x, int y) {
+    return step == 1 || x > lastX || y > lastY || (x % step == 0 && y % step == 0);
+  };
+
+  // Pass 1: region corners (every pixel without adaptive image sampling).
+  std::vector<int> rows1, rows2;
   for (int y = 0; y < H; ++y) {
-    for (int x = 0; x < W; ++x) {
-      float px[4] = {0, 0, 0, 0};
-      double tIn, tOut;
-      const glm::dvec3 o = p.camera.rayOrigin(x + 0.5, y + 0.5);
-      if (hasCells && intersectBox(o, F.w, F.halfExtent, tIn, tOut)) {
-        double tLo = tIn, tHi = tOut;
-        bool go = true;
-        if (depth) {
-          const std::size_t i = static_cast<std::size_t>(y) * W + x;
-          go = depth->zn[i] <= depth->zf[i];
-          tLo = std::max(tLo, static_cast<double>(depth->zn[i]));
-          tHi = std::min(tHi, static_cast<double>(depth->zf[i]));
-          viable += go;
+    if (step == 1 || y % step == 0 || y > lastY) rows1.push_back(y);
+    if (step > 1) rows2.push_back(y);
+  }
+  Counts c1 = forRows(rows1, depth, W, threads, p.schedule, [&](int y, Counts& c) {
+    const bool fullRow = step == 1 || y > lastY;
+    for (int x = 0; x < W; ++x)
+      if (fullRow || isCorner(x, y)) castPixel(F, p, depth, x, y, out.pixel(x, y), c);
+  });
+  Counts c2;
+  if (step > 1) {
+    // Pass 2: every other pixel of a full region, decided by its region's corners only.
+    c2 = forRows(rows2, depth, W, threads, p.schedule, [&](int y, Counts& c) {
+      if (y > lastY) return;
+      const int ry = (y / step) * step, ly = y - ry;
+      for (int x = 0; x < W; ++x) {
+        if (isCorner(x, y)) {
+          // Corners were cast in pass 1, and so was the strip right of the last full region on
+          // corner rows; on the other rows that strip is cast here.
+          if (x > lastX && ly != 0) castPixel(F, p, depth, x, y, out.pixel(x, y), c);
+          continue;
         }
-        if (go) {
-          ++cast;
-          if (p.shading) castRay<true>(F, o, tLo, tHi, tIn, px, samples);
-          else castRay<false>(F, o, tLo, tHi, tIn, px, samples);
+        float* q = out.pixel(x, y);
+        if (!viableAt(depth, x, y)) {  // nothing along this ray: background, exactly
+          for (int k = 0; k < 3; ++k) q[k] = p.background[k];
+          q[3] = 0;
+          continue;
+        }
+        const int rx = (x / step) * step, lx = x - rx;
+        const int x1 = std::min(rx + step, lastX), y1 = std::min(ry + step, lastY);
+        const float* cs[4];
+        int count = 0;
+        bool cornersViable = true;
+        auto add = [&](int cx, int cy) {
+          cs[count++] = out.pixel(cx, cy);
+          cornersViable = cornersViable && viableAt(depth, cx, cy);
+        };
+        if (ly == 0) add(rx, ry), add(x1, ry);
+        else if (lx == 0) add(rx, ry), add(rx, y1);
+        else add(rx, ry), add(x1, ry), add(rx, y1), add(x1, y1);
+        if (cornersViable && similar(cs, count, p.colorThreshold)) {
+          const float fx = static_cast<float>(lx) / step, fy = static_cast<float>(ly) / step;
+          for (int k = 0; k < 4; ++k) {
+            if (count == 2) q[k] = cs[0][k] + (ly == 0 ? fx : fy) * (cs[1][k] - cs[0][k]);
+            else {
+              const float top = cs[0][k] + fx * (cs[1][k] - cs[0][k]);
+              const float bot = cs[2][k] + fx * (cs[3][k] - cs[2][k]);
+              q[k] = top + fy * (bot - top);
+            }
+          }
+          ++c.viable;
+        } else {
+          castPixel(F, p, depth, x, y, q, c);
         }
       }
-      float* q = out.pixel(x, y);
-      for (int c = 0; c < 3; ++c) q[c] = px[c] + (1.f - px[3]) * p.background[c];
-      q[3] = px[3];
-    }
+    });
   }
-  total.samples = samples;
-  total.castPixels = cast;
-  total.viablePixels = depth ? viable : cast;
+  TraversalCounts total;
+  total.samples = c1.samples + c2.samples;
+  total.castPixels = c1.cast + c2.cast;
+  total.viablePixels = c1.viable + c2.viable;
   return total;
 }
 

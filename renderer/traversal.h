@@ -1,35 +1,60 @@
 #pragma once
-// Traversal (seed 2.1): cast the ray of each viable pixel from Zn to Zf (clipped to the
-// volume's box), sampling on the ray's fixed lattice t = tIn + (n + 1/2) delta, trilinear,
-// post-classified, opacity-corrected, composited front to back with early termination.
+// Traversal (seed 2.1, 2.2, 2.3): cast the ray of each viable pixel from Zn to Zf (clipped
+// to the volume's box) on the ray's fixed sample lattice, trilinear (or, with optimal
+// interpolation, bilinear on voxel layers), post-classified, opacity-corrected, composited
+// front to back with early termination; optionally with adaptive depth sampling, skipping of
+// empty cells and adaptive image sampling.
 #include <cstdint>
 
 #include "renderer/camera.h"
 #include "renderer/grid.h"
 #include "renderer/image.h"
 #include "renderer/projection.h"
+#include "renderer/settings.h"
 #include "renderer/transfer_function.h"
 
 namespace tcvol {
 
+// The sample lattice of a frame: every ray of a parallel projection shares it, up to origin.
+// Plain: t = tIn + (n + 1/2) delta. Optimal interpolation: the reference axis is the one whose
+// voxel layers the ray crosses fastest (argmax |w_a| / s_a, ties to the lower axis), layers
+// are deltaLayer apart along the ray, and `perLayer` samples per layer interval put every
+// perLayer-th sample exactly on a layer (perLayer >= 2, delta <= the requested step).
+struct SampleLattice {
+  bool optimal = false;
+  int axis = 2;       // reference axis
+  int perLayer = 1;   // samples per layer interval
+  double delta = 1;   // world step
+  double deltaLayer = 0;
+};
+SampleLattice chooseLattice(const Camera& cam, const Grid& g, const Settings& s);
+
 struct TraversalParams {
   const Grid* grid = nullptr;
-  const float* gradient = nullptr;  // xyz per voxel; required when shading
-  const TfTable* table = nullptr;   // opacity-corrected for `delta`
+  const float* gradient = nullptr;        // xyz per voxel; required when shading
+  const std::uint8_t* nonEmpty = nullptr; // one flag a cell; enables empty-cell skipping
+  const TfTable* table = nullptr;         // opacity-corrected for lattice.delta
   Camera camera;
-  double delta = 1;  // world step
+  SampleLattice lattice;
   float ert = 0.98f;
   bool shading = false;
+  bool adaptiveDepth = false;
+  float densityThreshold = 0;
+  int imageRegion = 1;  // adaptive image sampling: region side I (1 = off)
+  float colorThreshold = 0;
+  Schedule schedule = Schedule::Dynamic;
   float background[3] = {0, 0, 0};
 };
 
 struct TraversalCounts {
-  std::uint64_t samples = 0, castPixels = 0, viablePixels = 0;
+  std::uint64_t samples = 0;       // samples interpolated and classified
+  std::uint64_t castPixels = 0;    // rays cast
+  std::uint64_t viablePixels = 0;  // pixels with a non-empty [Zn, Zf] (all pixels in the box: brute)
 };
 
 // Casts every pixel (depth == nullptr: brute force over the whole box) or only the viable
-// pixels of `depth`, over image rows in parallel. Each pixel is computed by one thread with
-// a fixed sequence of operations, so the image does not depend on the thread count.
+// pixels of `depth`. Each pixel is computed by exactly one thread with a fixed sequence of
+// operations, so the image does not depend on the thread count or the schedule.
 TraversalCounts traverseImage(const TraversalParams& p, const DepthBuffers* depth, Image& out, int threads);
 
 }  // namespace tcvol
