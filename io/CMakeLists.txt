@@ -1,5 +1,18 @@
 # File formats and built-in datasets.
 find_package(ZLIB REQUIRED)
+
+# teem (NRRD) and niftilib (NIfTI-1). Found by hand: Debian's NIFTI CMake config names a
+# library file that is not installed (/usr/lib/libznz.so.3.0.0), and teem ships none.
+find_path(TEEM_INCLUDE_DIR teem/nrrd.h REQUIRED)
+find_library(TEEM_LIBRARY teem REQUIRED)
+find_path(NIFTI_INCLUDE_DIR nifti1_io.h PATH_SUFFIXES nifti REQUIRED)
+find_library(NIFTIIO_LIBRARY niftiio REQUIRED)
+find_library(ZNZ_LIBRARY znz REQUIRED)
+
 file(GLOB TCVOL_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(tcvol_io STATIC ${TCVOL_IO_SOURCES})
-target_link_libraries(tcvol_io PUBLIC tcvol_renderer PRIVATE ZLIB::ZLIB)
+target_include_directories(tcvol_io PRIVATE ${TEEM_INCLUDE_DIR} ${NIFTI_INCLUDE_DIR})
+# znzlib.h lays out its file struct by HAVE_ZLIB: match the library, which is built with zlib.
+target_compile_definitions(tcvol_io PRIVATE HAVE_ZLIB=1)
+target_link_libraries(tcvol_io PUBLIC tcvol_renderer
+  PRIVATE ${TEEM_LIBRARY} ${NIFTIIO_LIBRARY} ${ZNZ_LIBRARY} ZLIB::ZLIB)
