@@ -1,8 +1,9 @@
 # One test binary: every tests/test_*.cpp, each concept's test beside its name.
 find_package(GTest REQUIRED)
+find_package(ZLIB REQUIRED)
 file(GLOB TCVOL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(tcvol_tests ${TCVOL_TEST_SOURCES})
-target_link_libraries(tcvol_tests PRIVATE tcvol_app GTest::gtest_main)
+target_link_libraries(tcvol_tests PRIVATE tcvol_app GTest::gtest_main ZLIB::ZLIB)
 target_compile_definitions(tcvol_tests PRIVATE
   TCVOL_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output"
   TCVOL_BINARY="$<TARGET_FILE:tcvol>")

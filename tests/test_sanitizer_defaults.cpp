@@ -1,0 +1,14 @@
+// Sanitizer defaults for the test binary (compiled in only with TCVOL_SANITIZE=ON).
+//
+// teem 1.12 (Debian's libteem) leaks its gzip stream state when a gzip-encoded NRRD fails to
+// decompress (truncated or corrupt data): _nrrdEncodingGzip_read returns on the error
+// without closing what _nrrdGzOpen allocated. That leak is in the library's error path, so it
+// is suppressed here by teem's function names; the slow unwinder is needed because teem and
+// zlib are built without frame pointers, so the fast one cannot see those names.
+#if defined(__SANITIZE_ADDRESS__)
+extern "C" const char* __asan_default_options() { return "fast_unwind_on_malloc=0"; }
+extern "C" const char* __lsan_default_suppressions() {
+  return "leak:_nrrdGzOpen\n"
+         "leak:_nrrdGzRead\n";
+}
+#endif
