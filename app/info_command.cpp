@@ -2,6 +2,7 @@
 #include <cstdio>
 
 #include "app/commands.h"
+#include "io/volume_info.h"
 #include "io/volume_io.h"
 
 namespace tcvol {
@@ -9,10 +10,7 @@ namespace tcvol {
 namespace {
 int runInfo(const SceneOptions& opt) {
   Volume v = loadVolume(opt.volume, opt.raw());
-  std::printf("%s: %lldx%lldx%lld %s, spacing %g,%g,%g, range [%g, %g], window [%g, %g], non-finite %zu\n",
-              opt.volume.c_str(), static_cast<long long>(v.nx()), static_cast<long long>(v.ny()),
-              static_cast<long long>(v.nz()), voxelTypeName(v.type()), v.spacing().x, v.spacing().y, v.spacing().z,
-              v.dataMin(), v.dataMax(), v.windowLo(), v.windowHi(), v.nonFiniteCount());
+  std::fputs(describeVolume(v, opt.volume).c_str(), stdout);
   return 0;
 }
 

@@ -74,8 +74,9 @@ std::string defaultTransferFunction(const std::string& spec) {
   std::string name = spec.rfind("builtin:", 0) == 0 ? spec.substr(8) : std::filesystem::path(spec).stem().string();
   for (auto& p : TransferFunction::presetNames())
     if (p == name) return p;
-  for (auto& p : TransferFunction::presetNames())  // ch2.nii.gz -> "ch2"
-    if (name.rfind(p, 0) == 0) return p;
+  // The MRI heads the project ships with (Colin27 and VolPack's brainsmall).
+  for (const char* mri : {"ch2", "brainsmall"})
+    if (name.rfind(mri, 0) == 0) return "mri-brain";
   return "grey-ramp";
 }
 
