@@ -49,6 +49,7 @@ void addSettingsOptions(CLI::App& app, Settings& s, std::string& sizeText, std::
   app.add_option("--image-region", s.imageRegion, "adaptive image sampling region side I (1: off)")->check(CLI::Range(1, 64));
   app.add_option("--color-threshold", s.colorThreshold, "adaptive image sampling colour threshold")->check(CLI::Range(0.0, 1.0));
   app.add_option("--empty-skip", s.emptySkip, "skip samples in empty cells inside [Zn, Zf], true|false");
+  app.add_option("--simd", s.simd, "vector-extension interpolation of value and gradient, true|false");
   app.add_option("--schedule", s.schedule, "traversal schedule: balanced|dynamic")
       ->transform(CLI::CheckedTransformer(std::map<std::string, Schedule>{{"balanced", Schedule::Balanced}, {"dynamic", Schedule::Dynamic}}));
   app.add_option("--level", s.level, "level of detail (0: full resolution)")->check(CLI::NonNegativeNumber);

@@ -39,11 +39,12 @@ FrameStats FastRenderer::render(const Settings& s, const Camera& cam, Image& out
   const SampleLattice lattice = chooseLattice(cam, g, s);
   const double ratio = lattice.delta / L0;
   if (table_.stepRatio != ratio) table_.build(tf_, ratio);
-  if (s.shading && gradient_.empty()) gradient_ = gradientField(g);
+  if (s.shading && valueGradient_.empty()) valueGradient_ = valueGradientField(g);
 
   TraversalParams p;
   p.grid = &g;
-  p.gradient = s.shading ? gradient_.data() : nullptr;
+  p.valueGradient = s.shading ? valueGradient_.data() : nullptr;
+  p.simd = s.simd;
   p.table = &table_;
   p.camera = cam;
   p.lattice = lattice;

@@ -41,7 +41,7 @@ class FastRenderer {
   TransferFunction tf_;
   OpacityBins bins_;
   BoundaryCells cells_;
-  std::vector<float> gradient_;
+  std::vector<float> valueGradient_;  // (v, gx, gy, gz) per voxel, built on the first shaded frame
   TfTable table_;
   DepthBuffers depth_;
 };

@@ -37,4 +37,16 @@ std::vector<float> gradientField(const Grid& g) {
   return out;
 }
 
+std::vector<float> valueGradientField(const Grid& g) {
+  std::vector<float> grad = gradientField(g);
+  std::vector<float> out(g.voxelCount() * 4);
+  const std::int64_t n = static_cast<std::int64_t>(g.voxelCount());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    out[i * 4] = g.v[i];
+    for (int a = 0; a < 3; ++a) out[i * 4 + 1 + a] = grad[i * 3 + a];
+  }
+  return out;
+}
+
 }  // namespace tcvol

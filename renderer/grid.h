@@ -37,5 +37,8 @@ Grid normalisedGrid(const Volume& vol);
 // Gradient of v by central differences at voxel centres (one-sided on the border),
 // divided by the spacing: the contract's section 3. Stored xyz interleaved.
 std::vector<float> gradientField(const Grid& g);
+// The value and its gradient interleaved, (v, gx, gy, gz) per voxel: what a shaded sample
+// interpolates, in one 16-byte load per corner.
+std::vector<float> valueGradientField(const Grid& g);
 
 }  // namespace tcvol

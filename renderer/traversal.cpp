@@ -33,7 +33,7 @@ namespace {
 
 struct Frame {
   const float* v;
-  const float* grad;
+  const float* vg;  // value and gradient, 4 floats a voxel (shading)
   const std::uint8_t* cells;
   const float* tf;
   int n[3];
@@ -46,6 +46,7 @@ struct Frame {
   glm::vec3 light;
   bool adaptive;
   float dens;
+  bool simd;
 };
 
 struct Accum {
@@ -96,15 +97,53 @@ inline void cellOf(float p, float maxP, int n, int& i0, float& f) {
   f = p - static_cast<float>(i);
 }
 
-// Bilinear in the plane spanned by strides su (frac fu) and sv (frac fv), `comps` interleaved.
-inline float bilinear(const float* c, std::size_t su, std::size_t sv, float fu, float fv) {
-  const float a = c[0] + fu * (c[su] - c[0]);
-  const float b = c[sv] + fu * (c[sv + su] - c[sv]);
-  return a + fv * (b - a);
+// Interpolation of what a sample needs: the value alone (unshaded, F.v) or the value and
+// its gradient (shaded, F.vg: 4 floats a voxel), with GCC vector extensions (Simd) or a
+// scalar loop. Both do the same IEEE operations per component, so their results are equal.
+typedef float v4 __attribute__((vector_size(16)));
+inline v4 load4(const float* p) {
+  v4 r;
+  __builtin_memcpy(&r, p, 16);
+  return r;
+}
+
+template <bool Shade, bool Simd>
+inline void bilinear(const Frame& F, std::size_t base, std::size_t su, std::size_t sv, float fu, float fv, float* out) {
+  if constexpr (!Shade) {
+    const float* c = F.v + base;
+    const float a = c[0] + fu * (c[su] - c[0]);
+    const float b = c[sv] + fu * (c[sv + su] - c[sv]);
+    out[0] = a + fv * (b - a);
+  } else if constexpr (Simd) {
+    const float* c = F.vg + base * 4;
+    const v4 c00 = load4(c), c10 = load4(c + su * 4), c01 = load4(c + sv * 4), c11 = load4(c + (su + sv) * 4);
+    const v4 a = c00 + fu * (c10 - c00);
+    const v4 b = c01 + fu * (c11 - c01);
+    const v4 r = a + fv * (b - a);
+    __builtin_memcpy(out, &r, 16);
+  } else {
+    const float* c = F.vg + base * 4;
+    for (int k = 0; k < 4; ++k) {
+      const float a = c[k] + fu * (c[su * 4 + k] - c[k]);
+      const float b = c[sv * 4 + k] + fu * (c[(su + sv) * 4 + k] - c[sv * 4 + k]);
+      out[k] = a + fv * (b - a);
+    }
+  }
+}
+
+template <bool Shade, bool Simd>
+inline void lerpSample(const float* a, const float* b, float f, float* out) {
+  if constexpr (Shade && Simd) {
+    const v4 va = load4(a), vb = load4(b);
+    const v4 r = va + f * (vb - va);
+    __builtin_memcpy(out, &r, 16);
+  } else {
+    for (int k = 0; k < (Shade ? 4 : 1); ++k) out[k] = a[k] + f * (b[k] - a[k]);
+  }
 }
 
 // Plain lattice: t = tIn + (n + 1/2) delta, trilinear everywhere.
-template <bool Shade>
+template <bool Shade, bool Simd>
 void castPlain(const Frame& F, const glm::dvec3& o, double tLo, double tHi, double tIn, Accum& acc, Counts& cnt) {
   const double d = F.lat.delta;
   const double anchor = tIn + 0.5 * d;
@@ -127,18 +166,11 @@ void castPlain(const Frame& F, const glm::dvec3& o, double tLo, double tHi, doub
     if (F.cells && !F.cells[i + F.cs[1] * j + F.cs[2] * k]) continue;
     ++taken;
     const std::size_t base = i + F.vs[1] * j + F.vs[2] * k;
-    const float* c = F.v + base;
-    const float v0 = bilinear(c, 1, F.vs[1], fx, fy), v1 = bilinear(c + F.vs[2], 1, F.vs[1], fx, fy);
-    const float val = v0 + fz * (v1 - v0);
-    float g[3];
-    if constexpr (Shade) {
-      const float* q = F.grad + base * 3;
-      for (int a = 0; a < 3; ++a) {
-        const float g0 = bilinear(q + a, 3, 3 * F.vs[1], fx, fy), g1 = bilinear(q + a + 3 * F.vs[2], 3, 3 * F.vs[1], fx, fy);
-        g[a] = g0 + fz * (g1 - g0);
-      }
-    }
-    if (composite<Shade>(F, val, g, acc)) break;
+    alignas(16) float s0[4], s1[4], smp[4];
+    bilinear<Shade, Simd>(F, base, 1, F.vs[1], fx, fy, s0);
+    bilinear<Shade, Simd>(F, base + F.vs[2], 1, F.vs[1], fx, fy, s1);
+    lerpSample<Shade, Simd>(s0, s1, fz, smp);
+    if (composite<Shade>(F, smp[0], smp + 1, acc)) break;
   }
   cnt.samples += taken;
 }
@@ -147,7 +179,7 @@ void castPlain(const Frame& F, const glm::dvec3& o, double tLo, double tHi, doub
 // the reference axis; every m-th is on a layer (bilinear), the others trilinear between the
 // two layers, or (adaptive depth) the lerp of the neighbouring layer samples when those
 // differ by less than the density threshold.
-template <bool Shade>
+template <bool Shade, bool Simd>
 void castOptimal(const Frame& F, const glm::dvec3& o, double tLo, double tHi, Accum& acc, Counts& cnt) {
   const int A = F.lat.axis, U = (A + 1) % 3, V = (A + 2) % 3;
   const int m = F.lat.perLayer;
@@ -167,94 +199,75 @@ void castOptimal(const Frame& F, const glm::dvec3& o, double tLo, double tHi, Ac
   const std::size_t cA = F.cs[A], cU = F.cs[U], cV = F.cs[V];
   const float invM = 1.f / static_cast<float>(m);
 
-  // The layer sample cache for adaptive depth: value (and gradient) at n = layerN.
+  // The layer sample cache for adaptive depth: value (and gradient) at n = layer sample n.
   struct LayerSample {
     long n = -1;
     bool valid = false;
-    float v = 0, g[3] = {0, 0, 0};
+    alignas(16) float s[4] = {0, 0, 0, 0};
   };
   LayerSample left, right;
 
-  // In-plane cell and fractions of sample n.
   auto plane = [&](long n, int& iu, float& fu, int& iv, float& fv) {
     const float fn = static_cast<float>(n);
     cellOf(bu + fn * su, F.maxc[U], F.n[U], iu, fu);
     cellOf(bv + fn * sv, F.maxc[V], F.n[V], iv, fv);
   };
-  // Value and gradient on layer L at in-plane (iu + fu, iv + fv).
-  auto onLayer = [&](int L, int iu, float fu, int iv, float fv, float& val, float* g) {
-    const std::size_t base = L * vA + iu * vU + iv * vV;
-    val = bilinear(F.v + base, vU, vV, fu, fv);
-    if constexpr (Shade) {
-      const float* q = F.grad + base * 3;
-      for (int a = 0; a < 3; ++a) g[a] = bilinear(q + a, 3 * vU, 3 * vV, fu, fv);
-    }
-  };
   auto layerOf = [&](long n) { return up ? static_cast<int>(n / m) : N - 1 - static_cast<int>(n / m); };
-  auto cellEmpty = [&](int cA_, int iu, int iv) { return F.cells && !F.cells[cA_ * cA + iu * cU + iv * cV]; };
+  auto cellEmpty = [&](int ca, int iu, int iv) { return F.cells && !F.cells[ca * cA + iu * cU + iv * cV]; };
   auto evalLayer = [&](long n, LayerSample& ls) {
     int iu, iv;
     float fu, fv;
     plane(n, iu, fu, iv, fv);
-    const int L = layerOf(n);
     ls.n = n;
     ls.valid = true;
-    onLayer(L, iu, fu, iv, fv, ls.v, ls.g);
+    bilinear<Shade, Simd>(F, layerOf(n) * vA + iu * vU + iv * vV, vU, vV, fu, fv, ls.s);
   };
 
   std::uint64_t taken = 0;
+  alignas(16) float smp[4] = {0, 0, 0, 0};
   for (long n = n0; n <= n1; ++n) {
     const long r = n % m;
-    float val, g[3];
+    int iu, iv;
+    float fu, fv;
+    plane(n, iu, fu, iv, fv);
     if (r == 0) {
-      int iu, iv;
-      float fu, fv;
-      plane(n, iu, fu, iv, fv);
       const int L = layerOf(n);
-      const int cell = std::min(L, N - 2);
+      if (cellEmpty(std::min(L, N - 2), iu, iv)) {
+        left.valid = false;
+        continue;
+      }
       if (F.adaptive) {
-        if (cellEmpty(cell, iu, iv)) {
-          left.valid = false;
-          continue;
-        }
         if (right.n == n) left = right;
         else evalLayer(n, left), ++taken;
-        val = left.v;
-        std::copy(left.g, left.g + 3, g);
+        std::copy(left.s, left.s + 4, smp);
       } else {
-        if (cellEmpty(cell, iu, iv)) continue;
         ++taken;
-        onLayer(L, iu, fu, iv, fv, val, g);
+        bilinear<Shade, Simd>(F, L * vA + iu * vU + iv * vV, vU, vV, fu, fv, smp);
       }
     } else {
-      int iu, iv;
-      float fu, fv;
-      plane(n, iu, fu, iv, fv);
       const long k = n / m;
       // Between layers: the lower-index layer of the pair and the fraction toward the other.
       const int lower = up ? static_cast<int>(k) : N - 2 - static_cast<int>(k);
       const float fr = static_cast<float>(r) * invM;
-      const float fa = up ? fr : 1.f - fr;
       if (cellEmpty(lower, iu, iv)) continue;
       bool done = false;
       if (F.adaptive && left.valid && left.n == k * m && (k + 1) * m <= n1) {
         if (right.n != (k + 1) * m) evalLayer((k + 1) * m, right), ++taken;
-        if (std::abs(right.v - left.v) < F.dens) {
-          val = left.v + fr * (right.v - left.v);
-          for (int a = 0; a < 3; ++a) g[a] = left.g[a] + fr * (right.g[a] - left.g[a]);
+        if (std::abs(right.s[0] - left.s[0]) < F.dens) {
+          lerpSample<Shade, Simd>(left.s, right.s, fr, smp);
           done = true;
         }
       }
       if (!done) {
         ++taken;
-        float v0, v1, g0[3], g1[3];
-        onLayer(lower, iu, fu, iv, fv, v0, g0);
-        onLayer(lower + 1, iu, fu, iv, fv, v1, g1);
-        val = v0 + fa * (v1 - v0);
-        for (int a = 0; a < 3; ++a) g[a] = g0[a] + fa * (g1[a] - g0[a]);
+        alignas(16) float s0[4], s1[4];
+        const std::size_t base = lower * vA + iu * vU + iv * vV;
+        bilinear<Shade, Simd>(F, base, vU, vV, fu, fv, s0);
+        bilinear<Shade, Simd>(F, base + vA, vU, vV, fu, fv, s1);
+        lerpSample<Shade, Simd>(s0, s1, up ? fr : 1.f - fr, smp);
       }
     }
-    if (composite<Shade>(F, val, g, acc)) break;
+    if (composite<Shade>(F, smp[0], smp + 1, acc)) break;
   }
   cnt.samples += taken;
 }
@@ -280,11 +293,13 @@ void castPixel(const Frame& F, const TraversalParams& p, const DepthBuffers* dep
     tHi = std::min(tHi, tOut);
     ++cnt.cast;
     if (F.lat.optimal) {
-      if (p.shading) castOptimal<true>(F, o, tLo, tHi, acc, cnt);
-      else castOptimal<false>(F, o, tLo, tHi, acc, cnt);
+      if (!p.shading) castOptimal<false, false>(F, o, tLo, tHi, acc, cnt);
+      else if (F.simd) castOptimal<true, true>(F, o, tLo, tHi, acc, cnt);
+      else castOptimal<true, false>(F, o, tLo, tHi, acc, cnt);
     } else {
-      if (p.shading) castPlain<true>(F, o, tLo, tHi, tIn, acc, cnt);
-      else castPlain<false>(F, o, tLo, tHi, tIn, acc, cnt);
+      if (!p.shading) castPlain<false, false>(F, o, tLo, tHi, tIn, acc, cnt);
+      else if (F.simd) castPlain<true, true>(F, o, tLo, tHi, tIn, acc, cnt);
+      else castPlain<true, false>(F, o, tLo, tHi, tIn, acc, cnt);
     }
   }
   for (int c = 0; c < 3; ++c) out[c] = acc.C[c] + (1.f - acc.A) * p.background[c];
@@ -377,7 +392,8 @@ TraversalCounts traverseImage(const TraversalParams& p, const DepthBuffers* dept
   threads = std::max(1, threads);
   Frame F;
   F.v = g.v.data();
-  F.grad = p.gradient;
+  F.vg = p.valueGradient;
+  F.simd = p.simd;
   F.cells = p.nonEmpty;
   F.tf = p.table->rgba.data();
   F.n[0] = g.nx;

@@ -31,13 +31,14 @@ SampleLattice chooseLattice(const Camera& cam, const Grid& g, const Settings& s)
 
 struct TraversalParams {
   const Grid* grid = nullptr;
-  const float* gradient = nullptr;        // xyz per voxel; required when shading
+  const float* valueGradient = nullptr;   // (v, gx, gy, gz) per voxel; required when shading
   const std::uint8_t* nonEmpty = nullptr; // one flag a cell; enables empty-cell skipping
   const TfTable* table = nullptr;         // opacity-corrected for lattice.delta
   Camera camera;
   SampleLattice lattice;
   float ert = 0.98f;
   bool shading = false;
+  bool simd = false;  // vector-extension interpolation of (v, g); same results as scalar
   bool adaptiveDepth = false;
   float densityThreshold = 0;
   int imageRegion = 1;  // adaptive image sampling: region side I (1 = off)

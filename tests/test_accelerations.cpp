@@ -97,7 +97,7 @@ TEST_P(PerDataset, OptimalInterpolationConvergesToTheReference) {
 }
 
 // Empty cells have zero opacity exactly, so skipping them changes no bit; adaptive depth at
-// threshold 0 never replaces a sample, so it changes no bit either.
+// threshold 0 never replaces a sample, so it changes no bit either; nor does SIMD.
 TEST_P(PerDataset, ExactAccelerationsChangeNoBit) {
   Fixture fx(GetParam());
   for (const CameraParams& v : kViews) {
@@ -113,6 +113,8 @@ TEST_P(PerDataset, ExactAccelerationsChangeNoBit) {
       Image skip = fx.render(s, &skipStats);
       EXPECT_TRUE(test::identical(plain, skip));
       EXPECT_LE(skipStats.samples, plainStats.samples);
+      s.simd = true;  // the vector path does the scalar path's operations
+      EXPECT_TRUE(test::identical(plain, fx.render(s)));
       if (optimal) {
         s.adaptiveDepth = true;
         s.densityThreshold = 0;
