@@ -33,13 +33,13 @@ struct Settings {
   int threads = 0;    // 0: every core
 
   // Accelerations (each switchable; the issue on accelerations sets the defaults).
-  bool optimalInterpolation = false;
-  bool adaptiveDepth = false;
-  double densityThreshold = 0.0;
-  int imageRegion = 1;  // adaptive image sampling region side I in pixels (1 = off)
-  double colorThreshold = 0.0;
-  bool emptySkip = false;
-  bool simd = false;
+  bool optimalInterpolation = true;
+  bool adaptiveDepth = true;
+  double densityThreshold = 0.02;
+  int imageRegion = 1;  // adaptive image sampling region side I in pixels (1 = off; the seed used 3)
+  double colorThreshold = 0.03;
+  bool emptySkip = true;
+  bool simd = true;
   Schedule schedule = Schedule::Dynamic;
 
   // Level of detail and the time-critical controller.
@@ -51,8 +51,17 @@ struct Settings {
   StereoMode stereo = StereoMode::Off;
   double eyeSeparation = 4;
 
+  // A copy with every acceleration off (plain lattice, no skipping, no adaptive sampling,
+  // scalar): the brute-force ladder's first rungs, and the baseline of the tests.
+  Settings withoutAccelerations() const {
+    Settings c = *this;
+    c.optimalInterpolation = c.adaptiveDepth = c.emptySkip = c.simd = false;
+    c.imageRegion = 1;
+    return c;
+  }
+
   // The step actually used, in units of L0.
-  double effectiveStep() const { return step > 0 ? step : (mode == RenderMode::Reference ? 1.0 / 16 : 0.5); }
+  double effectiveStep() const { return step > 0 ? step : (mode == RenderMode::Reference ? 1.0 / 16 : 0.4); }
 };
 
 }  // namespace tcvol

@@ -49,7 +49,7 @@ TEST(OptimalInterpolation, LatticeFollowsTheFastestAxis) {
   Grid g;
   g.nx = g.ny = g.nz = 10;
   g.spacing = {1, 1, 1};
-  Settings s;
+  Settings s = Settings().withoutAccelerations();
   s.optimalInterpolation = true;
   s.step = 1;
   SampleLattice axisZ = chooseLattice(Camera::make({0, 0, 0, 1, 0, 0}, {4.5, 4.5, 4.5}, 8, 8), g, s);
@@ -81,7 +81,7 @@ TEST_P(PerDataset, OptimalInterpolationConvergesToTheReference) {
   Fixture fx(GetParam());
   int i = 0;
   for (const CameraParams& v : kViews) {
-    Settings s;
+    Settings s = Settings().withoutAccelerations();
     s.width = s.height = 48;
     s.camera = v;
     s.shading = (i++ % 2) == 0;
@@ -102,7 +102,7 @@ TEST_P(PerDataset, ExactAccelerationsChangeNoBit) {
   Fixture fx(GetParam());
   for (const CameraParams& v : kViews) {
     for (bool optimal : {false, true}) {
-      Settings s;
+      Settings s = Settings().withoutAccelerations();
       s.width = s.height = 40;
       s.camera = v;
       s.shading = true;
@@ -127,7 +127,7 @@ TEST_P(PerDataset, ExactAccelerationsChangeNoBit) {
 TEST_P(PerDataset, AdaptiveSamplingStaysCloseAndHandlesEveryPixelOnce) {
   Fixture fx(GetParam());
   for (const CameraParams& v : kViews) {
-    Settings s;
+    Settings s = Settings().withoutAccelerations();
     s.width = 61;  // not a multiple of the region step: the right and bottom strips are cast
     s.height = 47;
     s.camera = v;
@@ -151,7 +151,7 @@ INSTANTIATE_TEST_SUITE_P(Builtins, PerDataset, ::testing::Values("efield", "mars
 
 TEST(Parallel, BitwiseIdenticalForAnyThreadCountAndSchedule) {
   Fixture fx("efield");
-  Settings s;
+  Settings s = Settings().withoutAccelerations();
   s.width = 77;
   s.height = 53;
   s.camera = {37, 23, 11, 1.1, 0.3, -0.2};

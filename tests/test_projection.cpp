@@ -112,7 +112,8 @@ TEST_P(ThinFeatures, NothingTheReferenceShowsIsMissing) {
   std::uniform_real_distribution<double> phase(-0.5, 0.5);
   int idx = 0;
   for (const ViewCase& vc : views()) {
-    Settings s;
+    Settings s = Settings().withoutAccelerations();
+    s.emptySkip = true;  // exact, like the projection: the image must equal brute force
     s.width = s.height = 40;
     s.camera = {vc.az, vc.el, vc.roll, 1.7, phase(rng), phase(rng)};
     s.step = 1.0 / 16;  // the reference's step: only coverage can differ

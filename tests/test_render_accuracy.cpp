@@ -57,15 +57,18 @@ TEST_P(Accuracy, FastMatchesReference) {
       Camera cam = Camera::make(s.camera, sc.vol.halfExtent(), s.width, s.height);
       std::string tag = GetParam() + "-" + v.label + (shade ? "-shaded" : "");
 
-      // Tiny step, no early termination: converges to the reference.
-      Settings fine = s;
+      // Tiny step, no early termination, the exact accelerations only: converges to the
+      // reference. With optimal interpolation the lattice is voxel-aligned.
+      Settings fine = s.withoutAccelerations();
+      fine.emptySkip = fine.simd = true;
+      fine.optimalInterpolation = shade;
       fine.step = 1.0 / 16;
       fine.ert = 1.0;
       Image img;
       fast.render(fine, cam, img);
       EXPECT_TRUE(test::psnrAtLeast(img, ref, 50, tag + "-fine"));
 
-      // Default settings: step 0.5 L0, ERT 0.98.
+      // Default settings: every acceleration at its default, step 0.5 L0, ERT 0.98.
       Image def;
       fast.render(s, cam, def);
       EXPECT_TRUE(test::psnrAtLeast(def, ref, 35, tag + "-default"));
@@ -80,7 +83,8 @@ TEST_P(Accuracy, FastEqualsBruteForce) {
   FastRenderer fast(sc.grid);
   fast.setTransferFunction(sc.tf);
   for (const View& v : kViews) {
-    Settings s;
+    Settings s = Settings().withoutAccelerations();
+    s.emptySkip = true;
     s.width = s.height = 80;
     s.camera = {v.az, v.el, v.roll, 1.3, 3, -2};
     s.shading = true;
