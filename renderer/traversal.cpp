@@ -199,60 +199,78 @@ void castOptimal(const Frame& F, const glm::dvec3& o, double tLo, double tHi, Ac
   const std::size_t cA = F.cs[A], cU = F.cs[U], cV = F.cs[V];
   const float invM = 1.f / static_cast<float>(m);
 
-  // The layer sample cache for adaptive depth: value (and gradient) at n = layer sample n.
+  // The layer sample cache for adaptive depth: value (and gradient) at layer sample n.
   struct LayerSample {
     long n = -1;
     bool valid = false;
     alignas(16) float s[4] = {0, 0, 0, 0};
   };
   LayerSample left, right;
-
-  auto plane = [&](long n, int& iu, float& fu, int& iv, float& fv) {
-    const float fn = static_cast<float>(n);
-    cellOf(bu + fn * su, F.maxc[U], F.n[U], iu, fu);
-    cellOf(bv + fn * sv, F.maxc[V], F.n[V], iv, fv);
-  };
-  auto layerOf = [&](long n) { return up ? static_cast<int>(n / m) : N - 1 - static_cast<int>(n / m); };
-  auto cellEmpty = [&](int ca, int iu, int iv) { return F.cells && !F.cells[ca * cA + iu * cU + iv * cV]; };
-  auto evalLayer = [&](long n, LayerSample& ls) {
-    int iu, iv;
-    float fu, fv;
-    plane(n, iu, fu, iv, fv);
-    ls.n = n;
-    ls.valid = true;
-    bilinear<Shade, Simd>(F, layerOf(n) * vA + iu * vU + iv * vV, vU, vV, fu, fv, ls.s);
-  };
+  const std::size_t cellA = static_cast<std::size_t>(std::max(N - 2, 0));
 
   std::uint64_t taken = 0;
   alignas(16) float smp[4] = {0, 0, 0, 0};
-  for (long n = n0; n <= n1; ++n) {
-    const long r = n % m;
+  // Walk layer interval k, sample r within it (n = k m + r), without divisions in the loop.
+  long k = n0 / m;
+  long r = n0 - k * m;
+  std::size_t layerV = 0, lowerV = 0, layerC = 0, lowerC = 0;
+  auto enterInterval = [&] {
+    const std::size_t L = up ? static_cast<std::size_t>(k) : static_cast<std::size_t>(N - 1 - k);
+    const std::size_t lower = up ? static_cast<std::size_t>(k) : static_cast<std::size_t>(N - 2 - k);
+    layerV = L * vA;
+    lowerV = lower * vA;
+    layerC = std::min(L, cellA) * cA;
+    lowerC = lower * cA;
+  };
+  enterInterval();
+  for (long n = n0; n <= n1; ++n, ++r) {
+    if (r == m) {
+      r = 0;
+      ++k;
+      enterInterval();
+    }
+    const float fn = static_cast<float>(n);
     int iu, iv;
     float fu, fv;
-    plane(n, iu, fu, iv, fv);
+    cellOf(bu + fn * su, F.maxc[U], F.n[U], iu, fu);
+    cellOf(bv + fn * sv, F.maxc[V], F.n[V], iv, fv);
+    const std::size_t inPlaneV = iu * vU + iv * vV;
+    const std::size_t inPlaneC = iu * cU + iv * cV;
     if (r == 0) {
-      const int L = layerOf(n);
-      if (cellEmpty(std::min(L, N - 2), iu, iv)) {
+      if (F.cells && !F.cells[layerC + inPlaneC]) {
         left.valid = false;
         continue;
       }
-      if (F.adaptive) {
-        if (right.n == n) left = right;
-        else evalLayer(n, left), ++taken;
-        std::copy(left.s, left.s + 4, smp);
+      if (F.adaptive && right.n == n) {
+        std::copy(right.s, right.s + 4, smp);  // computed ahead for the samples before it
       } else {
         ++taken;
-        bilinear<Shade, Simd>(F, L * vA + iu * vU + iv * vV, vU, vV, fu, fv, smp);
+        bilinear<Shade, Simd>(F, layerV + inPlaneV, vU, vV, fu, fv, smp);
+      }
+      if (F.adaptive) {
+        left.n = n;
+        left.valid = true;
+        std::copy(smp, smp + 4, left.s);
       }
     } else {
-      const long k = n / m;
-      // Between layers: the lower-index layer of the pair and the fraction toward the other.
-      const int lower = up ? static_cast<int>(k) : N - 2 - static_cast<int>(k);
+      if (F.cells && !F.cells[lowerC + inPlaneC]) continue;
       const float fr = static_cast<float>(r) * invM;
-      if (cellEmpty(lower, iu, iv)) continue;
       bool done = false;
-      if (F.adaptive && left.valid && left.n == k * m && (k + 1) * m <= n1) {
-        if (right.n != (k + 1) * m) evalLayer((k + 1) * m, right), ++taken;
+      const long nextLayer = n - r + m;
+      if (F.adaptive && left.valid && left.n == n - r && nextLayer <= n1) {
+        if (right.n != nextLayer) {
+          // The next layer sample, at its own in-plane position.
+          const float fnl = static_cast<float>(nextLayer);
+          int ju, jv;
+          float gu, gv;
+          cellOf(bu + fnl * su, F.maxc[U], F.n[U], ju, gu);
+          cellOf(bv + fnl * sv, F.maxc[V], F.n[V], jv, gv);
+          const std::size_t L = up ? static_cast<std::size_t>(k + 1) : static_cast<std::size_t>(N - 2 - k);
+          bilinear<Shade, Simd>(F, L * vA + ju * vU + jv * vV, vU, vV, gu, gv, right.s);
+          right.n = nextLayer;
+          right.valid = true;
+          ++taken;
+        }
         if (std::abs(right.s[0] - left.s[0]) < F.dens) {
           lerpSample<Shade, Simd>(left.s, right.s, fr, smp);
           done = true;
@@ -261,9 +279,8 @@ void castOptimal(const Frame& F, const glm::dvec3& o, double tLo, double tHi, Ac
       if (!done) {
         ++taken;
         alignas(16) float s0[4], s1[4];
-        const std::size_t base = lower * vA + iu * vU + iv * vV;
-        bilinear<Shade, Simd>(F, base, vU, vV, fu, fv, s0);
-        bilinear<Shade, Simd>(F, base + vA, vU, vV, fu, fv, s1);
+        bilinear<Shade, Simd>(F, lowerV + inPlaneV, vU, vV, fu, fv, s0);
+        bilinear<Shade, Simd>(F, lowerV + vA + inPlaneV, vU, vV, fu, fv, s1);
         lerpSample<Shade, Simd>(s0, s1, up ? fr : 1.f - fr, smp);
       }
     }
