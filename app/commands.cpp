@@ -15,7 +15,9 @@ int runMain(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    std::fprintf(stderr, "tcvol: error: %s (see --help)\n", e.what());
+    return 2;
   }
   try {
     for (auto& c : commands)

@@ -36,10 +36,10 @@ void writeImageAtomically(const Image& img, const std::string& path, bool pfm) {
     if (pfm) writePfm(img, tmp.string());
     else writePng(img, tmp.string());
     fs::rename(tmp, target);
-  } catch (...) {
+  } catch (const std::exception&) {
     std::error_code ec;
     fs::remove(tmp, ec);
-    throw;
+    throw Error("cannot write '" + path + "'");
   }
 }
 

@@ -1,0 +1,7 @@
+# CLI-level tests: exit codes, messages, no output files on failure, NaN voxels.
+add_test(NAME cli.bad_input
+         COMMAND ${CMAKE_COMMAND} -DTCVOL=$<TARGET_FILE:tcvol> -DWORK=${CMAKE_BINARY_DIR}/test-output/cli-bad-input
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input.cmake)
+add_test(NAME cli.render_writes_outputs
+         COMMAND ${CMAKE_COMMAND} -DTCVOL=$<TARGET_FILE:tcvol> -DWORK=${CMAKE_BINARY_DIR}/test-output/cli-render
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_render.cmake)
