@@ -98,6 +98,9 @@ TEST(Stability, TinyVolumeMatchesReference) {
   s.ert = 1;
   s.step = 1.0 / 16;
   Image ref = renderRef(v, kRamp, s);
+  float maxAlpha = 0;
+  for (std::size_t i = 3; i < ref.rgba.size(); i += 4) maxAlpha = std::max(maxAlpha, ref.rgba[i]);
+  EXPECT_GT(maxAlpha, 0.05f);  // there is something to get right
   EXPECT_TRUE(test::psnrAtLeast(renderFast(v, kRamp, s), ref, 50, "tiny-2x2x2"));
 }
 
