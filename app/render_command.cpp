@@ -49,6 +49,7 @@ nlohmann::json frameJson(const FrameStats& f) {
           {"traversal_ms", f.traversalMs},
           {"predicted_ms", f.predictedMs},
           {"samples", f.samples},
+          {"samples_needed", f.samplesNeeded},
           {"viable_pixels", f.viablePixels},
           {"cast_pixels", f.castPixels},
           {"boundary_cells", f.boundaryCells},

@@ -72,6 +72,7 @@ FrameStats FastRenderer::render(const Settings& s, const Camera& cam, Image& out
   TraversalCounts c = traverseImage(p, depth, out, threads);
   st.traversalMs = msSince(tt);
   st.samples = c.samples;
+  st.samplesNeeded = c.samplesNeeded;
   st.castPixels = c.castPixels;
   st.viablePixels = c.viablePixels;
   st.ms = msSince(t0);

@@ -10,7 +10,9 @@ struct FrameStats {
   double projectionMs = 0;  // boundary cells -> Zn / Zf
   double traversalMs = 0;   // ray casting of viable pixels
   double predictedMs = 0;   // what the controller expected (0 without one)
-  std::uint64_t samples = 0;        // samples taken (classified and composited)
+  std::uint64_t samples = 0;        // samples taken: values interpolated
+  std::uint64_t samplesNeeded = 0;  // lattice samples in non-empty cells before termination
+                                    // (with empty-cell skipping off: every sample visited)
   std::uint64_t viablePixels = 0;   // pixels whose [Zn, Zf] is not empty
   std::uint64_t castPixels = 0;     // pixels whose ray was cast (adaptive image sampling casts fewer)
   std::uint64_t boundaryCells = 0;  // boundary cells projected

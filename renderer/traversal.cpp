@@ -55,7 +55,7 @@ struct Accum {
 };
 
 struct Counts {
-  std::uint64_t samples = 0, cast = 0, viable = 0;
+  std::uint64_t samples = 0, needed = 0, cast = 0, viable = 0;
 };
 
 // Classify, shade and composite one sample; true once the ray is opaque enough to stop.
@@ -154,7 +154,7 @@ void castPlain(const Frame& F, const glm::dvec3& o, double tLo, double tHi, doub
   const float bx = static_cast<float>(b.x), by = static_cast<float>(b.y), bz = static_cast<float>(b.z);
   const float sx = static_cast<float>(s.x), sy = static_cast<float>(s.y), sz = static_cast<float>(s.z);
   const long n0 = static_cast<long>(nLo), n1 = static_cast<long>(nHi);
-  std::uint64_t taken = 0;
+  std::uint64_t taken = 0, needed = 0;
   for (long n = n0; n <= n1; ++n) {
     const float fn = static_cast<float>(n);
     int i, j, k;
@@ -164,6 +164,7 @@ void castPlain(const Frame& F, const glm::dvec3& o, double tLo, double tHi, doub
     cellOf(bz + fn * sz, F.maxc[2], F.n[2], k, fz);
     // A sample in an empty cell has zero opacity exactly: skip it.
     if (F.cells && !F.cells[i + F.cs[1] * j + F.cs[2] * k]) continue;
+    ++needed;
     ++taken;
     const std::size_t base = i + F.vs[1] * j + F.vs[2] * k;
     alignas(16) float s0[4], s1[4], smp[4];
@@ -173,6 +174,7 @@ void castPlain(const Frame& F, const glm::dvec3& o, double tLo, double tHi, doub
     if (composite<Shade>(F, smp[0], smp + 1, acc)) break;
   }
   cnt.samples += taken;
+  cnt.needed += needed;
 }
 
 // Optimal interpolation (seed 2.2): samples n sit at layer coordinate c0 + sigma n / m along
@@ -208,7 +210,7 @@ void castOptimal(const Frame& F, const glm::dvec3& o, double tLo, double tHi, Ac
   LayerSample left, right;
   const std::size_t cellA = static_cast<std::size_t>(std::max(N - 2, 0));
 
-  std::uint64_t taken = 0;
+  std::uint64_t taken = 0, needed = 0;
   alignas(16) float smp[4] = {0, 0, 0, 0};
   // Walk layer interval k, sample r within it (n = k m + r), without divisions in the loop.
   long k = n0 / m;
@@ -241,6 +243,7 @@ void castOptimal(const Frame& F, const glm::dvec3& o, double tLo, double tHi, Ac
         left.valid = false;
         continue;
       }
+      ++needed;
       if (F.adaptive && right.n == n) {
         std::copy(right.s, right.s + 4, smp);  // computed ahead for the samples before it
       } else {
@@ -254,6 +257,7 @@ void castOptimal(const Frame& F, const glm::dvec3& o, double tLo, double tHi, Ac
       }
     } else {
       if (F.cells && !F.cells[lowerC + inPlaneC]) continue;
+      ++needed;
       const float fr = static_cast<float>(r) * invM;
       bool done = false;
       const long nextLayer = n - r + m;
@@ -287,6 +291,7 @@ void castOptimal(const Frame& F, const glm::dvec3& o, double tLo, double tHi, Ac
     if (composite<Shade>(F, smp[0], smp + 1, acc)) break;
   }
   cnt.samples += taken;
+  cnt.needed += needed;
 }
 
 // One pixel: its ray, clipped to the box and to [Zn, Zf]. A pixel is viable when its
@@ -359,30 +364,33 @@ std::vector<int> balancedBlocks(const std::vector<int>& rows, const DepthBuffers
 // Runs body(row) for every row in `rows` on `threads` threads with the chosen schedule.
 template <class Body>
 Counts forRows(const std::vector<int>& rows, const DepthBuffers* depth, int W, int threads, Schedule sched, Body body) {
-  std::uint64_t samples = 0, cast = 0, viable = 0;
+  std::uint64_t samples = 0, needed = 0, cast = 0, viable = 0;
   const int nRows = static_cast<int>(rows.size());
   if (sched == Schedule::Balanced && threads > 1) {
     std::vector<int> bounds = balancedBlocks(rows, depth, W, threads);
-#pragma omp parallel for num_threads(threads) schedule(static, 1) reduction(+ : samples, cast, viable)
+#pragma omp parallel for num_threads(threads) schedule(static, 1) reduction(+ : samples, needed, cast, viable)
     for (int b = 0; b < threads; ++b) {
       Counts c;
       for (int r = bounds[b]; r < bounds[b + 1]; ++r) body(rows[r], c);
       samples += c.samples;
+      needed += c.needed;
       cast += c.cast;
       viable += c.viable;
     }
   } else {
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 1) reduction(+ : samples, cast, viable)
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1) reduction(+ : samples, needed, cast, viable)
     for (int r = 0; r < nRows; ++r) {
       Counts c;
       body(rows[r], c);
       samples += c.samples;
+      needed += c.needed;
       cast += c.cast;
       viable += c.viable;
     }
   }
   Counts out;
   out.samples = samples;
+  out.needed = needed;
   out.cast = cast;
   out.viable = viable;
   return out;
@@ -502,6 +510,7 @@ TraversalCounts traverseImage(const TraversalParams& p, const DepthBuffers* dept
   }
   TraversalCounts total;
   total.samples = c1.samples + c2.samples;
+  total.samplesNeeded = c1.needed + c2.needed;
   total.castPixels = c1.cast + c2.cast;
   total.viablePixels = c1.viable + c2.viable;
   return total;

@@ -48,7 +48,9 @@ struct TraversalParams {
 };
 
 struct TraversalCounts {
-  std::uint64_t samples = 0;       // samples interpolated and classified
+  std::uint64_t samples = 0;        // samples interpolated (bilinear, trilinear or look-ahead)
+  std::uint64_t samplesNeeded = 0;  // lattice samples in non-empty cells before termination
+                                    // (with empty-cell skipping off: every sample visited)
   std::uint64_t castPixels = 0;    // rays cast
   std::uint64_t viablePixels = 0;  // pixels with a non-empty [Zn, Zf] (all pixels in the box: brute)
 };
