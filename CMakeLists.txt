@@ -42,8 +42,8 @@ add_subdirectory(lod)
 if(TCVOL_BUILD_UI)
   add_subdirectory(ui)
 endif()
+add_subdirectory(bench)  # before app: tcvol_app links tcvol_bench
 add_subdirectory(app)
-add_subdirectory(bench)
 
 if(TCVOL_BUILD_TESTS)
   enable_testing()

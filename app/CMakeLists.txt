@@ -1,7 +1,7 @@
 file(GLOB TCVOL_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM TCVOL_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 add_library(tcvol_app STATIC ${TCVOL_APP_SOURCES})
-target_link_libraries(tcvol_app PUBLIC tcvol_io tcvol_lod tcvol_renderer CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(tcvol_app PUBLIC tcvol_bench tcvol_io tcvol_lod tcvol_renderer CLI11::CLI11 nlohmann_json::nlohmann_json)
 add_executable(tcvol main.cpp)
 target_link_libraries(tcvol PRIVATE tcvol_app)
 if(TARGET tcvol_ui)

@@ -1,0 +1,99 @@
+#include "bench/bench_config.h"
+
+#include <cstdio>
+#include <filesystem>
+
+namespace tcvol::bench {
+
+std::vector<DatasetSpec> standardDatasets() {
+  return {{"efield", "builtin:efield", ""},
+          {"marschner-lobb", "builtin:marschner-lobb", ""},
+          {"brainsmall", "/usr/share/doc/libvolpack1-dev/examples/brainsmall.den", ""},
+          {"ch2", "/usr/share/mricron/templates/ch2.nii.gz", ""},
+          {"ch2better", "/usr/share/mricron/templates/ch2better.nii.gz", ""}};
+}
+
+DatasetSpec resolveDataset(const std::string& s) {
+  for (auto& d : standardDatasets())
+    if (d.name == s) return d;
+  std::string name = s.rfind("builtin:", 0) == 0 ? s.substr(8) : std::filesystem::path(s).filename().string();
+  for (const char* ext : {".gz", ".nii", ".nrrd", ".nhdr", ".den", ".raw"})
+    if (name.size() > std::string(ext).size() && name.compare(name.size() - std::string(ext).size(), std::string::npos, ext) == 0)
+      name.resize(name.size() - std::string(ext).size());
+  return {name.empty() ? "volume" : name, s, ""};
+}
+
+std::vector<NamedConfig> ladderConfigs() {
+  std::vector<NamedConfig> out;
+  Settings s;
+  auto add = [&](const char* name) { out.push_back({name, "ladder", "", 0, s}); };
+  s.mode = RenderMode::Brute;
+  s.ert = 1.0;
+  s.step = 0.5;
+  add("brute");
+  s.mode = RenderMode::Fast;
+  add("+boundary cells");
+  s.ert = 0.98;
+  add("+ERT");
+  s.emptySkip = true;
+  add("+empty skipping");
+  s.optimalInterpolation = true;
+  add("+optimal interpolation");
+  s.adaptiveDepth = true;
+  s.densityThreshold = kDensityThreshold;
+  add("+adaptive depth");
+  s.imageRegion = kImageRegion;
+  s.colorThreshold = kColorThreshold;
+  add("+adaptive image");
+  s.simd = true;
+  add("+SIMD");
+  return out;
+}
+
+Settings allAccelerations() { return ladderConfigs().back().settings; }
+
+std::vector<NamedConfig> sweepConfigs(const Settings& base, bool quick) {
+  std::vector<NamedConfig> out;
+  auto label = [](const char* p, double v) {
+    char buf[64];
+    std::snprintf(buf, sizeof(buf), "%s %g", p, v);
+    return std::string(buf);
+  };
+  auto sweep = [&](const char* param, std::vector<double> values, auto apply) {
+    for (double v : values) {
+      Settings s = base;
+      apply(s, v);
+      out.push_back({label(param, v), "sweep", param, v, s});
+    }
+  };
+  using V = std::vector<double>;
+  sweep("colour threshold", quick ? V{0.005, 0.05} : V{0.005, 0.01, 0.05, 0.1}, [](Settings& s, double v) { s.colorThreshold = v; });
+  sweep("density threshold", quick ? V{0.005, 0.05} : V{0.005, 0.01, 0.05, 0.1},
+        [](Settings& s, double v) { s.densityThreshold = v; });
+  sweep("ERT", quick ? V{0.9, 1.0} : V{0.9, 0.95, 0.99, 1.0}, [](Settings& s, double v) { s.ert = v; });
+  sweep("step", quick ? V{0.25, 1.0} : V{0.25, 0.75, 1.0, 1.5}, [](Settings& s, double v) { s.step = v; });
+  return out;
+}
+
+std::string defaultOutDir() { return std::string(TCVOL_BENCH_SOURCE_DIR) + "/results"; }
+std::string defaultCacheDir() { return TCVOL_BENCH_CACHE_DIR; }
+
+BenchConfig fullConfig() {
+  BenchConfig c;
+  c.datasets = standardDatasets();
+  c.outDir = defaultOutDir();
+  c.cacheDir = defaultCacheDir();
+  return c;
+}
+
+BenchConfig quickConfig() {
+  BenchConfig c = fullConfig();
+  c.quick = true;
+  c.datasets = {standardDatasets()[0], standardDatasets()[1], standardDatasets()[2]};
+  c.sizes = {256};
+  c.views = 12;
+  c.refViews = 3;
+  return c;
+}
+
+}  // namespace tcvol::bench

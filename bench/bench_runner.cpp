@@ -1,0 +1,360 @@
+#include "bench/bench_runner.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <memory>
+
+#include "bench/needed_samples.h"
+#include "bench/orbit.h"
+#include "bench/peers.h"
+#include "bench/reference_cache.h"
+#include "io/volume_io.h"
+#include "renderer/fast_renderer.h"
+#include "renderer/metrics.h"
+#include "renderer/reference_renderer.h"
+
+namespace tcvol::bench {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+std::string machineName() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line, model = "unknown CPU";
+  while (std::getline(in, line))
+    if (line.rfind("model name", 0) == 0) {
+      model = line.substr(line.find(':') + 2);
+      break;
+    }
+  return model + ", " + std::to_string(omp_get_num_procs()) + " cores visible";
+}
+
+struct Dataset {
+  DatasetSpec spec;
+  std::string tfSpec;
+  Volume vol;
+  TransferFunction tf;
+  std::shared_ptr<const Grid> grid;
+  std::unique_ptr<FastRenderer> fast;
+  std::unique_ptr<ReferenceRenderer> ref;  // built on the first cache miss
+  std::uint64_t hash = 0;
+};
+
+// The reference views of one (size, shading): images and samples needed.
+struct ErrorViews {
+  std::vector<int> idx;
+  std::map<int, Image> ref;
+  std::map<int, std::uint64_t> needed;
+};
+
+// Error figures pooled over the reference views.
+struct ErrorAccum {
+  double sse = 0, maxAbs = 0, worst = std::numeric_limits<double>::infinity();
+  std::size_t values = 0;
+  int views = 0;
+  void add(const Image& img, const Image& ref) {
+    ImageError e = compareImages(img, ref);
+    sse += e.rmse * e.rmse * 3.0 * img.width * img.height;
+    values += static_cast<std::size_t>(3) * img.width * img.height;
+    maxAbs = std::max(maxAbs, e.maxAbs);
+    worst = std::min(worst, e.psnr);
+    ++views;
+  }
+  double rmse() const { return values ? std::sqrt(sse / values) : 0; }
+  double psnr() const {
+    const double r = rmse();
+    return r > 0 ? 20 * std::log10(1 / r) : std::numeric_limits<double>::infinity();
+  }
+};
+
+class Runner {
+ public:
+  explicit Runner(const BenchConfig& c) : c_(c), cache_(c.cacheDir) {
+    res_.config = c;
+    res_.machine = machineName();
+  }
+
+  BenchResults run() {
+    auto t0 = Clock::now();
+    if (c_.sizes.empty() || c_.views < 1 || (!c_.flat && !c_.shaded)) throw Error("bench: nothing to run (sizes, views, shading)");
+    for (const auto& spec : c_.datasets) runDataset(spec);
+    res_.refHits = cache_.hits();
+    res_.refMisses = cache_.misses();
+    markParetoFronts(res_.rows);
+    res_.wallSeconds = msSince(t0) / 1000;
+    return std::move(res_);
+  }
+
+ private:
+  std::vector<bool> shadings() const {
+    std::vector<bool> s;
+    if (c_.flat) s.push_back(false);
+    if (c_.shaded) s.push_back(true);
+    return s;
+  }
+
+  void note(const std::string& n) {
+    std::printf("note: %s\n", n.c_str());
+    res_.notes.push_back(n);
+  }
+
+  void runDataset(const DatasetSpec& spec) {
+    Dataset d;
+    d.spec = spec;
+    try {
+      d.vol = loadVolume(spec.spec);
+    } catch (const std::exception& e) {
+      note("skipped " + spec.name + " (" + spec.spec + "): " + e.what());
+      return;
+    }
+    d.tfSpec = spec.tf.empty() ? "grey-ramp" : spec.tf;  // `tcvol bench` fills in each dataset's preset
+    d.tf = TransferFunction::fromSpec(d.tfSpec);
+    d.grid = std::make_shared<Grid>(normalisedGrid(d.vol));
+    d.fast = std::make_unique<FastRenderer>(d.grid);
+    const double classifyMs = d.fast->setTransferFunction(d.tf);
+    d.hash = hashVolume(d.vol);
+    std::printf("== %s: %lldx%lldx%lld, TF %s, boundary cells %llu (classified in %.1f ms)\n", spec.name.c_str(),
+                static_cast<long long>(d.vol.nx()), static_cast<long long>(d.vol.ny()), static_cast<long long>(d.vol.nz()),
+                d.tfSpec.c_str(), static_cast<unsigned long long>(d.fast->boundaryCells().cellCount), classifyMs);
+    std::fflush(stdout);
+
+    const auto orbit = orbitViews(c_.views, c_.elevation);
+    for (int size : c_.sizes)
+      for (bool shading : shadings()) {
+        ErrorViews ev = errorViews(d, orbit, size, size, shading);
+        std::vector<NamedConfig> configs = ladderConfigs();
+        if (c_.sweeps)
+          for (auto& s : sweepConfigs(allAccelerations(), c_.quick)) configs.push_back(s);
+        for (auto& cfg : configs) addRow(runConfig(d, cfg, orbit, ev, size, size, shading, c_.threads));
+        if (c_.threadScaling) {
+          NamedConfig all = ladderConfigs().back();
+          all.group = "threads";
+          Row r1 = runConfig(d, all, orbit, ev, size, size, shading, 1);
+          Row r2 = runConfig(d, all, orbit, ev, size, size, shading, 2);
+          ThreadRow t{spec.name, all.name, size, size, shading, r1.medianMs, r2.medianMs, 0, r1.psnr, r2.psnr};
+          t.efficiency = r2.medianMs > 0 ? r1.medianMs / (2 * r2.medianMs) : 0;
+          addRow(r1);
+          addRow(r2);
+          res_.threadRows.push_back(t);
+          std::printf("  thread scaling: 1t %.2f ms, 2t %.2f ms, efficiency %.2f\n", t.ms1, t.ms2, t.efficiency);
+        }
+      }
+    if (c_.peers) runPeers(d, orbit);
+  }
+
+  ReferenceKey keyFor(const Dataset& d, const CameraParams& view, int W, int H, bool shading) const {
+    ReferenceKey k;
+    k.dataset = d.spec.name;
+    k.volumeHash = d.hash;
+    k.tf = d.tf.points();
+    k.view = view;
+    k.width = W;
+    k.height = H;
+    k.shading = shading;
+    k.step = 1.0 / 16;
+    return k;
+  }
+
+  ErrorViews errorViews(Dataset& d, const std::vector<CameraParams>& orbit, int W, int H, bool shading) {
+    ErrorViews ev;
+    ev.idx = referenceViewIndices(c_.views, c_.refViews);
+    for (int i : ev.idx) {
+      ev.ref[i] = cache_.getOrRender(keyFor(d, orbit[i], W, H, shading), [&] {
+        if (!d.ref) d.ref = std::make_unique<ReferenceRenderer>(d.vol);
+        Settings s;
+        s.mode = RenderMode::Reference;
+        s.width = W;
+        s.height = H;
+        s.camera = orbit[i];
+        s.shading = shading;
+        s.threads = c_.refThreads;
+        Image img;
+        auto t0 = Clock::now();
+        d.ref->render(s, Camera::make(orbit[i], d.vol.halfExtent(), W, H), d.tf, img);
+        std::printf("  reference %s %dx%d %s az %g: %.1f s\n", d.spec.name.c_str(), W, H, shading ? "shaded" : "unshaded",
+                    orbit[i].azimuth, msSince(t0) / 1000);
+        std::fflush(stdout);
+        return img;
+      });
+      const Camera cam = Camera::make(orbit[i], d.vol.halfExtent(), W, H);
+      ev.needed[i] = countNeededSamples(*d.grid, d.tf, cam, 0.5, 0.98, c_.threads).needed;
+    }
+    return ev;
+  }
+
+  Row runConfig(Dataset& d, const NamedConfig& cfg, const std::vector<CameraParams>& orbit, const ErrorViews& ev, int W, int H,
+                bool shading, int threads) {
+    Settings s = cfg.settings;
+    s.width = W;
+    s.height = H;
+    s.shading = shading;
+    s.threads = threads;
+    s.level = 0;
+    s.budgetMs = 0;
+    Row r;
+    r.dataset = d.spec.name;
+    r.width = W;
+    r.height = H;
+    r.shading = shading;
+    r.group = cfg.group;
+    r.config = cfg.name;
+    r.param = cfg.param;
+    r.value = cfg.value;
+    r.threads = threads;
+    r.views = static_cast<int>(orbit.size());
+    Image img;
+    for (int w = 0; w < c_.warmup; ++w) {
+      s.camera = orbit[0];
+      d.fast->render(s, Camera::make(orbit[0], d.vol.halfExtent(), W, H), img);
+    }
+    std::vector<double> ms;
+    double samples = 0;
+    std::uint64_t takenOnRef = 0, neededOnRef = 0;
+    ErrorAccum err;
+    for (std::size_t i = 0; i < orbit.size(); ++i) {
+      s.camera = orbit[i];
+      const Camera cam = Camera::make(orbit[i], d.vol.halfExtent(), W, H);
+      // Each view's time is the fastest of `repeat` renders: preemption on a shared machine
+      // only ever adds time.
+      double best = std::numeric_limits<double>::infinity();
+      FrameStats st;
+      for (int rep = 0; rep < std::max(1, c_.repeat); ++rep) {
+        auto t0 = Clock::now();
+        st = d.fast->render(s, cam, img);
+        best = std::min(best, msSince(t0));
+      }
+      ms.push_back(best);
+      samples += static_cast<double>(st.samples);
+      auto it = ev.ref.find(static_cast<int>(i));
+      if (it != ev.ref.end()) {
+        err.add(img, it->second);
+        takenOnRef += st.samples;
+        neededOnRef += ev.needed.at(static_cast<int>(i));
+      }
+    }
+    r.medianMs = median(ms);
+    r.p90Ms = quantile(ms, 0.9);
+    double sum = 0;
+    for (double m : ms) sum += m;
+    r.meanMs = sum / ms.size();
+    r.errorViews = err.views;
+    r.psnr = err.psnr();
+    r.rmse = err.rmse();
+    r.maxAbs = err.maxAbs;
+    r.worstPsnr = err.worst;
+    r.samplesPerPixel = samples / (static_cast<double>(W) * H * orbit.size());
+    r.takenPerNeeded = neededOnRef ? static_cast<double>(takenOnRef) / neededOnRef : 0;
+    return r;
+  }
+
+  void addRow(const Row& r) {
+    std::printf("  %-14s %4dx%-4d %-8s %-26s %dt %8.2f ms (p90 %7.2f)  PSNR %7.2f dB  max %.3f  spp %6.2f  taken/needed %6.2f\n",
+                r.dataset.c_str(), r.width, r.height, r.shading ? "shaded" : "unshaded", r.config.c_str(), r.threads, r.medianMs,
+                r.p90Ms, tablePsnr(r.psnr), r.maxAbs, r.samplesPerPixel, r.takenPerNeeded);
+    std::fflush(stdout);
+    res_.rows.push_back(r);
+  }
+
+  // Our all-accelerations time at (size, shading, threads): a row already measured, or a new run.
+  Row oursFor(Dataset& d, const std::vector<CameraParams>& orbit, const ErrorViews& ev, int size, bool shading, int threads) {
+    const std::string name = ladderConfigs().back().name;
+    for (auto& r : res_.rows)
+      if (r.dataset == d.spec.name && r.width == size && r.shading == shading && r.config == name && r.threads == threads)
+        return r;
+    return runConfig(d, ladderConfigs().back(), orbit, ev, size, size, shading, threads);
+  }
+
+  void addPeerRow(const std::string& peer, Dataset& d, const PeerOutput& po, const ErrorViews& ev, const Row& ours, int size,
+                  bool shading) {
+    PeerRow p;
+    p.peer = peer;
+    p.dataset = d.spec.name;
+    p.width = p.height = size;
+    p.shading = shading;
+    p.threads = po.threads;
+    p.imageBits = po.imageBits;
+    p.peerMedianMs = po.medianMs;
+    p.peerP90Ms = po.p90Ms;
+    p.peerPreprocessMs = po.preprocessMs;
+    ErrorAccum err;
+    for (int i : ev.idx) {
+      auto it = po.images.find(i);
+      if (it != po.images.end()) err.add(it->second, ev.ref.at(i));
+    }
+    p.errorViews = err.views;
+    p.peerPsnr = err.psnr();
+    p.peerRmse = err.rmse();
+    p.peerMaxAbs = err.maxAbs;
+    p.oursConfig = ours.config;
+    p.oursMedianMs = ours.medianMs;
+    p.oursPsnr = ours.psnr;
+    p.timeRatio = po.medianMs > 0 ? ours.medianMs / po.medianMs : 0;
+    std::printf("  peer %-8s %s %dx%d %s %dt: %.2f ms, PSNR %.2f dB | ours %.2f ms, %.2f dB | ratio %.2f\n", peer.c_str(),
+                p.dataset.c_str(), size, size, shading ? "shaded" : "unshaded", p.threads, p.peerMedianMs, tablePsnr(p.peerPsnr),
+                p.oursMedianMs, tablePsnr(p.oursPsnr), p.timeRatio);
+    std::fflush(stdout);
+    res_.peerRows.push_back(p);
+  }
+
+  void runPeers(Dataset& d, const std::vector<CameraParams>& orbit) {
+    const Settings all = allAccelerations();
+    const std::string work = (fs::path(c_.cacheDir) / "peers").string();
+    // VolPack: one thread, its image size.
+    const std::string vp = findVolpackPeer(c_.volpackPeer);
+    if (vp.empty()) {
+      if (!volpackNoted_) note("VolPack peer not run: tcvol-peer-volpack not built (libvolpack1-dev missing?)");
+      volpackNoted_ = true;
+    } else {
+      const int size = c_.peerVolpackSize;
+      for (bool shading : shadings()) {
+        ErrorViews ev = errorViews(d, orbit, size, size, shading);
+        const std::string dir = (fs::path(work) / ("volpack-" + d.spec.name + "-" + std::to_string(size) + (shading ? "-shaded" : "-flat"))).string();
+        PeerOutput po = runVolpackPeer(vp, d.spec.spec, d.tfSpec, size, size, c_.elevation, c_.views, ev.idx, shading, all.ert, dir);
+        if (!po.ran) {
+          note("VolPack on " + d.spec.name + ": " + po.note);
+          continue;
+        }
+        addPeerRow("volpack", d, po, ev, oursFor(d, orbit, ev, size, shading, 1), size, shading);
+      }
+    }
+    // VTK: two threads, 512^2.
+    const std::string py = findVtkPython(c_.python);
+    if (py.empty()) {
+      if (!vtkNoted_) note("VTK peer not run: no python3 that imports vtk (install python3-vtk9, or set TCVOL_PYTHON)");
+      vtkNoted_ = true;
+      return;
+    }
+    const int size = c_.peerVtkSize;
+    for (bool shading : shadings()) {
+      ErrorViews ev = errorViews(d, orbit, size, size, shading);
+      const std::string dir = (fs::path(work) / ("vtk-" + d.spec.name + "-" + std::to_string(size) + (shading ? "-shaded" : "-flat"))).string();
+      PeerOutput po = runVtkPeer(py, *d.grid, d.tf, size, size, orbit, ev.idx, shading, all.effectiveStep(), c_.peerVtkThreads, dir);
+      if (!po.ran) {
+        note("VTK on " + d.spec.name + ": " + po.note);
+        continue;
+      }
+      addPeerRow("vtk", d, po, ev, oursFor(d, orbit, ev, size, shading, c_.peerVtkThreads), size, shading);
+    }
+  }
+
+  BenchConfig c_;
+  BenchResults res_;
+  ReferenceCache cache_;
+  bool volpackNoted_ = false, vtkNoted_ = false;
+};
+
+}  // namespace
+
+BenchResults runBench(const BenchConfig& config) { return Runner(config).run(); }
+
+}  // namespace tcvol::bench

@@ -1,0 +1,234 @@
+#include "bench/report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <tuple>
+
+#include "bench/orbit.h"
+#include "bench/pareto.h"
+#include "renderer/error.h"
+
+namespace tcvol::bench {
+namespace fs = std::filesystem;
+
+double tablePsnr(double psnr) { return std::isfinite(psnr) ? psnr : 999.0; }
+
+namespace {
+
+using GroupKey = std::tuple<std::string, int, int, bool>;
+GroupKey groupOf(const Row& r) { return {r.dataset, r.width, r.height, r.shading}; }
+
+std::string f(const char* fmt, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), fmt, v);
+  return buf;
+}
+std::string db(double psnr) { return std::isfinite(psnr) ? f("%.2f", psnr) : "identical"; }
+std::string shadingName(bool s) { return s ? "shaded" : "unshaded"; }
+std::string sizeName(int w, int h) { return std::to_string(w) + "x" + std::to_string(h); }
+
+void writeAtomically(const std::string& path, const std::string& text) {
+  fs::create_directories(fs::path(path).parent_path());
+  const std::string tmp = path + ".tcvol-tmp";
+  {
+    std::ofstream out(tmp);
+    out << text;
+    if (!out) throw Error("cannot write '" + path + "'");
+  }
+  fs::rename(tmp, path);
+}
+
+// Groups in first-appearance order.
+std::vector<GroupKey> groupsOf(const std::vector<Row>& rows) {
+  std::vector<GroupKey> g;
+  for (auto& r : rows)
+    if (std::find(g.begin(), g.end(), groupOf(r)) == g.end()) g.push_back(groupOf(r));
+  return g;
+}
+
+std::string viewList(const BenchConfig& c) {
+  std::string s;
+  for (int i : referenceViewIndices(c.views, c.refViews)) {
+    if (!s.empty()) s += ", ";
+    s += f("%g", 360.0 * i / c.views);
+  }
+  return s;
+}
+
+}  // namespace
+
+void markParetoFronts(std::vector<Row>& rows) {
+  for (auto& g : groupsOf(rows)) {
+    std::vector<std::size_t> idx;
+    std::vector<ParetoPoint> pts;
+    for (std::size_t i = 0; i < rows.size(); ++i)
+      if (groupOf(rows[i]) == g) {
+        idx.push_back(i);
+        pts.push_back({rows[i].medianMs, rows[i].psnr, rows[i].config, rows[i].group});
+      }
+    for (std::size_t i : idx) rows[i].front = false;
+    for (std::size_t k : paretoFront(pts)) rows[idx[k]].front = true;
+  }
+}
+
+void writeRowsCsv(const BenchResults& r, const std::string& path) {
+  std::ostringstream o;
+  o << "dataset,width,height,shading,group,config,param,value,threads,views,error_views,median_ms,p90_ms,mean_ms,"
+       "psnr_db,rmse,max_abs,worst_view_psnr_db,samples_per_pixel,taken_per_needed,pareto_front\n";
+  for (auto& x : r.rows)
+    o << x.dataset << ',' << x.width << ',' << x.height << ',' << (x.shading ? 1 : 0) << ',' << x.group << ",\"" << x.config
+      << "\",\"" << x.param << "\"," << x.value << ',' << x.threads << ',' << x.views << ',' << x.errorViews << ','
+      << f("%.4f", x.medianMs) << ',' << f("%.4f", x.p90Ms) << ',' << f("%.4f", x.meanMs) << ',' << f("%.3f", tablePsnr(x.psnr))
+      << ',' << f("%.6g", x.rmse) << ',' << f("%.6g", x.maxAbs) << ',' << f("%.3f", tablePsnr(x.worstPsnr)) << ','
+      << f("%.4f", x.samplesPerPixel) << ',' << f("%.4f", x.takenPerNeeded) << ',' << (x.front ? 1 : 0) << '\n';
+  writeAtomically(path, o.str());
+}
+
+void writeThreadsCsv(const BenchResults& r, const std::string& path) {
+  std::ostringstream o;
+  o << "dataset,width,height,shading,config,median_ms_1_thread,median_ms_2_threads,efficiency,psnr_db_1,psnr_db_2\n";
+  for (auto& t : r.threadRows)
+    o << t.dataset << ',' << t.width << ',' << t.height << ',' << (t.shading ? 1 : 0) << ",\"" << t.config << "\","
+      << f("%.4f", t.ms1) << ',' << f("%.4f", t.ms2) << ',' << f("%.4f", t.efficiency) << ',' << f("%.3f", tablePsnr(t.psnr1))
+      << ',' << f("%.3f", tablePsnr(t.psnr2)) << '\n';
+  writeAtomically(path, o.str());
+}
+
+void writePeersCsv(const BenchResults& r, const std::string& path) {
+  std::ostringstream o;
+  o << "peer,dataset,width,height,shading,threads,image_bits,peer_median_ms,peer_p90_ms,peer_preprocess_ms,peer_psnr_db,"
+       "peer_rmse,peer_max_abs,error_views,ours_config,ours_median_ms,ours_psnr_db,time_ratio_ours_over_peer\n";
+  for (auto& p : r.peerRows)
+    o << p.peer << ',' << p.dataset << ',' << p.width << ',' << p.height << ',' << (p.shading ? 1 : 0) << ',' << p.threads << ','
+      << p.imageBits << ',' << f("%.4f", p.peerMedianMs) << ',' << f("%.4f", p.peerP90Ms) << ',' << f("%.3f", p.peerPreprocessMs)
+      << ',' << f("%.3f", tablePsnr(p.peerPsnr)) << ',' << f("%.6g", p.peerRmse) << ',' << f("%.6g", p.peerMaxAbs) << ','
+      << p.errorViews << ",\"" << p.oursConfig << "\"," << f("%.4f", p.oursMedianMs) << ',' << f("%.3f", tablePsnr(p.oursPsnr))
+      << ',' << f("%.4f", p.timeRatio) << '\n';
+  writeAtomically(path, o.str());
+}
+
+void writeMarkdown(const BenchResults& r, const std::string& path) {
+  const BenchConfig& c = r.config;
+  std::ostringstream o;
+  std::time_t now = std::time(nullptr);
+  char date[64];
+  std::strftime(date, sizeof(date), "%Y-%m-%d %H:%M", std::localtime(&now));
+  o << "# tcvol bench: speed against error\n\n";
+  o << "Run " << date << (c.quick ? " (`--quick`)" : "") << " on " << r.machine << ", " << c.threads
+    << " render threads, wall time " << f("%.0f", r.wallSeconds) << " s. Method: docs/benchmark.md.\n\n";
+  o << "- Orbit: " << c.views << " views, azimuth 0 to " << f("%g", 360.0 * (c.views - 1) / c.views) << " step "
+    << f("%g", 360.0 / c.views) << " deg, elevation " << f("%g", c.elevation) << " deg; " << c.warmup
+    << " untimed warm-up frame(s) per configuration; ms = wall time of FastRenderer::render"
+    << (c.repeat > 1 ? " (fastest of " + std::to_string(c.repeat) + " renders per view)" : std::string())
+    << ", median and p90 over the orbit.\n";
+  o << "- **Errors (PSNR, RMSE, max) are computed on the " << referenceViewIndices(c.views, c.refViews).size()
+    << " reference views only** (azimuth " << viewList(c)
+    << "), against ReferenceRenderer (step L0/16, double, no ERT); PSNR pools the MSE of those views, 'worst' is the worst "
+       "single view.\n";
+  o << "- samples/px: samples taken / (W H), mean over the orbit. taken/needed: samples taken / samples needed on the "
+       "reference views (needed = non-empty samples on the step-0.5 lattice up to opacity 0.98; bench/needed_samples.h).\n";
+  o << "- Reference images: " << r.refHits << " from the cache, " << r.refMisses << " rendered (" << c.cacheDir << ").\n";
+  o << "- Rows whose acceleration is not implemented yet measure the same as the row before them.\n\n";
+
+  for (auto& g : groupsOf(r.rows)) {
+    o << "## " << std::get<0>(g) << " " << sizeName(std::get<1>(g), std::get<2>(g)) << ", " << shadingName(std::get<3>(g))
+      << "\n\n";
+    o << "| configuration | threads | median ms | p90 ms | PSNR dB | RMSE | max err | worst view dB | samples/px | taken/needed | front |\n";
+    o << "|---|---|---|---|---|---|---|---|---|---|---|\n";
+    for (auto& x : r.rows) {
+      if (groupOf(x) != g) continue;
+      o << "| " << x.config << " | " << x.threads << " | " << f("%.2f", x.medianMs) << " | " << f("%.2f", x.p90Ms) << " | "
+        << db(x.psnr) << " | " << f("%.2e", x.rmse) << " | " << f("%.3f", x.maxAbs) << " | " << db(x.worstPsnr) << " | "
+        << f("%.2f", x.samplesPerPixel) << " | " << f("%.2f", x.takenPerNeeded) << " | " << (x.front ? "*" : "") << " |\n";
+    }
+    o << "\n";
+  }
+  if (!r.threadRows.empty()) {
+    o << "## Thread scaling (" << (r.threadRows.front().config) << ")\n\nefficiency = t1 / (2 t2).\n\n";
+    o << "| dataset | size | shading | 1 thread ms | 2 threads ms | efficiency | PSNR dB (1 / 2) |\n|---|---|---|---|---|---|---|\n";
+    for (auto& t : r.threadRows)
+      o << "| " << t.dataset << " | " << sizeName(t.width, t.height) << " | " << shadingName(t.shading) << " | " << f("%.2f", t.ms1)
+        << " | " << f("%.2f", t.ms2) << " | " << f("%.2f", t.efficiency) << " | " << db(t.psnr1) << " / " << db(t.psnr2) << " |\n";
+    o << "\n";
+  }
+  if (!r.peerRows.empty()) {
+    o << "## Peers\n\nSame orbit, same reference views; peer images are " << "8-bit" << " (see bench/README.md for every "
+      << "mismatch). ratio = our median ms / the peer's (< 1: we are faster). Peer times exclude its classification / "
+         "preprocessing, reported apart.\n\n";
+    o << "| peer | dataset | size | shading | threads | peer ms (p90) | peer preprocess ms | peer PSNR dB | peer max err | ours | ours ms | ours PSNR dB | ratio |\n";
+    o << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    for (auto& p : r.peerRows)
+      o << "| " << p.peer << " | " << p.dataset << " | " << sizeName(p.width, p.height) << " | " << shadingName(p.shading) << " | "
+        << p.threads << " | " << f("%.2f", p.peerMedianMs) << " (" << f("%.2f", p.peerP90Ms) << ") | "
+        << f("%.1f", p.peerPreprocessMs) << " | " << db(p.peerPsnr) << " | " << f("%.3f", p.peerMaxAbs) << " | " << p.oursConfig
+        << " | " << f("%.2f", p.oursMedianMs) << " | " << db(p.oursPsnr) << " | " << f("%.2f", p.timeRatio) << " |\n";
+    o << "\n";
+  }
+  if (!r.notes.empty()) {
+    o << "## Notes\n\n";
+    for (auto& n : r.notes) o << "- " << n << "\n";
+    o << "\n";
+  }
+  writeAtomically(path, o.str());
+}
+
+void writeParetoSvg(const BenchResults& r, const std::string& path) {
+  std::vector<ParetoPanel> panels;
+  for (auto& g : groupsOf(r.rows)) {
+    ParetoPanel p;
+    p.title = std::get<0>(g) + " " + sizeName(std::get<1>(g), std::get<2>(g)) + " " + shadingName(std::get<3>(g));
+    for (auto& x : r.rows)
+      if (groupOf(x) == g) {
+        std::string label = x.config;
+        if (x.group == "threads") label += " (" + std::to_string(x.threads) + "t)";
+        p.points.push_back({x.medianMs, x.psnr, label, x.group});
+      }
+    for (auto& q : r.peerRows)
+      if (q.dataset == std::get<0>(g) && q.width == std::get<1>(g) && q.height == std::get<2>(g) && q.shading == std::get<3>(g))
+        p.points.push_back({q.peerMedianMs, q.peerPsnr, q.peer + " (" + std::to_string(q.threads) + "t)", "peer"});
+    panels.push_back(std::move(p));
+  }
+  writeAtomically(path, paretoSvg(panels, "tcvol bench: median frame ms against PSNR (errors on the reference views)"));
+}
+
+void writeReports(const BenchResults& r) {
+  const fs::path dir(r.config.outDir);
+  fs::create_directories(dir);
+  writeRowsCsv(r, (dir / "rows.csv").string());
+  writeThreadsCsv(r, (dir / "threads.csv").string());
+  writePeersCsv(r, (dir / "peers.csv").string());
+  writeMarkdown(r, (dir / "bench.md").string());
+  writeParetoSvg(r, (dir / "pareto.svg").string());
+}
+
+void printSummary(const BenchResults& r, std::FILE* out) {
+  std::fprintf(out, "\n== tcvol bench summary (errors on %zu reference views of %d) ==\n",
+               referenceViewIndices(r.config.views, r.config.refViews).size(), r.config.views);
+  for (auto& g : groupsOf(r.rows)) {
+    std::fprintf(out, "%s %s %s\n", std::get<0>(g).c_str(), sizeName(std::get<1>(g), std::get<2>(g)).c_str(),
+                 shadingName(std::get<3>(g)).c_str());
+    for (auto& x : r.rows)
+      if (groupOf(x) == g && (x.group == "ladder" || x.front)) {
+        std::string name = x.config;
+        if (x.group == "threads") name += " (" + std::to_string(x.threads) + " threads)";
+        std::fprintf(out, "  %-28s %8.2f ms (p90 %7.2f)  PSNR %9s dB  max %.3f  taken/needed %6.2f %s\n", name.c_str(), x.medianMs,
+                     x.p90Ms, db(x.psnr).c_str(), x.maxAbs, x.takenPerNeeded, x.front ? "front" : "");
+      }
+  }
+  for (auto& t : r.threadRows)
+    std::fprintf(out, "threads %s %s %s: 1t %.2f ms, 2t %.2f ms, efficiency %.2f\n", t.dataset.c_str(),
+                 sizeName(t.width, t.height).c_str(), shadingName(t.shading).c_str(), t.ms1, t.ms2, t.efficiency);
+  for (auto& p : r.peerRows)
+    std::fprintf(out, "peer %s %s %s %s: %.2f ms (%s dB) vs ours %.2f ms (%s dB), ratio %.2f\n", p.peer.c_str(), p.dataset.c_str(),
+                 sizeName(p.width, p.height).c_str(), shadingName(p.shading).c_str(), p.peerMedianMs, db(p.peerPsnr).c_str(),
+                 p.oursMedianMs, db(p.oursPsnr).c_str(), p.timeRatio);
+  for (auto& n : r.notes) std::fprintf(out, "note: %s\n", n.c_str());
+  std::fprintf(out, "results: %s (wall %.0f s)\n", r.config.outDir.c_str(), r.wallSeconds);
+}
+
+}  // namespace tcvol::bench

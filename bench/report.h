@@ -1,0 +1,77 @@
+#pragma once
+// The benchmark's results and their outputs: CSV tables, a Markdown report, the Pareto SVG and
+// the printed summary. Every time is printed beside the error figures of the same setting.
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "bench/bench_config.h"
+
+namespace tcvol::bench {
+
+// One configuration on one (dataset, size, shading): speed over the whole orbit, error on
+// the reference views only.
+struct Row {
+  std::string dataset;
+  int width = 0, height = 0;
+  bool shading = false;
+  std::string group, config, param;
+  double value = 0;
+  int threads = 0;
+  int views = 0, errorViews = 0;
+  double medianMs = 0, p90Ms = 0, meanMs = 0;
+  double psnr = 0, rmse = 0, maxAbs = 0, worstPsnr = 0;  // pooled MSE over the error views; worst single view
+  double samplesPerPixel = 0;  // samples taken / (W H), mean over the orbit
+  double takenPerNeeded = 0;   // samples taken / samples needed, on the error views
+  bool front = false;          // on the Pareto front of its (dataset, size, shading)
+};
+
+struct ThreadRow {
+  std::string dataset, config;
+  int width = 0, height = 0;
+  bool shading = false;
+  double ms1 = 0, ms2 = 0;   // median ms at 1 and 2 threads
+  double efficiency = 0;     // ms1 / (2 ms2)
+  double psnr1 = 0, psnr2 = 0;
+};
+
+struct PeerRow {
+  std::string peer, dataset;
+  int width = 0, height = 0;
+  bool shading = false;
+  int threads = 0;
+  int imageBits = 8;
+  double peerMedianMs = 0, peerP90Ms = 0, peerPreprocessMs = 0;
+  double peerPsnr = 0, peerRmse = 0, peerMaxAbs = 0;
+  std::string oursConfig;
+  double oursMedianMs = 0, oursPsnr = 0;
+  double timeRatio = 0;  // ours / peer: < 1 means we are faster
+  int errorViews = 0;
+};
+
+struct BenchResults {
+  BenchConfig config;
+  std::vector<Row> rows;
+  std::vector<ThreadRow> threadRows;
+  std::vector<PeerRow> peerRows;
+  std::vector<std::string> notes;  // skipped datasets, peers not run, reference renders
+  std::string machine;             // CPU model and core count
+  double wallSeconds = 0;
+  int refHits = 0, refMisses = 0;
+};
+
+// PSNR as tables show it: 999 for identical images.
+double tablePsnr(double psnr);
+// Marks Row::front for every (dataset, size, shading) group.
+void markParetoFronts(std::vector<Row>& rows);
+
+void writeRowsCsv(const BenchResults& r, const std::string& path);
+void writeThreadsCsv(const BenchResults& r, const std::string& path);
+void writePeersCsv(const BenchResults& r, const std::string& path);
+void writeMarkdown(const BenchResults& r, const std::string& path);
+void writeParetoSvg(const BenchResults& r, const std::string& path);
+// rows.csv, threads.csv, peers.csv, bench.md, pareto.svg in r.config.outDir.
+void writeReports(const BenchResults& r);
+void printSummary(const BenchResults& r, std::FILE* out);
+
+}  // namespace tcvol::bench
