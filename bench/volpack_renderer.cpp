@@ -161,7 +161,7 @@ void VolpackRenderer::setView(const Camera& cam) {
   check(vpc, vpCurrentMatrix(vpc, VP_VIEW), "current matrix");
   check(vpc, vpSetMatrix(vpc, view), "view matrix");
 
-  // Window: VolPack samples output pixel x at viewport coordinate x (not x + 1/2) and stores
+  // Window (vpWindow's parallel matrix): VolPack samples output pixel x at viewport coordinate x (not x + 1/2) and stores
   // row 0 at the bottom (viewport y up). Eye units are world / (unit_ * maxDim); the window is
   // W x H pixels of cam.scale world units, centred half a pixel off (and by the pan) so that
   // VolPack's pixel (x, j) samples the ray of our pixel (x, H - 1 - j).
@@ -169,10 +169,20 @@ void VolpackRenderer::setView(const Camera& cam) {
   const double s = cam.scale * k;
   const double cx = (0.5 - cam.panX) * s, cy = (0.5 + cam.panY) * s;
   const double halfW = 0.5 * cam.width * s, halfH = 0.5 * cam.height * s;
+  // Depth: VolPack composites as if the viewer sat toward -z of what vpWindow calls eye space
+  // (a two-blob test shows the back one in front otherwise), while its shade table puts the
+  // viewer at +z. So the projection is vpWindow's parallel matrix with the z row negated,
+  // set directly (vpWindow rejects near > far).
   const double depth = 2 * glm::length(halfExtent_) * k + 1;
+  vpMatrix4 proj;
+  vpIdentity4(proj);
+  proj[0][0] = 1 / halfW;
+  proj[0][3] = -cx / halfW;
+  proj[1][1] = 1 / halfH;
+  proj[1][3] = -cy / halfH;
+  proj[2][2] = -1 / depth;
   check(vpc, vpCurrentMatrix(vpc, VP_PROJECT), "current matrix");
-  check(vpc, vpIdentityMatrix(vpc), "identity");
-  check(vpc, vpWindow(vpc, VP_PARALLEL, cx - halfW, cx + halfW, cy - halfH, cy + halfH, -depth, depth), "window");
+  check(vpc, vpSetMatrix(vpc, proj), "projection matrix");
   check(vpc, vpCurrentMatrix(vpc, VP_MODEL), "current matrix");
 }
 

@@ -7,6 +7,11 @@ target_include_directories(tcvol_tests PRIVATE ${CMAKE_SOURCE_DIR})
 target_compile_definitions(tcvol_tests PRIVATE
   TCVOL_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output"
   TCVOL_BINARY="$<TARGET_FILE:tcvol>")
+# The VolPack peer's glue is tested when libvolpack1-dev is installed.
+if(TARGET tcvol_volpack)
+  target_link_libraries(tcvol_tests PRIVATE tcvol_volpack)
+  target_compile_definitions(tcvol_tests PRIVATE TCVOL_HAVE_VOLPACK=1)
+endif()
 include(GoogleTest)
 gtest_discover_tests(tcvol_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 # CLI-level tests (exit codes, no output file on failure) live in tests/cli_tests.cmake.
