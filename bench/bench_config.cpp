@@ -25,11 +25,11 @@ DatasetSpec resolveDataset(const std::string& s) {
 
 std::vector<NamedConfig> ladderConfigs() {
   std::vector<NamedConfig> out;
-  Settings s;
+  const Settings defaults;
+  Settings s = defaults.withoutAccelerations();  // the default step, plain lattice, scalar
   auto add = [&](const char* name) { out.push_back({name, "ladder", "", 0, s}); };
   s.mode = RenderMode::Brute;
   s.ert = 1.0;
-  s.step = 0.5;
   add("brute");
   s.mode = RenderMode::Fast;
   add("+boundary cells");
@@ -40,10 +40,10 @@ std::vector<NamedConfig> ladderConfigs() {
   s.optimalInterpolation = true;
   add("+optimal interpolation");
   s.adaptiveDepth = true;
-  s.densityThreshold = kDensityThreshold;
+  s.densityThreshold = defaults.densityThreshold;
   add("+adaptive depth");
   s.imageRegion = kImageRegion;
-  s.colorThreshold = kColorThreshold;
+  s.colorThreshold = defaults.colorThreshold;
   add("+adaptive image");
   s.simd = true;
   add("+SIMD");
@@ -51,6 +51,8 @@ std::vector<NamedConfig> ladderConfigs() {
 }
 
 Settings allAccelerations() { return ladderConfigs().back().settings; }
+
+NamedConfig defaultConfig() { return {"defaults", "defaults", "", 0, Settings{}}; }
 
 std::vector<NamedConfig> sweepConfigs(const Settings& base, bool quick) {
   std::vector<NamedConfig> out;

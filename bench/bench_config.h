@@ -27,16 +27,18 @@ struct NamedConfig {
   Settings settings;  // size, camera, shading and (unless group "threads") threads are set per run
 };
 
-// Thresholds of the adaptive rows (the accelerations issue may retune them).
-constexpr double kDensityThreshold = 0.02;
-constexpr double kColorThreshold = 0.02;
+// Region side of the "+adaptive image" row (the seed's I = 3; off in the project defaults).
 constexpr int kImageRegion = 3;
 
 // brute -> +boundary cells -> +ERT -> +empty skipping -> +optimal interpolation ->
-// +adaptive depth -> +adaptive image -> +SIMD: each row adds one acceleration to the previous.
+// +adaptive depth -> +adaptive image -> +SIMD: each row adds one acceleration to the previous,
+// from Settings{}.withoutAccelerations() (the default step); thresholds are Settings' defaults.
 std::vector<NamedConfig> ladderConfigs();
-// The ladder's last row: every acceleration on. Sweeps and peers start from it.
+// The ladder's last row: every acceleration on. The threshold sweeps start from it.
 Settings allAccelerations();
+// Settings{} as the viewer and `tcvol render` use it: the thread-scaling runs and the peers'
+// "ours" rows.
+NamedConfig defaultConfig();
 // One parameter varied at a time from `base`: colour threshold, density threshold, ERT, step.
 std::vector<NamedConfig> sweepConfigs(const Settings& base, bool quick);
 

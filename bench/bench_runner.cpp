@@ -136,8 +136,9 @@ class Runner {
         if (c_.sweeps)
           for (auto& s : sweepConfigs(allAccelerations(), c_.quick)) configs.push_back(s);
         for (auto& cfg : configs) addRow(runConfig(d, cfg, orbit, ev, size, size, shading, c_.threads));
+        addRow(runConfig(d, defaultConfig(), orbit, ev, size, size, shading, c_.threads));
         if (c_.threadScaling) {
-          NamedConfig all = ladderConfigs().back();
+          NamedConfig all = defaultConfig();
           all.group = "threads";
           Row r1 = runConfig(d, all, orbit, ev, size, size, shading, 1);
           Row r2 = runConfig(d, all, orbit, ev, size, size, shading, 2);
@@ -187,7 +188,7 @@ class Runner {
         return img;
       });
       const Camera cam = Camera::make(orbit[i], d.vol.halfExtent(), W, H);
-      ev.needed[i] = countNeededSamples(*d.grid, d.tf, cam, 0.5, 0.98, c_.threads).needed;
+      ev.needed[i] = countNeededSamples(*d.grid, d.tf, cam, Settings{}.effectiveStep(), 0.98, c_.threads).needed;
     }
     return ev;
   }
@@ -265,13 +266,14 @@ class Runner {
     res_.rows.push_back(r);
   }
 
-  // Our all-accelerations time at (size, shading, threads): a row already measured, or a new run.
+  // Our time with the default settings at (size, shading, threads): a row already measured
+  // (the thread-scaling runs), or a new run.
   Row oursFor(Dataset& d, const std::vector<CameraParams>& orbit, const ErrorViews& ev, int size, bool shading, int threads) {
-    const std::string name = ladderConfigs().back().name;
+    const NamedConfig def = defaultConfig();
     for (auto& r : res_.rows)
-      if (r.dataset == d.spec.name && r.width == size && r.shading == shading && r.config == name && r.threads == threads)
+      if (r.dataset == d.spec.name && r.width == size && r.shading == shading && r.config == def.name && r.threads == threads)
         return r;
-    return runConfig(d, ladderConfigs().back(), orbit, ev, size, size, shading, threads);
+    return runConfig(d, def, orbit, ev, size, size, shading, threads);
   }
 
   void addPeerRow(const std::string& peer, Dataset& d, const PeerOutput& po, const ErrorViews& ev, const Row& ours, int size,
@@ -307,7 +309,7 @@ class Runner {
   }
 
   void runPeers(Dataset& d, const std::vector<CameraParams>& orbit) {
-    const Settings all = allAccelerations();
+    const Settings def = defaultConfig().settings;
     const std::string work = (fs::path(c_.cacheDir) / "peers").string();
     // VolPack: one thread, its image size.
     const std::string vp = findVolpackPeer(c_.volpackPeer);
@@ -319,7 +321,7 @@ class Runner {
       for (bool shading : shadings()) {
         ErrorViews ev = errorViews(d, orbit, size, size, shading);
         const std::string dir = (fs::path(work) / ("volpack-" + d.spec.name + "-" + std::to_string(size) + (shading ? "-shaded" : "-flat"))).string();
-        PeerOutput po = runVolpackPeer(vp, d.spec.spec, d.tfSpec, size, size, c_.elevation, c_.views, ev.idx, shading, all.ert, dir);
+        PeerOutput po = runVolpackPeer(vp, d.spec.spec, d.tfSpec, size, size, c_.elevation, c_.views, ev.idx, shading, def.ert, dir);
         if (!po.ran) {
           note("VolPack on " + d.spec.name + ": " + po.note);
           continue;
@@ -338,7 +340,7 @@ class Runner {
     for (bool shading : shadings()) {
       ErrorViews ev = errorViews(d, orbit, size, size, shading);
       const std::string dir = (fs::path(work) / ("vtk-" + d.spec.name + "-" + std::to_string(size) + (shading ? "-shaded" : "-flat"))).string();
-      PeerOutput po = runVtkPeer(py, *d.grid, d.tf, size, size, orbit, ev.idx, shading, all.effectiveStep(), c_.peerVtkThreads, dir);
+      PeerOutput po = runVtkPeer(py, *d.grid, d.tf, size, size, orbit, ev.idx, shading, def.effectiveStep(), c_.peerVtkThreads, dir);
       if (!po.ran) {
         note("VTK on " + d.spec.name + ": " + po.note);
         continue;

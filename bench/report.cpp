@@ -12,6 +12,7 @@
 #include "bench/orbit.h"
 #include "bench/pareto.h"
 #include "renderer/error.h"
+#include "renderer/settings.h"
 
 namespace tcvol::bench {
 namespace fs = std::filesystem;
@@ -131,7 +132,8 @@ void writeMarkdown(const BenchResults& r, const std::string& path) {
     << "), against ReferenceRenderer (step L0/16, double, no ERT); PSNR pools the MSE of those views, 'worst' is the worst "
        "single view.\n";
   o << "- samples/px: samples taken / (W H), mean over the orbit. taken/needed: samples taken / samples needed on the "
-       "reference views (needed = non-empty samples on the step-0.5 lattice up to opacity 0.98; bench/needed_samples.h).\n";
+       "reference views (needed = non-empty samples on the plain lattice at the default step "
+    << f("%g", Settings{}.effectiveStep()) << " L0, up to opacity 0.98; bench/needed_samples.h).\n";
   o << "- Reference images: " << r.refHits << " from the cache, " << r.refMisses << " rendered (" << c.cacheDir << ").\n";
   o << "- Rows whose acceleration is not implemented yet measure the same as the row before them.\n\n";
 

@@ -35,6 +35,10 @@ TEST(BenchConfig, LadderAddsOneAccelerationPerRow) {
   const Settings all = allAccelerations();
   EXPECT_TRUE(all.optimalInterpolation && all.adaptiveDepth && all.simd && all.emptySkip);
   EXPECT_EQ(all.imageRegion, kImageRegion);
+  EXPECT_EQ(all.densityThreshold, Settings{}.densityThreshold);
+  EXPECT_EQ(all.colorThreshold, Settings{}.colorThreshold);
+  EXPECT_EQ(all.effectiveStep(), Settings{}.effectiveStep());
+  EXPECT_EQ(defaultConfig().settings.imageRegion, Settings{}.imageRegion);
 }
 
 TEST(BenchConfig, SweepsVaryOneParameterFromTheBase) {

@@ -36,7 +36,7 @@ const Row* find(const BenchResults& r, const std::string& config, bool shading) 
 TEST(BenchRunner, TinyRunMeasuresEveryConfiguration) {
   BenchConfig c = tinyConfig("bench-runner");
   BenchResults r = runBench(c);
-  const std::size_t perGroup = ladderConfigs().size() + sweepConfigs(allAccelerations(), true).size() + 2;
+  const std::size_t perGroup = ladderConfigs().size() + sweepConfigs(allAccelerations(), true).size() + 1 + 2;  // + defaults + threads
   EXPECT_EQ(r.rows.size(), 2 * perGroup);  // efield, unshaded and shaded
   EXPECT_EQ(r.threadRows.size(), 2u);
   EXPECT_EQ(r.refMisses, 4);  // 2 views x 2 shadings
@@ -46,13 +46,14 @@ TEST(BenchRunner, TinyRunMeasuresEveryConfiguration) {
     const Row* brute = find(r, "brute", shading);
     const Row* ert = find(r, "+ERT", shading);
     const Row* fine = find(r, "step 0.25", shading);
-    ASSERT_TRUE(brute && ert && fine);
+    const Row* all = find(r, ladderConfigs().back().name, shading);  // the sweeps' base
+    ASSERT_TRUE(brute && ert && fine && all);
     EXPECT_EQ(brute->errorViews, 2);
     EXPECT_EQ(brute->views, 4);
     EXPECT_GT(brute->psnr, 40);               // step 0.5, no ERT: close to the reference
     EXPECT_GE(brute->psnr, ert->psnr - 1e-9);  // early termination only adds error
     EXPECT_GT(brute->takenPerNeeded, ert->takenPerNeeded);  // boundary cells skip empty space
-    EXPECT_GT(fine->samplesPerPixel, ert->samplesPerPixel);
+    EXPECT_GT(fine->samplesPerPixel, all->samplesPerPixel);
     EXPECT_GT(brute->medianMs, 0);
     EXPECT_GE(brute->p90Ms, brute->medianMs);
   }

@@ -52,7 +52,7 @@ TEST(NeededSamples, EmptyTransferFunctionNeedsNothing) {
   Grid g = constantGrid(9, 128);
   TransferFunction clear({{0, 1, 1, 1, 0}, {1, 1, 1, 1, 0}});
   Camera cam = Camera::make({30, 20, 0, 1, 0, 0}, g.halfExtent(), 16, 16);
-  SampleCount c = countNeededSamples(g, clear, cam);
+  SampleCount c = countNeededSamples(g, clear, cam, 0.4, 0.98, 1);
   EXPECT_EQ(c.needed, 0u);
   EXPECT_GT(c.lattice, 0u);
 }
@@ -64,7 +64,7 @@ TEST(NeededSamples, LatticeIsWhatBruteForceTakes) {
   FastRenderer fast(grid);
   fast.setTransferFunction(tf);
   for (double az : {0.0, 37.0, 90.0}) {
-    Settings s;
+    Settings s = Settings{}.withoutAccelerations();
     s.width = s.height = 48;
     s.mode = RenderMode::Brute;
     s.ert = 1.0;
