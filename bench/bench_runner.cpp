@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -27,6 +28,14 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+std::string loadAverage() {
+  double l[3] = {0, 0, 0};
+  if (getloadavg(l, 3) < 1) return "unknown";
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%.2f", l[0]);
+  return buf;
+}
 
 std::string machineName() {
   std::ifstream in("/proc/cpuinfo");
@@ -86,12 +95,20 @@ class Runner {
 
   BenchResults run() {
     auto t0 = Clock::now();
+    const std::string loadStart = loadAverage();
+    const char* wait = std::getenv("OMP_WAIT_POLICY");
+    std::printf("tcvol bench: %s; load average %s; OMP_WAIT_POLICY=%s\n", res_.machine.c_str(), loadStart.c_str(),
+                wait ? wait : "(unset)");
+    if (std::atof(loadStart.c_str()) > 0.5 * omp_get_num_procs())
+      std::printf("warning: the machine is busy; times will be noisy (OMP_WAIT_POLICY=passive helps multi-threaded rows)\n");
     if (c_.sizes.empty() || c_.views < 1 || (!c_.flat && !c_.shaded)) throw Error("bench: nothing to run (sizes, views, shading)");
     for (const auto& spec : c_.datasets) runDataset(spec);
     res_.refHits = cache_.hits();
     res_.refMisses = cache_.misses();
     markParetoFronts(res_.rows);
     res_.wallSeconds = msSince(t0) / 1000;
+    res_.environment = "load average (1 min) " + loadStart + " at the start, " + loadAverage() + " at the end; OMP_WAIT_POLICY=" +
+                       (wait ? wait : "unset");
     return std::move(res_);
   }
 

@@ -122,6 +122,7 @@ void writeMarkdown(const BenchResults& r, const std::string& path) {
   o << "# tcvol bench: speed against error\n\n";
   o << "Run " << date << (c.quick ? " (`--quick`)" : "") << " on " << r.machine << ", " << c.threads
     << " render threads, wall time " << f("%.0f", r.wallSeconds) << " s. Method: docs/benchmark.md.\n\n";
+  if (!r.environment.empty()) o << "Environment: " << r.environment << ".\n\n";
   o << "- Orbit: " << c.views << " views, azimuth 0 to " << f("%g", 360.0 * (c.views - 1) / c.views) << " step "
     << f("%g", 360.0 / c.views) << " deg, elevation " << f("%g", c.elevation) << " deg; " << c.warmup
     << " untimed warm-up frame(s) per configuration; ms = wall time of FastRenderer::render"
@@ -194,6 +195,18 @@ void writeParetoSvg(const BenchResults& r, const std::string& path) {
       if (q.dataset == std::get<0>(g) && q.width == std::get<1>(g) && q.height == std::get<2>(g) && q.shading == std::get<3>(g))
         p.points.push_back({q.peerMedianMs, q.peerPsnr, q.peer + " (" + std::to_string(q.threads) + "t)", "peer"});
     panels.push_back(std::move(p));
+  }
+  // Peers at a size the rows do not cover (VTK at 512^2 in --quick) get panels of their own,
+  // beside our default settings at the same size and thread count.
+  const std::size_t rowPanels = panels.size();
+  for (auto& q : r.peerRows) {
+    const std::string title = q.dataset + " " + sizeName(q.width, q.height) + " " + shadingName(q.shading);
+    auto same = [&](const ParetoPanel& p) { return p.title == title; };
+    if (std::any_of(panels.begin(), panels.begin() + rowPanels, same)) continue;  // drawn with its rows
+    auto it = std::find_if(panels.begin() + rowPanels, panels.end(), same);
+    if (it == panels.end()) it = panels.insert(panels.end(), ParetoPanel{title, {}});
+    it->points.push_back({q.oursMedianMs, q.oursPsnr, q.oursConfig + " (" + std::to_string(q.threads) + "t)", "threads"});
+    it->points.push_back({q.peerMedianMs, q.peerPsnr, q.peer + " (" + std::to_string(q.threads) + "t)", "peer"});
   }
   writeAtomically(path, paretoSvg(panels, "tcvol bench: median frame ms against PSNR (errors on the reference views)"));
 }

@@ -56,6 +56,7 @@ struct BenchResults {
   std::vector<PeerRow> peerRows;
   std::vector<std::string> notes;  // skipped datasets, peers not run, reference renders
   std::string machine;             // CPU model and core count
+  std::string environment;         // load average at start and end, OMP_WAIT_POLICY
   double wallSeconds = 0;
   int refHits = 0, refMisses = 0;
 };
