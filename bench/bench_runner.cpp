@@ -103,6 +103,11 @@ class Runner {
       std::printf("warning: the machine is busy; times will be noisy (OMP_WAIT_POLICY=passive helps multi-threaded rows)\n");
     if (c_.sizes.empty() || c_.views < 1 || (!c_.flat && !c_.shaded)) throw Error("bench: nothing to run (sizes, views, shading)");
     for (const auto& spec : c_.datasets) runDataset(spec);
+    if (res_.rows.empty()) {
+      std::string why;
+      for (auto& n : res_.notes) why += (why.empty() ? "" : "; ") + n;
+      throw Error("bench: nothing was measured (" + (why.empty() ? std::string("no datasets") : why) + ")");
+    }
     res_.refHits = cache_.hits();
     res_.refMisses = cache_.misses();
     markParetoFronts(res_.rows);

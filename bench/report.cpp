@@ -136,7 +136,7 @@ void writeMarkdown(const BenchResults& r, const std::string& path) {
        "reference views (needed = non-empty samples on the plain lattice at the default step "
     << f("%g", Settings{}.effectiveStep()) << " L0, up to opacity 0.98; bench/needed_samples.h).\n";
   o << "- Reference images: " << r.refHits << " from the cache, " << r.refMisses << " rendered (" << c.cacheDir << ").\n";
-  o << "- Rows whose acceleration is not implemented yet measure the same as the row before them.\n\n";
+  o << "- Each ladder row adds one acceleration to the row above it; sweeps vary one parameter of the all-on row.\n\n";
 
   for (auto& g : groupsOf(r.rows)) {
     o << "## " << std::get<0>(g) << " " << sizeName(std::get<1>(g), std::get<2>(g)) << ", " << shadingName(std::get<3>(g))
