@@ -89,10 +89,13 @@ inline bool composite(const Frame& F, float val, const float* g, Accum& acc) {
   return acc.A >= F.ert;
 }
 
-inline void cellOf(float p, float maxP, int n, int& i0, float& f) {
-  p = std::min(std::max(p, 0.f), maxP);
+// Cell and fraction along one axis. Samples lie inside the box of voxel centres (the lattice
+// is clipped to it), up to float rounding: a position a hair below 0 truncates to cell 0 with
+// a tiny negative fraction, one a hair above n - 1 lands in the last cell with f a hair above 1.
+inline void cellOf(float p, float /*maxP*/, int n, int& i0, float& f) {
   int i = static_cast<int>(p);
   if (i > n - 2) i = n - 2;
+  if (i < 0) i = 0;
   i0 = i;
   f = p - static_cast<float>(i);
 }
