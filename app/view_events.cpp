@@ -1,0 +1,208 @@
+#include "app/view_events.h"
+
+#include <algorithm>
+#include <cctype>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+#include "renderer/error.h"
+
+namespace tcvol {
+
+int keyCode(const std::string& nameIn) {
+  std::string n = nameIn;
+  for (auto& ch : n) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  // GLFW 3 key codes (glfw3.h); ui/ static_asserts a few against the header.
+  if (n.size() == 1 && n[0] >= 'a' && n[0] <= 'z') return 65 + (n[0] - 'a');
+  if (n.size() == 1 && n[0] >= '0' && n[0] <= '9') return 48 + (n[0] - '0');
+  if (n.size() >= 2 && n[0] == 'f' && std::all_of(n.begin() + 1, n.end(), ::isdigit)) {
+    int k = std::stoi(n.substr(1));
+    if (k >= 1 && k <= 12) return 289 + k;
+  }
+  static const std::pair<const char*, int> named[] = {
+      {"space", 32},  {"minus", 45},     {"equal", 61},  {"escape", 256},   {"enter", 257},
+      {"tab", 258},   {"backspace", 259}, {"delete", 261}, {"right", 262},  {"left", 263},
+      {"down", 264},  {"up", 265},       {"pageup", 266}, {"pagedown", 267}, {"home", 268},
+      {"end", 269}};
+  for (auto& [s, k] : named)
+    if (n == s) return k;
+  return -1;
+}
+
+namespace {
+
+struct LineReader {
+  std::istringstream in;
+  std::string source;
+  int line;
+
+  [[noreturn]] void fail(const std::string& what) const {
+    throw Error(source + ":" + std::to_string(line) + ": " + what);
+  }
+  bool peekWord(std::string& w) {
+    auto pos = in.tellg();
+    bool ok = static_cast<bool>(in >> w);
+    in.clear();
+    in.seekg(pos);
+    return ok;
+  }
+  std::string word(const char* what) {
+    std::string w;
+    if (!(in >> w)) fail(std::string("expected ") + what);
+    return w;
+  }
+  double number(const char* what) { return toNumber(word(what), what); }
+  double toNumber(const std::string& w, const char* what) const {
+    try {
+      std::size_t used = 0;
+      double v = std::stod(w, &used);
+      if (used != w.size()) throw std::invalid_argument(w);
+      return v;
+    } catch (const std::exception&) {
+      fail(std::string("expected ") + what + ", got '" + w + "'");
+    }
+  }
+  int button() {
+    std::string w;
+    if (!peekWord(w)) return 0;
+    if (w == "left" || w == "right" || w == "middle") {
+      in >> w;
+      return w == "left" ? 0 : w == "right" ? 1 : 2;
+    }
+    return 0;
+  }
+  ViewPos pos() {
+    ViewPos p;
+    std::string w = word("a position (X Y or @WIDGET FX FY)");
+    if (w[0] == '@') {
+      if (w.size() == 1) fail("empty widget name after '@'");
+      p.widget = w.substr(1);
+      p.x = number("the widget fraction FX");
+      p.y = number("the widget fraction FY");
+    } else {
+      p.x = toNumber(w, "X (pixels)");
+      p.y = number("Y (pixels)");
+    }
+    return p;
+  }
+  void end() {
+    std::string extra;
+    if (in >> extra) fail("unexpected '" + extra + "'");
+  }
+};
+
+}  // namespace
+
+ViewScript ViewScript::parse(std::istream& input, const std::string& source) {
+  ViewScript script;
+  std::string text;
+  for (int lineNo = 1; std::getline(input, text); ++lineNo) {
+    // '#' starts a comment unless inside a quoted string.
+    bool quoted = false;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+      if (text[i] == '"') quoted = !quoted;
+      else if (text[i] == '#' && !quoted) {
+        text.erase(i);
+        break;
+      }
+    }
+    LineReader r{std::istringstream(text), source, lineNo};
+    std::string first;
+    if (!r.peekWord(first)) continue;
+    const double f = r.number("a frame number");
+    if (f < 0 || f > 1e7 || f != static_cast<int>(f)) r.fail("the frame must be an integer >= 0");
+    const int frame = static_cast<int>(f);
+    const std::string action = r.word("an action");
+    auto add = [&](int at, ViewEvent::Kind kind) -> ViewEvent& {
+      ViewEvent e;
+      e.frame = at;
+      e.kind = kind;
+      e.line = lineNo;
+      script.events.push_back(e);
+      return script.events.back();
+    };
+    if (action == "move") {
+      add(frame, ViewEvent::Kind::Move).pos = r.pos();
+    } else if (action == "down" || action == "up") {
+      add(frame, action == "down" ? ViewEvent::Kind::Down : ViewEvent::Kind::Up).button = r.button();
+    } else if (action == "click") {
+      const int b = r.button();
+      add(frame, ViewEvent::Kind::Move).pos = r.pos();
+      add(frame + 1, ViewEvent::Kind::Down).button = b;
+      add(frame + 2, ViewEvent::Kind::Up).button = b;
+    } else if (action == "dclick") {
+      add(frame, ViewEvent::Kind::Move).pos = r.pos();
+      for (int i = 0; i < 2; ++i) {
+        add(frame + 1 + 2 * i, ViewEvent::Kind::Down);
+        add(frame + 2 + 2 * i, ViewEvent::Kind::Up);
+      }
+    } else if (action == "drag") {
+      const int b = r.button();
+      const ViewPos from = r.pos(), to = r.pos();
+      int steps = 10;
+      std::string w;
+      if (r.peekWord(w)) {
+        const double s = r.number("STEPS");
+        if (s < 1 || s > 10000 || s != static_cast<int>(s)) r.fail("STEPS must be an integer in [1, 10000]");
+        steps = static_cast<int>(s);
+      }
+      if (from.widget != to.widget) r.fail("a drag starts and ends in the same coordinates (one widget or pixels)");
+      add(frame, ViewEvent::Kind::Move).pos = from;
+      add(frame + 1, ViewEvent::Kind::Down).button = b;
+      for (int i = 1; i <= steps; ++i) {
+        ViewPos p = from;
+        p.x = from.x + (to.x - from.x) * i / steps;
+        p.y = from.y + (to.y - from.y) * i / steps;
+        add(frame + 1 + i, ViewEvent::Kind::Move).pos = p;
+      }
+      add(frame + 2 + steps, ViewEvent::Kind::Up).button = b;
+    } else if (action == "wheel") {
+      ViewEvent& e = add(frame, ViewEvent::Kind::Wheel);
+      e.wheelY = r.number("DY");
+      std::string w;
+      if (r.peekWord(w)) e.wheelX = r.number("DX");
+    } else if (action == "key") {
+      std::string name = r.word("a key name");
+      int mods = 0;
+      for (std::size_t plus; (plus = name.find('+')) != std::string::npos && plus + 1 < name.size();) {
+        std::string mod = name.substr(0, plus);
+        for (auto& ch : mod) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+        if (mod == "shift") mods |= 1;
+        else if (mod == "ctrl") mods |= 2;
+        else if (mod == "alt") mods |= 4;
+        else r.fail("unknown modifier '" + mod + "' (shift, ctrl, alt)");
+        name = name.substr(plus + 1);
+      }
+      const int k = keyCode(name);
+      if (k < 0) r.fail("unknown key '" + name + "'");
+      ViewEvent& down = add(frame, ViewEvent::Kind::KeyDown);
+      down.key = k;
+      down.mods = mods;
+      ViewEvent& up = add(frame + 1, ViewEvent::Kind::KeyUp);
+      up.key = k;
+      up.mods = mods;
+    } else if (action == "type" || action == "screenshot") {
+      std::string s;
+      if (!(r.in >> std::quoted(s)) || s.empty())
+        r.fail(action == "type" ? "expected \"TEXT\"" : "expected a file name");
+      add(frame, action == "type" ? ViewEvent::Kind::Text : ViewEvent::Kind::Screenshot).text = s;
+    } else if (action == "quit") {
+      add(frame, ViewEvent::Kind::Quit);
+    } else {
+      r.fail("unknown action '" + action + "' (move down up click dclick drag wheel key type screenshot quit)");
+    }
+    r.end();
+  }
+  std::stable_sort(script.events.begin(), script.events.end(),
+                   [](const ViewEvent& a, const ViewEvent& b) { return a.frame < b.frame; });
+  return script;
+}
+
+ViewScript ViewScript::load(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw Error("cannot open events file '" + path + "'");
+  return parse(in, path);
+}
+
+}  // namespace tcvol

@@ -1,0 +1,51 @@
+#pragma once
+// Scripted input for the viewer (`tcvol view --events FILE`): mouse moves, drags, clicks,
+// wheel, keys and text at given frames, so tests drive the panels as a user would.
+// Format (docs/viewer.md, "Events file"): one action a line, '#' comments,
+//   FRAME move POS                       FRAME down|up [BUTTON]
+//   FRAME click [BUTTON] POS             FRAME dclick POS
+//   FRAME drag [BUTTON] POS POS [STEPS]  FRAME wheel DY [DX]
+//   FRAME key [MOD+]NAME                 FRAME type "TEXT"
+//   FRAME screenshot FILE                FRAME quit
+// POS is `X Y` in window pixels (top left is 0 0) or `@WIDGET FX FY`, fractions of a named
+// widget's rectangle as drawn in the frame before (e.g. @tracker.pad 0.5 0.5).
+// BUTTON is left (default), right or middle. Compound actions span several frames: click
+// moves at FRAME, presses at FRAME+1, releases at FRAME+2.
+#include <istream>
+#include <string>
+#include <vector>
+
+namespace tcvol {
+
+struct ViewPos {
+  std::string widget;  // empty: x, y are window pixels
+  double x = 0, y = 0;
+};
+
+struct ViewEvent {
+  enum class Kind { Move, Down, Up, Wheel, KeyDown, KeyUp, Text, Screenshot, Quit };
+  int frame = 0;
+  Kind kind = Kind::Move;
+  ViewPos pos;                  // Move
+  int button = 0;               // Down, Up: 0 left, 1 right, 2 middle (ImGui's order)
+  double wheelX = 0, wheelY = 0;
+  int key = 0;                  // KeyDown, KeyUp: a GLFW key code
+  int mods = 0;                 // bit 0 shift, 1 ctrl, 2 alt (GLFW_MOD_*)
+  std::string text;             // Text: UTF-8 characters; Screenshot: the file
+  int line = 0;                 // in the events file, for messages
+};
+
+struct ViewScript {
+  std::vector<ViewEvent> events;  // sorted by frame, file order within a frame
+
+  static ViewScript parse(std::istream& in, const std::string& source);  // throws Error
+  static ViewScript load(const std::string& path);
+  int lastFrame() const { return events.empty() ? -1 : events.back().frame; }
+};
+
+// GLFW key code of a key name ("a".."z", "0".."9", "f1".."f12", "enter", "escape", "tab",
+// "backspace", "delete", "space", "left", "right", "up", "down", "home", "end", "minus",
+// "equal", "pageup", "pagedown"); -1 if unknown. Case-insensitive.
+int keyCode(const std::string& name);
+
+}  // namespace tcvol

@@ -1,0 +1,31 @@
+#pragma once
+// What `tcvol view` was asked for. The viewer itself lives in ui/ (library tcvol_ui), which
+// the tcvol executable links when it is built (TCVOL_BUILD_UI); main() hands its entry
+// point to setViewerMain(), so tcvol_app never depends on GL.
+#include <string>
+
+#include "app/options.h"
+#include "renderer/settings.h"
+
+namespace tcvol {
+
+struct ViewOptions {
+  SceneOptions scene;
+  Settings settings;          // settings.width/height: ignored, the view's size sets them
+  int windowWidth = 1024, windowHeight = 640;
+  double renderScale = 1;     // render size = view size x renderScale
+  bool headless = false;      // OSMesa offscreen, no display needed
+  int frames = 0;             // 0: until the window closes (headless: the events' end + 2)
+  std::string screenshot;     // PNG of the whole window after the last frame
+  std::string events;         // scripted input (app/view_events.h)
+  std::string state;          // JSON of the final UI state (tests read it)
+  std::string play, record;   // camera paths (app/camera_path.h)
+  std::string panel = "tracker";  // the panel shown first
+  bool sync = false;          // wait for each frame's render (headless always does)
+};
+
+using ViewerMain = int (*)(const ViewOptions&);
+void setViewerMain(ViewerMain f);
+ViewerMain viewerMain();
+
+}  // namespace tcvol

@@ -1,0 +1,65 @@
+#include "ui/offscreen_context.h"
+
+#include <dlfcn.h>
+
+#include <string>
+
+#include <GL/osmesa.h>
+
+#include "renderer/error.h"
+
+namespace tcvol::ui {
+
+namespace {
+
+// The few OSMesa entry points we use, from the library opened once per process.
+struct OsMesa {
+  decltype(&::OSMesaCreateContextAttribs) createContextAttribs = nullptr;
+  decltype(&::OSMesaMakeCurrent) makeCurrent = nullptr;
+  decltype(&::OSMesaDestroyContext) destroyContext = nullptr;
+  decltype(&::OSMesaGetProcAddress) getProcAddress = nullptr;
+};
+
+const OsMesa& osmesa() {
+  static const OsMesa api = [] {
+    OsMesa a;
+    // RTLD_LOCAL: its gl* symbols stay out of the global namespace.
+    void* lib = nullptr;
+    for (const char* name : {"libOSMesa.so.8", "libOSMesa.so.6", "libOSMesa.so"})
+      if ((lib = dlopen(name, RTLD_NOW | RTLD_LOCAL))) break;
+    if (!lib) throw Error(std::string("headless rendering needs OSMesa (Debian: libosmesa6): ") + dlerror());
+    a.createContextAttribs = reinterpret_cast<decltype(a.createContextAttribs)>(dlsym(lib, "OSMesaCreateContextAttribs"));
+    a.makeCurrent = reinterpret_cast<decltype(a.makeCurrent)>(dlsym(lib, "OSMesaMakeCurrent"));
+    a.destroyContext = reinterpret_cast<decltype(a.destroyContext)>(dlsym(lib, "OSMesaDestroyContext"));
+    a.getProcAddress = reinterpret_cast<decltype(a.getProcAddress)>(dlsym(lib, "OSMesaGetProcAddress"));
+    if (!a.createContextAttribs || !a.makeCurrent || !a.destroyContext || !a.getProcAddress)
+      throw Error("the OSMesa library lacks OSMesaCreateContextAttribs (Mesa >= 11.2 needed)");
+    return a;
+  }();
+  return api;
+}
+
+}  // namespace
+
+OffscreenContext::OffscreenContext(int width, int height) : width_(width), height_(height) {
+  const OsMesa& api = osmesa();
+  // 3.3 core; no forward-compatible flag (Mesa answers with 4.5 core).
+  const int attribs[] = {OSMESA_FORMAT,       OSMESA_RGBA, OSMESA_DEPTH_BITS, 0, OSMESA_STENCIL_BITS, 0,
+                         OSMESA_PROFILE,      OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 3,
+                         OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
+  ctx_ = api.createContextAttribs(attribs, nullptr);
+  if (!ctx_) throw Error("OSMesa could not create an OpenGL 3.3 core context");
+  buffer_.assign(static_cast<std::size_t>(width) * height * 4, 0);
+  if (!api.makeCurrent(static_cast<OSMesaContext>(ctx_), buffer_.data(), GL_UNSIGNED_BYTE, width, height)) {
+    api.destroyContext(static_cast<OSMesaContext>(ctx_));
+    throw Error("OSMesa could not make its context current");
+  }
+}
+
+OffscreenContext::~OffscreenContext() {
+  if (ctx_) osmesa().destroyContext(static_cast<OSMesaContext>(ctx_));
+}
+
+void* OffscreenContext::getProc(const char* name) { return reinterpret_cast<void*>(osmesa().getProcAddress(name)); }
+
+}  // namespace tcvol::ui

@@ -1,0 +1,56 @@
+#include "ui/script_player.h"
+
+#include <imgui.h>
+
+#include "renderer/error.h"
+
+namespace tcvol::ui {
+
+ScriptPlayer::Actions ScriptPlayer::apply(ImGuiIO& io, int frame, const WidgetRects& rects) {
+  Actions act;
+  if (script_.events.empty()) return act;
+  for (; next_ < script_.events.size() && script_.events[next_].frame <= frame; ++next_) {
+    const ViewEvent& e = script_.events[next_];
+    const std::string where = "events line " + std::to_string(e.line) + " (frame " + std::to_string(e.frame) + ")";
+    switch (e.kind) {
+      case ViewEvent::Kind::Move:
+        if (e.pos.widget.empty()) {
+          mouseX_ = static_cast<float>(e.pos.x);
+          mouseY_ = static_cast<float>(e.pos.y);
+        } else {
+          auto it = rects.find(e.pos.widget);
+          if (it == rects.end()) throw Error(where + ": widget '" + e.pos.widget + "' is not on screen");
+          const WidgetRect& r = it->second;
+          mouseX_ = static_cast<float>(r.x0 + e.pos.x * (r.x1 - r.x0));
+          mouseY_ = static_cast<float>(r.y0 + e.pos.y * (r.y1 - r.y0));
+        }
+        break;
+      case ViewEvent::Kind::Down: buttons_[e.button] = true; break;
+      case ViewEvent::Kind::Up: buttons_[e.button] = false; break;
+      case ViewEvent::Kind::Wheel:
+        io.MouseWheel += static_cast<float>(e.wheelY);
+        io.MouseWheelH += static_cast<float>(e.wheelX);
+        break;
+      case ViewEvent::Kind::KeyDown:
+        io.KeysDown[e.key] = true;
+        mods_ = e.mods;
+        break;
+      case ViewEvent::Kind::KeyUp:
+        io.KeysDown[e.key] = false;
+        mods_ = 0;
+        break;
+      case ViewEvent::Kind::Text: io.AddInputCharactersUTF8(e.text.c_str()); break;
+      case ViewEvent::Kind::Screenshot: act.screenshots.push_back(e.text); break;
+      case ViewEvent::Kind::Quit: act.quit = true; break;
+    }
+  }
+  // The scripted state holds across frames (the GLFW backend rewrites io every frame).
+  io.MousePos = ImVec2(mouseX_, mouseY_);
+  for (int b = 0; b < 3; ++b) io.MouseDown[b] = buttons_[b];
+  io.KeyShift = mods_ & 1;
+  io.KeyCtrl = mods_ & 2;
+  io.KeyAlt = mods_ & 4;
+  return act;
+}
+
+}  // namespace tcvol::ui

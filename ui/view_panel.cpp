@@ -1,0 +1,61 @@
+#include "ui/view_panel.h"
+
+#include <imgui.h>
+
+#include "ui/widget_rects.h"
+
+namespace tcvol::ui {
+
+bool DrawViewPanel(ViewPanelState& st, Settings& s, double& renderScale, const PathStatus& path, ViewPanelActions& act) {
+  bool changed = false;
+  CameraParams& c = s.camera;
+  ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x - 90);
+  const double aLo = -360, aHi = 360, eLo = -90, eHi = 90, zLo = 0.05, zHi = 50, pLo = -1e5, pHi = 1e5;
+  changed |= ImGui::DragScalar("azimuth", ImGuiDataType_Double, &c.azimuth, 0.5f, &aLo, &aHi, "%.1f");
+  noteItem("view.azimuth");
+  changed |= ImGui::DragScalar("elevation", ImGuiDataType_Double, &c.elevation, 0.5f, &eLo, &eHi, "%.1f");
+  changed |= ImGui::DragScalar("roll", ImGuiDataType_Double, &c.roll, 0.5f, &aLo, &aHi, "%.1f");
+  changed |= ImGui::DragScalar("zoom", ImGuiDataType_Double, &c.zoom, 0.01f, &zLo, &zHi, "%.3f", ImGuiSliderFlags_Logarithmic);
+  noteItem("view.zoom");
+  changed |= ImGui::DragScalar("pan x", ImGuiDataType_Double, &c.panX, 1.f, &pLo, &pHi, "%.0f px");
+  changed |= ImGui::DragScalar("pan y", ImGuiDataType_Double, &c.panY, 1.f, &pLo, &pHi, "%.0f px");
+  const double sLo = 0.1, sHi = 1;
+  changed |= ImGui::SliderScalar("render scale", ImGuiDataType_Double, &renderScale, &sLo, &sHi, "%.2f");
+  noteItem("view.scale");
+  int stereo = static_cast<int>(s.stereo);
+  if (ImGui::Combo("stereo", &stereo, "off\0red-cyan anaglyph\0side by side\0")) {
+    s.stereo = static_cast<StereoMode>(stereo);
+    changed = true;
+  }
+  noteItem("view.stereo");
+  const double eyeLo = 0, eyeHi = 20;
+  changed |= ImGui::SliderScalar("eye sep. (deg)", ImGuiDataType_Double, &s.eyeSeparation, &eyeLo, &eyeHi, "%.1f");
+  ImGui::PopItemWidth();
+  if (ImGui::Button("reset view")) act.reset = true;
+  noteItem("view.reset");
+  ImGui::SameLine();
+  if (ImGui::Button("screenshot")) act.screenshot = true;
+  noteItem("view.screenshot");
+
+  ImGui::Separator();
+  ImGui::TextDisabled("camera path");
+  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x);
+  ImGui::InputText("##pathfile", st.pathFile, sizeof st.pathFile);
+  noteItem("view.pathfile");
+  if (ImGui::Button(path.recording ? "stop recording" : "record")) act.toggleRecord = true;
+  noteItem("view.record");
+  ImGui::SameLine();
+  if (ImGui::Button("save")) act.savePath = true;
+  noteItem("view.savepath");
+  ImGui::SameLine();
+  if (ImGui::Button(path.playing ? "stop" : "play")) (path.playing ? act.stopPlay : act.playPath) = true;
+  noteItem("view.play");
+  ImGui::SameLine();
+  ImGui::Checkbox("loop", &st.loop);
+  if (path.recording) ImGui::Text("recording: %zu frames", path.recorded);
+  else if (path.playing) ImGui::Text("playing %zu / %zu", path.playFrame, path.playLength);
+  else if (path.recorded) ImGui::Text("%zu frames recorded", path.recorded);
+  return changed;
+}
+
+}  // namespace tcvol::ui

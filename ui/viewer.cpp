@@ -1,0 +1,232 @@
+#include "ui/viewer.h"
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <thread>
+
+#include "ui/gl.h"
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+#include <imgui_impl_opengl3.h>
+
+#include "app/scene.h"
+#include "renderer/image.h"
+#include "ui/offscreen_context.h"
+#include "ui/script_player.h"
+#include "ui/viewer_app.h"
+
+namespace tcvol {
+
+namespace {
+
+using ui::ScriptPlayer;
+using ui::ViewerApp;
+
+// The current framebuffer (w x h) as an image, top row first.
+Image readFramebuffer(int w, int h) {
+  std::vector<std::uint8_t> px(static_cast<std::size_t>(w) * h * 4);
+  GLint lastAlign = 0;
+  glGetIntegerv(GL_PACK_ALIGNMENT, &lastAlign);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glFinish();
+  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+  glPixelStorei(GL_PACK_ALIGNMENT, lastAlign);
+  Image img(w, h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const std::uint8_t* s = &px[(static_cast<std::size_t>(h - 1 - y) * w + x) * 4];
+      float* d = img.pixel(x, y);
+      for (int c = 0; c < 4; ++c) d[c] = s[c] / 255.f;
+    }
+  return img;
+}
+
+void writeScreenshot(const std::string& path, int w, int h) {
+  writeImageAtomically(readFramebuffer(w, h), path, false);
+  std::printf("screenshot: %s\n", path.c_str());
+}
+
+// Keys ImGui itself reads (text fields, tables), as the GLFW backend maps them.
+void mapKeys(ImGuiIO& io) {
+  const std::pair<ImGuiKey, int> keys[] = {
+      {ImGuiKey_Tab, GLFW_KEY_TAB},          {ImGuiKey_LeftArrow, GLFW_KEY_LEFT},   {ImGuiKey_RightArrow, GLFW_KEY_RIGHT},
+      {ImGuiKey_UpArrow, GLFW_KEY_UP},        {ImGuiKey_DownArrow, GLFW_KEY_DOWN},   {ImGuiKey_PageUp, GLFW_KEY_PAGE_UP},
+      {ImGuiKey_PageDown, GLFW_KEY_PAGE_DOWN}, {ImGuiKey_Home, GLFW_KEY_HOME},        {ImGuiKey_End, GLFW_KEY_END},
+      {ImGuiKey_Insert, GLFW_KEY_INSERT},     {ImGuiKey_Delete, GLFW_KEY_DELETE},    {ImGuiKey_Backspace, GLFW_KEY_BACKSPACE},
+      {ImGuiKey_Space, GLFW_KEY_SPACE},       {ImGuiKey_Enter, GLFW_KEY_ENTER},      {ImGuiKey_Escape, GLFW_KEY_ESCAPE},
+      {ImGuiKey_KeyPadEnter, GLFW_KEY_KP_ENTER}, {ImGuiKey_A, GLFW_KEY_A}, {ImGuiKey_C, GLFW_KEY_C},
+      {ImGuiKey_V, GLFW_KEY_V},               {ImGuiKey_X, GLFW_KEY_X},              {ImGuiKey_Y, GLFW_KEY_Y},
+      {ImGuiKey_Z, GLFW_KEY_Z}};
+  for (auto& [k, code] : keys) io.KeyMap[k] = code;
+}
+
+// What both loops share: the app, the script, the frame count and the screenshots.
+struct Session {
+  const ViewOptions& opt;
+  ViewerApp app;
+  ScriptPlayer script;
+  int frames;  // 0: until closed
+
+  explicit Session(const ViewOptions& o) : opt(o), app(o), frames(o.frames) {
+    if (!o.events.empty()) script = ScriptPlayer(ViewScript::load(o.events));
+  }
+
+  // Applies the script for frame f; returns the screenshots it asks for at the frame's end.
+  std::vector<std::string> input(int f) {
+    ScriptPlayer::Actions act = script.apply(ImGui::GetIO(), f, app.rects());
+    if (act.quit) app.requestQuit();
+    return act.screenshots;
+  }
+  bool done(int f) const { return app.quitRequested() || (frames > 0 && f >= frames); }
+
+  void endFrame(int f, std::vector<std::string>& shots, int w, int h) {
+    std::string key = app.takeScreenshotRequest();
+    if (!key.empty()) shots.push_back(key);
+    if (frames > 0 && f + 1 == frames && !opt.screenshot.empty()) shots.push_back(opt.screenshot);
+    for (auto& s : shots) writeScreenshot(s, w, h);
+  }
+  void finish(int framesRun) {
+    app.finish();
+    if (!opt.state.empty()) app.writeState(opt.state, framesRun);
+  }
+};
+
+int runHeadless(const ViewOptions& opt) {
+  const int w = opt.windowWidth, h = opt.windowHeight;
+  ui::OffscreenContext ctx(w, h);
+  gl::load(&ui::OffscreenContext::getProc);
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = nullptr;
+  io.DisplaySize = ImVec2(static_cast<float>(w), static_cast<float>(h));
+  io.DeltaTime = 1.f / 30;  // a fixed clock: double-clicks and key repeat are frame counts
+  mapKeys(io);
+  ImGui::StyleColorsDark();
+  int f = 0;
+  {
+    if (!ImGui_ImplOpenGL3_Init("#version 330 core")) throw Error("the ImGui OpenGL 3 backend failed to start");
+    try {
+      Session s(opt);
+      if (s.frames == 0) s.frames = std::max(s.script.lastFrame() + 2, 2);
+      for (; !s.done(f); ++f) {
+        std::vector<std::string> shots = s.input(f);
+        ImGui_ImplOpenGL3_NewFrame();
+        ImGui::NewFrame();
+        s.app.frame(w, h, true);
+        ImGui::Render();
+        glViewport(0, 0, w, h);
+        glClearColor(0.f, 0.f, 0.f, 1.f);
+        glClear(GL_COLOR_BUFFER_BIT);
+        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+        s.endFrame(f, shots, w, h);
+      }
+      s.finish(f);
+    } catch (...) {
+      ImGui_ImplOpenGL3_Shutdown();
+      ImGui::DestroyContext();
+      throw;
+    }
+  }
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui::DestroyContext();
+  std::printf("headless: %d frame(s) at %dx%d\n", f, w, h);
+  return 0;
+}
+
+void glfwError(int code, const char* what) { std::fprintf(stderr, "tcvol: GLFW error %d: %s\n", code, what); }
+
+int runWindow(const ViewOptions& opt) {
+  glfwSetErrorCallback(glfwError);
+  if (!glfwInit()) throw Error("cannot open a window (GLFW could not start); try --headless");
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  GLFWwindow* window = glfwCreateWindow(opt.windowWidth, opt.windowHeight, "tcvol view", nullptr, nullptr);
+  if (!window) {
+    glfwTerminate();
+    throw Error("cannot open an OpenGL 3.3 core window; try --headless");
+  }
+  glfwMakeContextCurrent(window);
+  glfwSwapInterval(1);
+  int f = 0;
+  try {
+    gl::load([](const char* name) { return reinterpret_cast<void*>(glfwGetProcAddress(name)); });
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGui::GetIO().IniFilename = nullptr;
+    ImGui::StyleColorsDark();
+    ImGui_ImplGlfw_InitForOpenGL(window, true);
+    if (!ImGui_ImplOpenGL3_Init("#version 330 core")) throw Error("the ImGui OpenGL 3 backend failed to start");
+    {
+      Session s(opt);
+      for (; !s.done(f) && !glfwWindowShouldClose(window); ++f) {
+        glfwPollEvents();
+        if (glfwGetWindowAttrib(window, GLFW_ICONIFIED)) {  // nothing to draw: do not spin
+          glfwWaitEventsTimeout(0.1);
+          --f;
+          continue;
+        }
+        ImGui_ImplOpenGL3_NewFrame();
+        ImGui_ImplGlfw_NewFrame();
+        std::vector<std::string> shots = s.input(f);
+        ImGui::NewFrame();
+        int w = 0, h = 0;
+        glfwGetWindowSize(window, &w, &h);
+        s.app.frame(w, h, opt.sync);
+        ImGui::Render();
+        int fw = 0, fh = 0;
+        glfwGetFramebufferSize(window, &fw, &fh);
+        glViewport(0, 0, fw, fh);
+        glClearColor(0.f, 0.f, 0.f, 1.f);
+        glClear(GL_COLOR_BUFFER_BIT);
+        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+        s.endFrame(f, shots, fw, fh);
+        glfwSwapBuffers(window);
+      }
+      s.finish(f);
+    }
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+  } catch (...) {
+    if (ImGui::GetCurrentContext()) {
+      if (ImGui::GetIO().BackendRendererUserData) ImGui_ImplOpenGL3_Shutdown();
+      if (ImGui::GetIO().BackendPlatformUserData) ImGui_ImplGlfw_Shutdown();
+      ImGui::DestroyContext();
+    }
+    glfwDestroyWindow(window);
+    glfwTerminate();
+    throw;
+  }
+  glfwDestroyWindow(window);
+  glfwTerminate();
+  std::printf("window: %d frame(s)\n", f);
+  return 0;
+}
+
+bool haveDisplay() {
+  const char* x = std::getenv("DISPLAY");
+  const char* wl = std::getenv("WAYLAND_DISPLAY");
+  return (x && *x) || (wl && *wl);
+}
+
+}  // namespace
+
+int runViewer(const ViewOptions& optIn) {
+  if (optIn.headless) return runHeadless(optIn);
+  if (!haveDisplay()) {
+    ViewOptions opt = optIn;
+    if (opt.screenshot.empty()) opt.screenshot = "tcvol-view.png";
+    if (opt.frames == 0 && opt.events.empty()) opt.frames = 2;
+    std::printf("tcvol view: no display (DISPLAY and WAYLAND_DISPLAY are not set): drawing headless with OSMesa to %s\n",
+                opt.screenshot.c_str());
+    return runHeadless(opt);
+  }
+  return runWindow(optIn);
+}
+
+}  // namespace tcvol

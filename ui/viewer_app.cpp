@@ -1,0 +1,319 @@
+#include "ui/viewer_app.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <nlohmann/json.hpp>
+
+#include "app/commands.h"
+#include "app/scene.h"
+#include "app/view_events.h"
+#include "ui/help_panel.h"
+
+namespace tcvol::ui {
+
+namespace {
+
+// app/view_events.cpp spells GLFW's key codes out; keep them honest.
+static_assert(GLFW_KEY_A == 65 && GLFW_KEY_0 == 48 && GLFW_KEY_F1 == 290 && GLFW_KEY_ENTER == 257 &&
+              GLFW_KEY_ESCAPE == 256 && GLFW_KEY_BACKSPACE == 259 && GLFW_KEY_UP == 265 && GLFW_KEY_END == 269);
+
+const char* const kTabs[] = {"tracker", "budget", "tf", "data", "view", "help"};
+const char* const kTabLabels[] = {"Tracker", "Budget", "TF", "Data", "View", "Help"};
+constexpr int kTabCount = 6;
+
+}  // namespace
+
+ViewerApp::ViewerApp(const ViewOptions& opt) : opt_(opt), settings_(opt.settings), renderScale_(opt.renderScale) {
+  Scene scene = loadScene(opt.scene);
+  tf_ = scene.tf;
+  worker_ = std::make_unique<RenderWorker>(std::move(scene), opt.scene);
+  scene_ = worker_->scene();
+  sceneVersion_ = scene_.version;
+  for (int i = 0; i < kTabCount; ++i)
+    if (opt.panel == kTabs[i]) selectTab_ = i;
+  if (!opt.play.empty()) {
+    playing_ = CameraPath::load(opt.play);
+    isPlaying_ = true;
+  }
+  recording_ = !opt.record.empty();
+}
+
+std::string ViewerApp::takeScreenshotRequest() {
+  std::string s;
+  std::swap(s, screenshotRequest_);
+  return s;
+}
+
+void ViewerApp::resetView() {
+  settings_.camera = opt_.settings.camera;
+  pose_ = TrackerPose{};
+}
+
+void ViewerApp::pollWorker() {
+  scene_ = worker_->scene();
+  if (scene_.version != sceneVersion_) {  // a volume was opened: show it with its preset
+    sceneVersion_ = scene_.version;
+    tf_ = scene_.defaultTf;
+    ++tfVersion_;
+    tfEditor_.selected = tfEditor_.dragging = -1;
+    opening_ = false;
+  }
+  if (scene_.errorVersion != errorVersion_) {
+    errorVersion_ = scene_.errorVersion;
+    opening_ = false;
+  }
+}
+
+void ViewerApp::drawPanels(float width, float height) {
+  ImGui::SetNextWindowPos(ImVec2(0, 0));
+  ImGui::SetNextWindowSize(ImVec2(width, height));
+  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove |
+                                 ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings |
+                                 ImGuiWindowFlags_NoBringToFrontOnFocus;
+  ImGui::Begin("tcvol##panels", nullptr, flags);
+  ImGui::TextUnformatted("tcvol view");
+  ImGui::SameLine();
+  ImGui::TextDisabled("%s", scene_.spec.c_str());
+  if (!scene_.error.empty()) {
+    ImGui::PushTextWrapPos(0);
+    ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "error: %s", scene_.error.c_str());
+    ImGui::PopTextWrapPos();
+    noteItem("error");
+  }
+  if (!message_.empty()) {
+    ImGui::TextDisabled("%s", message_.c_str());
+    noteItem("message");
+  }
+  if (ImGui::BeginTabBar("##tabs")) {
+    for (int i = 0; i < kTabCount; ++i) {
+      const bool open = ImGui::BeginTabItem(kTabLabels[i], nullptr, selectTab_ == i ? ImGuiTabItemFlags_SetSelected : 0);
+      noteItem((std::string("tab.") + kTabs[i]).c_str());
+      if (!open) continue;
+      switch (i) {
+        case 0:
+          if (DrawTrackerPanel(trackerPanel_, pose_)) isPlaying_ = false;
+          break;
+        case 1: DrawBudgetPanel(budgetPanel_, settings_, report_.get()); break;
+        case 2:
+          if (DrawTfEditor(tfEditor_, tf_, scene_.histogram)) ++tfVersion_;
+          break;
+        case 3: {
+          std::string open;
+          if (DrawDataPanel(dataPanel_, scene_, opening_, open)) {
+            openSpec_ = open;
+            ++volumeVersion_;
+            opening_ = true;
+          }
+          break;
+        }
+        case 4: {
+          ViewPanelActions act;
+          PathStatus ps{recording_, isPlaying_, recorded_.frames.size(), playFrame_, playing_.frames.size()};
+          DrawViewPanel(viewPanel_, settings_, renderScale_, ps, act);
+          if (act.reset) resetView();
+          if (act.screenshot) screenshotRequest_ = "*";
+          if (act.toggleRecord) {
+            recording_ = !recording_;
+            if (recording_) recorded_.frames.clear();
+          }
+          if (act.savePath) {
+            try {
+              recorded_.save(viewPanel_.pathFile, "recorded by tcvol view");
+              message_ = std::string("saved ") + viewPanel_.pathFile;
+            } catch (const std::exception& e) {
+              message_ = e.what();
+            }
+          }
+          if (act.playPath) {
+            try {
+              playing_ = CameraPath::load(viewPanel_.pathFile);
+              isPlaying_ = true;
+              playFrame_ = 0;
+            } catch (const std::exception& e) {
+              message_ = e.what();
+            }
+          }
+          if (act.stopPlay) isPlaying_ = false;
+          break;
+        }
+        case 5: DrawHelpPanel(); break;
+      }
+      ImGui::EndTabItem();
+    }
+    ImGui::EndTabBar();
+  }
+  selectTab_ = -1;
+  ImGui::End();
+}
+
+void ViewerApp::handleShortcuts() {
+  const ImGuiIO& io = ImGui::GetIO();
+  if (io.WantCaptureKeyboard || io.WantTextInput) return;
+  auto pressed = [](int key) { return ImGui::IsKeyPressed(key, false); };
+  CameraParams& c = settings_.camera;
+  if (pressed(GLFW_KEY_R)) resetView();
+  if (ImGui::IsKeyPressed(GLFW_KEY_LEFT)) c.azimuth -= 5;
+  if (ImGui::IsKeyPressed(GLFW_KEY_RIGHT)) c.azimuth += 5;
+  if (ImGui::IsKeyPressed(GLFW_KEY_UP)) c.elevation = std::min(90.0, c.elevation + 5);
+  if (ImGui::IsKeyPressed(GLFW_KEY_DOWN)) c.elevation = std::max(-90.0, c.elevation - 5);
+  if (ImGui::IsKeyPressed(GLFW_KEY_EQUAL)) c.zoom = std::min(50.0, c.zoom * 1.1);
+  if (ImGui::IsKeyPressed(GLFW_KEY_MINUS)) c.zoom = std::max(0.05, c.zoom / 1.1);
+  if (pressed(GLFW_KEY_S)) settings_.shading = !settings_.shading;
+  if (pressed(GLFW_KEY_1)) settings_.stereo = StereoMode::Off;
+  if (pressed(GLFW_KEY_2)) settings_.stereo = StereoMode::Anaglyph;
+  if (pressed(GLFW_KEY_3)) settings_.stereo = StereoMode::SideBySide;
+  if (pressed(GLFW_KEY_P)) screenshotRequest_ = "*";
+  if (pressed(GLFW_KEY_C)) {
+    recording_ = !recording_;
+    if (recording_) recorded_.frames.clear();
+    message_ = recording_ ? "recording the camera path" : "recorded " + std::to_string(recorded_.frames.size()) + " frames";
+  }
+  if (pressed(GLFW_KEY_V)) {
+    if (!recorded_.frames.empty()) {
+      playing_ = recorded_;
+      isPlaying_ = true;
+      playFrame_ = 0;
+    } else {
+      message_ = "no recorded path to play (C records)";
+    }
+  }
+  if (pressed(GLFW_KEY_F1)) selectTab_ = 5;
+  if (pressed(GLFW_KEY_F2)) showPanels_ = !showPanels_;
+  if (pressed(GLFW_KEY_Q) || pressed(GLFW_KEY_ESCAPE)) quit_ = true;
+}
+
+void ViewerApp::updatePath() {
+  if (!isPlaying_) return;
+  if (playFrame_ >= playing_.frames.size()) {
+    if (viewPanel_.loop && !playing_.frames.empty()) playFrame_ = 0;
+    else {
+      isPlaying_ = false;
+      return;
+    }
+  }
+  ++playFrame_;
+}
+
+void ViewerApp::submit(bool sync) {
+  Settings snap = settings_;
+  snap.width = renderW_;
+  snap.height = renderH_;
+  if (isPlaying_ && playFrame_ > 0) snap.camera = playing_.frames[playFrame_ - 1];
+  else snap.camera = applyTracker(settings_.camera, pose_, renderW_, renderH_);
+  if (recording_) recorded_.frames.push_back(snap.camera);
+  std::string key = settingsJson(snap).dump();
+  if (key == lastSubmitted_ && tfVersion_ == lastTfVersion_ && volumeVersion_ == lastVolumeVersion_) return;
+  RenderJob job;
+  job.id = ++submittedId_;
+  job.settings = snap;
+  job.tf = std::make_shared<TransferFunction>(tf_);
+  job.tfVersion = tfVersion_;
+  job.volumeSpec = openSpec_;
+  job.volumeVersion = volumeVersion_;
+  worker_->submit(std::move(job));
+  lastSubmitted_ = std::move(key);
+  lastTfVersion_ = tfVersion_;
+  lastVolumeVersion_ = volumeVersion_;
+  if (sync && !worker_->waitFor(submittedId_, 60)) message_ = "render still running after 60 s";
+}
+
+void ViewerApp::frame(int w, int h, bool sync) {
+  beginWidgetFrame(&rects_);
+  pollWorker();
+  const float side = showPanels_ ? std::min(290.f, std::floor(0.5f * w)) : 0.f;
+  view_ = {side, 0, static_cast<float>(w), static_cast<float>(h)};
+  noteRect("view", view_);
+  if (side > 0) drawPanels(side, static_cast<float>(h));
+
+  renderW_ = std::max(16, static_cast<int>(std::lround((view_.x1 - view_.x0) * renderScale_)));
+  renderH_ = std::max(16, static_cast<int>(std::lround((view_.y1 - view_.y0) * renderScale_)));
+  bool reset = false;
+  if (HandleViewInput(viewInput_, settings_.camera, pose_, view_, renderScale_, reset)) isPlaying_ = false;
+  if (reset) resetView();
+  handleShortcuts();
+  updatePath();
+  submit(sync);
+  if (sync) pollWorker();  // a volume opened during this frame's render shows its error now
+
+  if (worker_->takeFrame(frame_)) {
+    texture_.upload(frame_);
+    if (!report_) report_ = std::make_unique<FrameReport>();
+    report_->stats = frame_.stats;
+    report_->settings = frame_.settings;
+    report_->width = frame_.width;
+    report_->height = frame_.height;
+    recordFrameTime(budgetPanel_, frame_.stats.ms);
+  }
+  ImDrawList* bg = ImGui::GetBackgroundDrawList();
+  bg->AddRectFilled(ImVec2(view_.x0, view_.y0), ImVec2(view_.x1, view_.y1), IM_COL32(0, 0, 0, 255));
+  noteRect("image", texture_.draw(bg, view_));
+  if (isPlaying_ || recording_) {
+    char line[96];
+    if (isPlaying_) std::snprintf(line, sizeof line, "playing path %zu / %zu", playFrame_, playing_.frames.size());
+    else std::snprintf(line, sizeof line, "recording %zu", recorded_.frames.size());
+    bg->AddText(ImVec2(view_.x0 + 6, view_.y1 - 18), IM_COL32(240, 90, 90, 255), line);
+  }
+  if (screenshotRequest_ == "*") {
+    namespace fs = std::filesystem;
+    std::string name;
+    do {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "tcvol-view-%03d.png", ++screenshotCounter_);
+      name = buf;
+    } while (fs::exists(name) && screenshotCounter_ < 999);
+    screenshotRequest_ = name;
+    message_ = "screenshot " + name;
+  }
+}
+
+void ViewerApp::finish() {
+  if (!opt_.record.empty()) {
+    recorded_.save(opt_.record, "recorded by tcvol view (" + scene_.spec + ")");
+    std::printf("camera path: %s (%zu frames)\n", opt_.record.c_str(), recorded_.frames.size());
+  }
+}
+
+void ViewerApp::writeState(const std::string& path, int frames) const {
+  nlohmann::json j;
+  j["frames"] = frames;
+  j["volume"] = scene_.spec;
+  j["dims"] = {scene_.nx, scene_.ny, scene_.nz};
+  j["error"] = scene_.error;
+  j["message"] = message_;
+  Settings snap = settings_;
+  snap.width = renderW_;
+  snap.height = renderH_;
+  j["settings"] = settingsJson(snap);
+  j["base_camera"] = {{"azimuth", settings_.camera.azimuth}, {"elevation", settings_.camera.elevation},
+                      {"roll", settings_.camera.roll},       {"zoom", settings_.camera.zoom},
+                      {"pan_x", settings_.camera.panX},      {"pan_y", settings_.camera.panY}};
+  j["tracker"] = {{"x", pose_.x}, {"y", pose_.y}, {"z", pose_.z}, {"yaw", pose_.yaw}, {"pitch", pose_.pitch}, {"roll", pose_.roll}};
+  const CameraParams c = applyTracker(settings_.camera, pose_, renderW_, renderH_);
+  j["camera"] = {{"azimuth", c.azimuth}, {"elevation", c.elevation}, {"roll", c.roll},
+                 {"zoom", c.zoom},       {"pan_x", c.panX},          {"pan_y", c.panY}};
+  j["render_scale"] = renderScale_;
+  j["tf"] = nlohmann::json::array();
+  for (auto& p : tf_.points()) j["tf"].push_back({p.v, p.r, p.g, p.b, p.a});
+  j["shown_frame"] = frame_.id;
+  j["submitted_frame"] = submittedId_;
+  if (report_) j["last_frame"] = frameJson(report_->stats);
+  j["recorded_frames"] = recorded_.frames.size();
+  j["widgets"] = nlohmann::json::object();
+  for (auto& [name, r] : rects_) j["widgets"][name] = {r.x0, r.y0, r.x1, r.y1};
+  const std::string tmp = path + ".tcvol-tmp";
+  {
+    std::ofstream out(tmp);
+    out << j.dump(2) << '\n';
+    if (!out) throw Error("cannot write state '" + path + "'");
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+}  // namespace tcvol::ui

@@ -1,0 +1,92 @@
+#pragma once
+// The viewer's state and one UI frame, shared by the window and the headless path: the
+// panels (plain state structs drawn by Draw...() functions), the mouse in the view, the
+// shortcuts, camera paths; then one Settings snapshot a frame for the render worker and
+// the newest finished frame on screen.
+#include <memory>
+#include <string>
+
+#include "app/camera_path.h"
+#include "app/tracker.h"
+#include "app/view_options.h"
+#include "ui/budget_panel.h"
+#include "ui/data_panel.h"
+#include "ui/render_worker.h"
+#include "ui/tf_editor.h"
+#include "ui/tracker_panel.h"
+#include "ui/view_input.h"
+#include "ui/view_panel.h"
+#include "ui/view_texture.h"
+#include "ui/widget_rects.h"
+
+namespace tcvol::ui {
+
+class ViewerApp {
+ public:
+  // Opens the volume of `opt` (throws Error for a bad one: the command line's mistake).
+  explicit ViewerApp(const ViewOptions& opt);
+
+  // One UI frame between ImGui::NewFrame() and ImGui::Render(), for a display of w x h.
+  // `sync`: wait (up to a minute) for this frame's render before showing it.
+  void frame(int w, int h, bool sync);
+  bool quitRequested() const { return quit_; }
+  void requestQuit() { quit_ = true; }
+  // A screenshot asked for by a key or a button ("" if none); the loop writes it.
+  std::string takeScreenshotRequest();
+  void setMessage(const std::string& m) { message_ = m; }
+  // Widget rectangles of the frame drawn last.
+  const WidgetRects& rects() const { return rects_; }
+  // Writes the final state (settings, pose, volume, error, TF, widgets) as JSON.
+  void writeState(const std::string& path, int frames) const;
+  // End of the session: saves the --record path.
+  void finish();
+  RenderWorker& worker() { return *worker_; }
+
+ private:
+  void pollWorker();
+  void drawPanels(float width, float height);
+  void handleShortcuts();
+  void resetView();
+  void updatePath();
+  void submit(bool sync);
+
+  ViewOptions opt_;
+  Settings settings_;  // the user's settings; settings_.camera is the mouse-driven base camera
+  TrackerPose pose_;
+  TransferFunction tf_;
+  std::uint64_t tfVersion_ = 1, volumeVersion_ = 0, sceneVersion_ = 1, errorVersion_ = 0;
+  std::string openSpec_;
+  bool opening_ = false;
+  SceneInfo scene_;
+  double renderScale_ = 1;
+  int renderW_ = 0, renderH_ = 0;
+  WidgetRect view_;
+
+  TrackerPanelState trackerPanel_;
+  BudgetPanelState budgetPanel_;
+  TfEditorState tfEditor_;
+  DataPanelState dataPanel_;
+  ViewPanelState viewPanel_;
+  ViewInputState viewInput_;
+  int selectTab_ = 0;  // tab to select next frame, -1: none
+  bool showPanels_ = true;
+
+  CameraPath recorded_, playing_;
+  bool recording_ = false, isPlaying_ = false;
+  std::size_t playFrame_ = 0;
+
+  std::unique_ptr<RenderWorker> worker_;
+  std::uint64_t submittedId_ = 0;
+  std::string lastSubmitted_;  // the snapshot last sent, as JSON text
+  std::uint64_t lastTfVersion_ = 0, lastVolumeVersion_ = 0;
+  RenderedFrame frame_;
+  std::unique_ptr<FrameReport> report_;
+  ViewTexture texture_;
+  WidgetRects rects_;
+
+  std::string message_, screenshotRequest_;
+  int screenshotCounter_ = 0;
+  bool quit_ = false;
+};
+
+}  // namespace tcvol::ui
