@@ -139,7 +139,10 @@ ViewScript ViewScript::parse(std::istream& input, const std::string& source) {
       }
     } else if (action == "drag") {
       const int b = r.button();
-      const ViewPos from = r.pos(), to = r.pos();
+      const ViewPos from = r.pos();
+      ViewPos to = from;
+      to.x = r.number(from.widget.empty() ? "the end X (pixels)" : "the end FX");
+      to.y = r.number(from.widget.empty() ? "the end Y (pixels)" : "the end FY");
       int steps = 10;
       std::string w;
       if (r.peekWord(w)) {
@@ -147,7 +150,6 @@ ViewScript ViewScript::parse(std::istream& input, const std::string& source) {
         if (s < 1 || s > 10000 || s != static_cast<int>(s)) r.fail("STEPS must be an integer in [1, 10000]");
         steps = static_cast<int>(s);
       }
-      if (from.widget != to.widget) r.fail("a drag starts and ends in the same coordinates (one widget or pixels)");
       add(frame, ViewEvent::Kind::Move).pos = from;
       add(frame + 1, ViewEvent::Kind::Down).button = b;
       for (int i = 1; i <= steps; ++i) {

@@ -4,12 +4,14 @@
 // Format (docs/viewer.md, "Events file"): one action a line, '#' comments,
 //   FRAME move POS                       FRAME down|up [BUTTON]
 //   FRAME click [BUTTON] POS             FRAME dclick POS
-//   FRAME drag [BUTTON] POS POS [STEPS]  FRAME wheel DY [DX]
+//   FRAME drag [BUTTON] POS TX TY [STEPS] FRAME wheel DY [DX]
 //   FRAME key [MOD+]NAME                 FRAME type "TEXT"
 //   FRAME screenshot FILE                FRAME quit
 // POS is `X Y` in window pixels (top left is 0 0) or `@WIDGET FX FY`, fractions of a named
-// widget's rectangle as drawn in the frame before (e.g. @tracker.pad 0.5 0.5).
-// BUTTON is left (default), right or middle. Compound actions span several frames: click
+// widget's rectangle as drawn in the frame before (e.g. @tracker.pad 0.5 0.5); widgets are
+// known from frame 2 on (ImGui lays some out in its first frame).
+// A drag ends at TX TY in the coordinates of its start (pixels, or fractions of the same
+// widget). BUTTON is left (default), right or middle. Compound actions span several frames: click
 // moves at FRAME, presses at FRAME+1, releases at FRAME+2.
 #include <istream>
 #include <string>

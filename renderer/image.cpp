@@ -8,6 +8,7 @@
 #include <fstream>
 #include <memory>
 
+#include <stb_image.h>
 #include <stb_image_write.h>
 
 #include "renderer/error.h"
@@ -23,6 +24,15 @@ void writePng(const Image& img, const std::string& path) {
     }
   if (!stbi_write_png(path.c_str(), img.width, img.height, 3, rgb.data(), img.width * 3))
     throw Error("cannot write PNG '" + path + "'");
+}
+
+Image readPng(const std::string& path) {
+  int w = 0, h = 0, n = 0;
+  std::unique_ptr<stbi_uc, void (*)(void*)> px(stbi_load(path.c_str(), &w, &h, &n, 4), stbi_image_free);
+  if (!px) throw Error("cannot read PNG '" + path + "': " + (stbi_failure_reason() ? stbi_failure_reason() : "unknown error"));
+  Image img(w, h);
+  for (std::size_t i = 0, k = static_cast<std::size_t>(w) * h * 4; i < k; ++i) img.rgba[i] = px.get()[i] / 255.f;
+  return img;
 }
 
 void writePfm(const Image& img, const std::string& path) {

@@ -17,6 +17,8 @@ struct Image {
 
 // 8-bit PNG of round(255 clamp(C)), no gamma (stb_image_write). Alpha dropped.
 void writePng(const Image& img, const std::string& path);
+// An 8-bit PNG back as c / 255 (stb_image); alpha 1 where the file has none. Throws Error.
+Image readPng(const std::string& path);
 // Portable float map (colour "PF", little endian, bottom row first as the format says).
 void writePfm(const Image& img, const std::string& path);
 Image readPfm(const std::string& path);

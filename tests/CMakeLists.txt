@@ -11,3 +11,9 @@ include(GoogleTest)
 gtest_discover_tests(tcvol_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 # CLI-level tests (exit codes, no output file on failure) live in tests/cli_tests.cmake.
 include(${CMAKE_CURRENT_SOURCE_DIR}/cli_tests.cmake OPTIONAL)
+# The viewer's screenshot tests run `tcvol view --headless`; the window test needs xvfb-run.
+if(TARGET tcvol_ui)
+  target_compile_definitions(tcvol_tests PRIVATE TCVOL_HAVE_UI=1)
+  add_dependencies(tcvol_tests tcvol)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/viewer_tests.cmake)
+endif()

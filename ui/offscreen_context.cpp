@@ -57,9 +57,17 @@ OffscreenContext::OffscreenContext(int width, int height) : width_(width), heigh
 }
 
 OffscreenContext::~OffscreenContext() {
-  if (ctx_) osmesa().destroyContext(static_cast<OSMesaContext>(ctx_));
+  if (!ctx_) return;
+  osmesa().makeCurrent(nullptr, nullptr, 0, 0, 0);  // release the framebuffer before the context
+  osmesa().destroyContext(static_cast<OSMesaContext>(ctx_));
 }
 
 void* OffscreenContext::getProc(const char* name) { return reinterpret_cast<void*>(osmesa().getProcAddress(name)); }
 
 }  // namespace tcvol::ui
+
+#if defined(__SANITIZE_ADDRESS__)
+// Mesa's OSMesa keeps the framebuffers it made in a list it never frees (about 500 bytes a
+// process): not our leak, so LeakSanitizer skips allocations made inside libOSMesa.
+extern "C" const char* __lsan_default_suppressions() { return "leak:libOSMesa.so\n"; }
+#endif

@@ -19,7 +19,7 @@ ScriptPlayer::Actions ScriptPlayer::apply(ImGuiIO& io, int frame, const WidgetRe
           mouseY_ = static_cast<float>(e.pos.y);
         } else {
           auto it = rects.find(e.pos.widget);
-          if (it == rects.end()) throw Error(where + ": widget '" + e.pos.widget + "' is not on screen");
+          if (it == rects.end()) throw Error(where + ": widget '" + e.pos.widget + "' is not on screen (is its panel open? widgets exist from frame 2)");
           const WidgetRect& r = it->second;
           mouseX_ = static_cast<float>(r.x0 + e.pos.x * (r.x1 - r.x0));
           mouseY_ = static_cast<float>(r.y0 + e.pos.y * (r.y1 - r.y0));

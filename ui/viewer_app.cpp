@@ -81,16 +81,6 @@ void ViewerApp::drawPanels(float width, float height) {
   ImGui::TextUnformatted("tcvol view");
   ImGui::SameLine();
   ImGui::TextDisabled("%s", scene_.spec.c_str());
-  if (!scene_.error.empty()) {
-    ImGui::PushTextWrapPos(0);
-    ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "error: %s", scene_.error.c_str());
-    ImGui::PopTextWrapPos();
-    noteItem("error");
-  }
-  if (!message_.empty()) {
-    ImGui::TextDisabled("%s", message_.c_str());
-    noteItem("message");
-  }
   if (ImGui::BeginTabBar("##tabs")) {
     for (int i = 0; i < kTabCount; ++i) {
       const bool open = ImGui::BeginTabItem(kTabLabels[i], nullptr, selectTab_ == i ? ImGuiTabItemFlags_SetSelected : 0);
@@ -254,11 +244,23 @@ void ViewerApp::frame(int w, int h, bool sync) {
   ImDrawList* bg = ImGui::GetBackgroundDrawList();
   bg->AddRectFilled(ImVec2(view_.x0, view_.y0), ImVec2(view_.x1, view_.y1), IM_COL32(0, 0, 0, 255));
   noteRect("image", texture_.draw(bg, view_));
+  // Status lines at the foot of the view (they never move the panels' layout).
+  float y = view_.y1 - 18;
+  const float wrap = view_.x1 - view_.x0 - 12;
+  auto status = [&](const std::string& text, ImU32 colour, const char* widget) {
+    const ImVec2 size = ImGui::CalcTextSize(text.c_str(), nullptr, false, wrap);
+    y -= size.y - ImGui::GetTextLineHeight();
+    bg->AddText(ImGui::GetFont(), ImGui::GetFontSize(), ImVec2(view_.x0 + 6, y), colour, text.c_str(), nullptr, wrap);
+    noteRect(widget, {view_.x0 + 6, y, view_.x0 + 6 + size.x, y + size.y});
+    y -= ImGui::GetTextLineHeightWithSpacing();
+  };
+  if (!scene_.error.empty()) status("error: " + scene_.error, IM_COL32(255, 100, 100, 255), "error");
+  if (!message_.empty()) status(message_, IM_COL32(200, 200, 200, 255), "message");
   if (isPlaying_ || recording_) {
     char line[96];
     if (isPlaying_) std::snprintf(line, sizeof line, "playing path %zu / %zu", playFrame_, playing_.frames.size());
     else std::snprintf(line, sizeof line, "recording %zu", recorded_.frames.size());
-    bg->AddText(ImVec2(view_.x0 + 6, view_.y1 - 18), IM_COL32(240, 90, 90, 255), line);
+    status(line, IM_COL32(240, 90, 90, 255), "path");
   }
   if (screenshotRequest_ == "*") {
     namespace fs = std::filesystem;

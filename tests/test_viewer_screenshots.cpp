@@ -1,0 +1,235 @@
+// Screenshot tests of `tcvol view --headless` (OSMesa): the default scene against a golden
+// image, and scripted input driving the panels as a user would. Every run writes its
+// screenshot, state JSON and log into the test output folder; a failed image comparison
+// adds the golden and a diff there. Golden images change only by scripts/update-golden.sh.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <glm/vec2.hpp>
+#include <nlohmann/json.hpp>
+
+#include "app/camera_path.h"
+#include "renderer/image.h"
+#include "tests/test_util.h"
+
+namespace tcvol {
+namespace {
+
+#ifndef TCVOL_HAVE_UI
+TEST(ViewerScreenshot, Skipped) { GTEST_SKIP() << "built without the viewer (TCVOL_BUILD_UI=OFF)"; }
+#else
+
+namespace fs = std::filesystem;
+
+// The size every screenshot test uses (and scripts/update-golden.sh): small and quick.
+constexpr const char* kSize = "480x320";
+
+struct ViewRun {
+  int rc = -1;
+  Image shot;
+  nlohmann::json state;
+  std::string log;
+};
+
+std::string readText(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Runs the viewer headless with `events` (may be empty) and extra arguments.
+ViewRun runView(const std::string& name, const std::string& events, const std::string& extra = "") {
+  const fs::path dir = test::outputDir();
+  const fs::path png = dir / (name + ".png"), state = dir / (name + ".json"), log = dir / (name + ".log");
+  fs::remove(png);
+  fs::remove(state);
+  std::string cmd = std::string("'") + TCVOL_BINARY + "' view --headless --size " + kSize + " --screenshot '" +
+                    png.string() + "' --state '" + state.string() + "' " + extra;
+  if (!events.empty()) {
+    const fs::path ev = dir / (name + ".events");
+    std::ofstream(ev) << events;
+    cmd += " --events '" + ev.string() + "'";
+  }
+  cmd += " > '" + log.string() + "' 2>&1";
+  ViewRun r;
+  const int status = std::system(cmd.c_str());
+  r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.log = readText(log);
+  if (r.rc == 0) {
+    r.shot = readPng(png.string());
+    r.state = nlohmann::json::parse(readText(state));
+  }
+  return r;
+}
+
+Image crop(const Image& img, const nlohmann::json& rect) {
+  const int x0 = static_cast<int>(std::ceil(rect[0].get<double>())), y0 = static_cast<int>(std::ceil(rect[1].get<double>()));
+  const int x1 = std::min(img.width, static_cast<int>(rect[2].get<double>()));
+  const int y1 = std::min(img.height, static_cast<int>(rect[3].get<double>()));
+  Image out(std::max(0, x1 - x0), std::max(0, y1 - y0));
+  for (int y = 0; y < out.height; ++y)
+    for (int x = 0; x < out.width; ++x)
+      for (int c = 0; c < 4; ++c) out.pixel(x, y)[c] = img.pixel(x0 + x, y0 + y)[c];
+  return out;
+}
+
+// Brightness-weighted centre of an image.
+glm::dvec2 centroid(const Image& img) {
+  double sx = 0, sy = 0, sw = 0;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) {
+      const float* p = img.pixel(x, y);
+      const double w = p[0] + p[1] + p[2];
+      sx += w * x;
+      sy += w * y;
+      sw += w;
+    }
+  return sw > 0 ? glm::dvec2(sx / sw, sy / sw) : glm::dvec2(-1, -1);
+}
+
+ViewRun defaultRun(const std::string& name) { return runView(name, "", "--frames 3"); }
+
+TEST(ViewerScreenshot, DefaultSceneMatchesGolden) {
+  const ViewRun r = defaultRun("view-default");
+  ASSERT_EQ(r.rc, 0) << r.log;
+  const fs::path golden = fs::path(TCVOL_ASSET_DIR) / "golden" / "view-default.png";
+  ASSERT_TRUE(fs::exists(golden)) << golden << " is missing: run scripts/update-golden.sh";
+  const Image ref = readPng(golden.string());
+  ASSERT_EQ(r.shot.width, ref.width);
+  ASSERT_EQ(r.shot.height, ref.height);
+  // Same machine, same Mesa: identical; elsewhere font rasterisation may differ a little.
+  EXPECT_TRUE(test::psnrAtLeast(r.shot, ref, 35.0, "view-default-vs-golden"));
+  EXPECT_EQ(r.state["volume"], "builtin:efield");
+  EXPECT_EQ(r.state["error"], "");
+}
+
+TEST(ViewerScreenshot, TrackerPadDragMovesTheVolume) {
+  const ViewRun base = defaultRun("view-pad-base");
+  // Press the pad's centre, drag right and up: the tracker's x, y become about 0.6, 0.4.
+  const ViewRun r = runView("view-pad-drag", "2 drag @tracker.pad 0.5 0.5 0.8 0.3 6\n");
+  ASSERT_EQ(base.rc, 0) << base.log;
+  ASSERT_EQ(r.rc, 0) << r.log;
+  EXPECT_NEAR(r.state["tracker"]["x"].get<double>(), 0.6, 0.02);
+  EXPECT_NEAR(r.state["tracker"]["y"].get<double>(), 0.4, 0.02);
+  const int w = r.state["settings"]["width"], h = r.state["settings"]["height"];
+  EXPECT_NEAR(r.state["camera"]["pan_x"].get<double>(), 0.6 * w / 2, 0.02 * w);
+  EXPECT_NEAR(r.state["camera"]["pan_y"].get<double>(), -0.4 * h / 2, 0.02 * h);
+  // The volume's image moved right and up by about that many pixels.
+  const glm::dvec2 c0 = centroid(crop(base.shot, base.state["widgets"]["image"]));
+  const glm::dvec2 c1 = centroid(crop(r.shot, r.state["widgets"]["image"]));
+  EXPECT_GT(c1.x - c0.x, 0.6 * w / 2 * 0.6) << "image centroid " << c0.x << " -> " << c1.x;
+  EXPECT_LT(c1.y - c0.y, -0.4 * h / 2 * 0.6) << "image centroid " << c0.y << " -> " << c1.y;
+}
+
+TEST(ViewerScreenshot, BudgetSliderChangesTheShownBudget) {
+  const std::string open = "2 click @tab.budget 0.5 0.5\n";
+  const ViewRun base = runView("view-budget-base", open + "8 move 0 0\n");
+  const ViewRun r = runView("view-budget-drag", open + "6 drag @budget.slider 0.05 0.5 0.3 0.5 4\n");
+  ASSERT_EQ(base.rc, 0) << base.log;
+  ASSERT_EQ(r.rc, 0) << r.log;
+  EXPECT_DOUBLE_EQ(base.state["settings"]["budget_ms"].get<double>(), 33);
+  const double budget = r.state["settings"]["budget_ms"];
+  EXPECT_NE(budget, 33);
+  EXPECT_GE(budget, 1);
+  EXPECT_LE(budget, 200);
+  // What the panel prints as the budget is not what it printed before.
+  ASSERT_TRUE(r.state["widgets"].contains("budget.value"));
+  const Image a = crop(base.shot, base.state["widgets"]["budget.value"]), b = crop(r.shot, r.state["widgets"]["budget.value"]);
+  EXPECT_FALSE(test::identical(a, b)) << "the shown budget did not change";
+}
+
+TEST(ViewerScreenshot, BadFileShowsTheErrorAndKeepsTheVolume) {
+  const fs::path bad = test::outputDir() / "not-a-volume.nrrd";
+  std::ofstream(bad) << "this is not a volume\n";
+  const ViewRun base = defaultRun("view-bad-base");
+  const ViewRun r = runView("view-bad-file", "2 click @tab.data 0.5 0.5\n5 click @data.path 0.5 0.5\n9 type \"" +
+                                             bad.string() + "\"\n10 key enter\n14 move 0 0\n");
+  ASSERT_EQ(base.rc, 0) << base.log;
+  ASSERT_EQ(r.rc, 0) << r.log;
+  const std::string err = r.state["error"];
+  EXPECT_NE(err.find(bad.string()), std::string::npos) << err;
+  EXPECT_EQ(r.state["volume"], "builtin:efield");
+  // The error is drawn (red text where the widget says) and the old volume still shows.
+  ASSERT_TRUE(r.state["widgets"].contains("data.error"));
+  const Image e = crop(r.shot, r.state["widgets"]["data.error"]);
+  int red = 0;
+  for (int i = 0; i < e.width * e.height; ++i)
+    if (e.rgba[i * 4] > 0.8f && e.rgba[i * 4 + 1] < 0.6f) ++red;
+  EXPECT_GT(red, 20) << "no red error text";
+  // The old volume still shows: the image above the status line at the view's foot is the
+  // default scene's.
+  ASSERT_TRUE(r.state["widgets"].contains("error"));
+  nlohmann::json above = r.state["widgets"]["image"];
+  above[3] = std::min(above[3].get<double>(), r.state["widgets"]["error"][1].get<double>() - 2);
+  EXPECT_TRUE(test::psnrAtLeast(crop(r.shot, above), crop(base.shot, above), 40.0, "view-bad-file-image"));
+}
+
+TEST(ViewerScreenshot, TfEditorClickAddsAPointAndChangesTheImage) {
+  const ViewRun base = defaultRun("view-tf-base");
+  const ViewRun r = runView("view-tf-click", "2 click @tab.tf 0.5 0.5\n6 click @tf.canvas 0.55 0.1\n10 move 0 0\n");
+  ASSERT_EQ(base.rc, 0) << base.log;
+  ASSERT_EQ(r.rc, 0) << r.log;
+  ASSERT_EQ(r.state["tf"].size(), base.state["tf"].size() + 1);
+  bool found = false;
+  for (auto& p : r.state["tf"])
+    if (std::abs(p[0].get<double>() - 0.55) < 0.01 && std::abs(p[4].get<double>() - 0.9) < 0.02) found = true;
+  EXPECT_TRUE(found) << r.state["tf"].dump();
+  const Image a = crop(base.shot, base.state["widgets"]["image"]), b = crop(r.shot, r.state["widgets"]["image"]);
+  EXPECT_FALSE(test::identical(a, b)) << "a new opaque point did not change the image";
+}
+
+TEST(ViewerScreenshot, MouseInTheViewRotatesAndZooms) {
+  // A left drag to the right turns the volume's front to the right: azimuth goes negative.
+  const ViewRun r = runView("view-mouse", "2 drag @view 0.5 0.5 0.7 0.5 5\n12 move @view 0.5 0.5\n13 wheel 2\n");
+  ASSERT_EQ(r.rc, 0) << r.log;
+  EXPECT_LT(r.state["base_camera"]["azimuth"].get<double>(), -5);
+  EXPECT_NEAR(r.state["base_camera"]["elevation"].get<double>(), 0, 1);
+  EXPECT_NEAR(r.state["base_camera"]["zoom"].get<double>(), 1.21, 1e-6);
+}
+
+TEST(ViewerScreenshot, CameraPathPlaysAndRecords) {
+  const fs::path rec = test::outputDir() / "view-played.path";
+  fs::remove(rec);
+  const fs::path orbit = fs::path(TCVOL_ASSET_DIR) / "paths" / "orbit.path";
+  const ViewRun r = runView("view-path", "", "--frames 6 --play '" + orbit.string() + "' --record '" + rec.string() + "'");
+  ASSERT_EQ(r.rc, 0) << r.log;
+  const CameraPath played = CameraPath::load(rec.string()), source = CameraPath::load(orbit.string());
+  ASSERT_EQ(played.frames.size(), 6u);
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_NEAR(played.frames[i].azimuth, source.frames[i].azimuth, 1e-4);
+    EXPECT_NEAR(played.frames[i].elevation, source.frames[i].elevation, 1e-4);
+  }
+}
+
+TEST(ViewerScreenshot, BadEventsFileFailsWithItsLine) {
+  const ViewRun r = runView("view-bad-events", "2 click @tab.tracker 0.5 0.5\n3 fly away\n");
+  EXPECT_NE(r.rc, 0);
+  EXPECT_NE(r.log.find(":2: unknown action 'fly'"), std::string::npos) << r.log;
+  const ViewRun hidden = runView("view-hidden-widget", "2 click @tf.canvas 0.5 0.5\n");
+  EXPECT_NE(hidden.rc, 0);
+  EXPECT_NE(hidden.log.find("widget 'tf.canvas' is not on screen"), std::string::npos) << hidden.log;
+}
+
+TEST(ViewerScreenshot, NoDisplayFallsBackToAHeadlessScreenshot) {
+  const fs::path dir = test::outputDir() / "no-display";
+  fs::create_directories(dir);
+  fs::remove(dir / "tcvol-view.png");
+  const std::string cmd = "cd '" + dir.string() + "' && env -u DISPLAY -u WAYLAND_DISPLAY '" + TCVOL_BINARY +
+                          "' view --size 320x240 > out.log 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << readText(dir / "out.log");
+  EXPECT_NE(readText(dir / "out.log").find("no display"), std::string::npos);
+  const Image img = readPng((dir / "tcvol-view.png").string());
+  EXPECT_EQ(img.width, 320);
+  EXPECT_EQ(img.height, 240);
+}
+
+#endif
+
+}  // namespace
+}  // namespace tcvol
