@@ -140,7 +140,9 @@ bool DrawTfEditor(TfEditorState& st, TransferFunction& tf, const std::vector<dou
     }
     noteItem("tf.point.delete");
   } else {
-    ImGui::TextDisabled("click: add, drag: move, right-click: delete");
+    ImGui::PushTextWrapPos(0);
+    ImGui::TextDisabled("click: add a point, drag: move it, right-click: delete it");
+    ImGui::PopTextWrapPos();
   }
 
   // Presets: take their colours (keeping our opacities) or the whole function.

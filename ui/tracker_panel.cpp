@@ -88,10 +88,10 @@ bool drawBall(TrackerPanelState& st, TrackerPose& pose, float d) {
 
 bool DrawTrackerPanel(TrackerPanelState& st, TrackerPose& pose) {
   bool changed = drawPad(pose);
-  ImGui::SetNextItemWidth(-40);
+  ImGui::SetNextItemWidth(-1);
   double z = pose.z;
   const double lo = -1, hi = 1;
-  if (ImGui::SliderScalar("z##slider", ImGuiDataType_Double, &z, &lo, &hi, "z %.2f")) {
+  if (ImGui::SliderScalar("##zslider", ImGuiDataType_Double, &z, &lo, &hi, "z (toward you) %.2f")) {
     pose.z = z;
     changed = true;
   }

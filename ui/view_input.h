@@ -11,9 +11,9 @@ struct ViewInputState {
   int dragButton = -1;  // the button of the drag in progress, -1: none
 };
 
-// `view`: the view's rectangle in window pixels; `renderW` pixels of the image span the
-// width `imageW` on screen (pan is in image pixels). Returns true when `base` changed;
-// sets `reset` on a double-click.
+// `view`: the view's rectangle in window pixels; `imageScale`: image pixels per screen
+// pixel (pan is in image pixels). Returns true when `base` changed; sets `reset` on a
+// double-click.
 bool HandleViewInput(ViewInputState& st, CameraParams& base, const TrackerPose& pose, const WidgetRect& view,
                      double imageScale, bool& reset);
 
