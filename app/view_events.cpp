@@ -189,10 +189,17 @@ ViewScript ViewScript::parse(std::istream& input, const std::string& source) {
       if (!(r.in >> std::quoted(s)) || s.empty())
         r.fail(action == "type" ? "expected \"TEXT\"" : "expected a file name");
       add(frame, action == "type" ? ViewEvent::Kind::Text : ViewEvent::Kind::Screenshot).text = s;
+    } else if (action == "resize") {
+      const double w = r.number("W"), h = r.number("H");
+      if (w < 64 || h < 64 || w > 16384 || h > 16384 || w != static_cast<int>(w) || h != static_cast<int>(h))
+        r.fail("resize W H needs integers in [64, 16384]");
+      ViewEvent& e = add(frame, ViewEvent::Kind::Resize);
+      e.width = static_cast<int>(w);
+      e.height = static_cast<int>(h);
     } else if (action == "quit") {
       add(frame, ViewEvent::Kind::Quit);
     } else {
-      r.fail("unknown action '" + action + "' (move down up click dclick drag wheel key type screenshot quit)");
+      r.fail("unknown action '" + action + "' (move down up click dclick drag wheel key type screenshot quit resize)");
     }
     r.end();
   }

@@ -68,6 +68,14 @@ TEST(ViewEvents, KeysTextWheelScreenshotQuit) {
   EXPECT_EQ(s.events[5].kind, K::Quit);
 }
 
+TEST(ViewEvents, Resize) {
+  const ViewScript s = parse("4 resize 640 480\n");
+  ASSERT_EQ(s.events.size(), 1u);
+  EXPECT_EQ(s.events[0].kind, K::Resize);
+  EXPECT_EQ(s.events[0].width, 640);
+  EXPECT_EQ(s.events[0].height, 480);
+}
+
 TEST(ViewEvents, SortedByFrameStableWithinAFrame) {
   const ViewScript s = parse("9 quit\n1 move 1 1\n1 down\n");
   ASSERT_EQ(s.events.size(), 3u);
@@ -88,7 +96,7 @@ TEST(ViewEvents, KeyNames) {
 TEST(ViewEvents, ErrorsNameTheLine) {
   for (const char* bad : {"x move 1 1", "-1 quit", "1.5 quit", "1 jump", "1 move 1", "1 move @ 0 0", "1 move @w 0",
                           "1 key nokey", "1 key meta+a", "1 type", "1 drag 0 0 1", "1 drag 0 0 1 1 0", "1 quit now",
-                          "1 click sideways 0 0"}) {
+                          "1 click sideways 0 0", "1 resize 10 10", "1 resize 640"}) {
     try {
       parse(std::string("1 quit\n") + bad + "\n");
       ADD_FAILURE() << "accepted '" << bad << "'";

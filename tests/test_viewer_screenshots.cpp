@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/camera_path.h"
+#include "renderer/transfer_function.h"
 #include "renderer/image.h"
 #include "tests/test_util.h"
 
@@ -191,6 +192,51 @@ TEST(ViewerScreenshot, MouseInTheViewRotatesAndZooms) {
   EXPECT_LT(r.state["base_camera"]["azimuth"].get<double>(), -5);
   EXPECT_NEAR(r.state["base_camera"]["elevation"].get<double>(), 0, 1);
   EXPECT_NEAR(r.state["base_camera"]["zoom"].get<double>(), 1.21, 1e-6);
+}
+
+TEST(ViewerScreenshot, TfEditorSavesWhatItShows) {
+  const fs::path file = test::outputDir() / "view-saved.tf";
+  fs::remove(file);
+  const ViewRun r = runView("view-tf-save", "2 click @tab.tf 0.5 0.5\n6 click @tf.canvas 0.3 0.5\n10 click @tf.path 0.5 0.5\n"
+                                            "13 key ctrl+a\n15 type \"" + file.string() + "\"\n16 click @tf.save 0.5 0.5\n20 move 0 0\n");
+  ASSERT_EQ(r.rc, 0) << r.log;
+  const TransferFunction saved = TransferFunction::load(file.string());
+  ASSERT_EQ(saved.points().size(), r.state["tf"].size());
+  for (std::size_t i = 0; i < saved.points().size(); ++i) {
+    EXPECT_NEAR(saved.points()[i].v, r.state["tf"][i][0].get<double>(), 1e-5);
+    EXPECT_NEAR(saved.points()[i].a, r.state["tf"][i][4].get<double>(), 1e-5);
+  }
+}
+
+TEST(ViewerScreenshot, ResizeChangesTheRenderSize) {
+  const ViewRun r = runView("view-resize", "3 resize 400 300\n6 move 0 0\n");
+  ASSERT_EQ(r.rc, 0) << r.log;
+  EXPECT_EQ(r.shot.width, 400);
+  EXPECT_EQ(r.shot.height, 300);
+  // The panels take half of a narrow window; the image is the rest at render scale 1.
+  EXPECT_EQ(r.state["settings"]["width"], 200);
+  EXPECT_EQ(r.state["settings"]["height"], 300);
+  EXPECT_EQ(r.state["last_frame"]["cast_pixels"].get<double>() > 0, true);
+  const ViewRun scaled = runView("view-render-scale", "", "--frames 2 --render-scale 0.5");
+  ASSERT_EQ(scaled.rc, 0) << scaled.log;
+  EXPECT_EQ(scaled.state["settings"]["width"], 120);  // (480 - 240) / 2
+  EXPECT_EQ(scaled.state["settings"]["height"], 160);
+}
+
+TEST(ViewerScreenshot, StereoKeysSwitchTheMode) {
+  const ViewRun r = runView("view-stereo", "2 move @view 0.5 0.5\n3 key 3\n6 move 0 0\n");
+  ASSERT_EQ(r.rc, 0) << r.log;
+  EXPECT_EQ(r.state["settings"]["stereo"], "side-by-side");
+  // Two half-width views: something bright in each half of the image.
+  const Image img = crop(r.shot, r.state["widgets"]["image"]);
+  double left = 0, right = 0;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) (x < img.width / 2 ? left : right) += img.pixel(x, y)[0] + img.pixel(x, y)[2];
+  EXPECT_GT(left, 20);
+  EXPECT_GT(right, 20);
+  EXPECT_NEAR(left / right, 1, 0.3);
+  const glm::dvec2 c = centroid(img);
+  EXPECT_NEAR(c.x, img.width / 2.0, img.width * 0.1);
 }
 
 TEST(ViewerScreenshot, CameraPathPlaysAndRecords) {

@@ -56,6 +56,15 @@ OffscreenContext::OffscreenContext(int width, int height) : width_(width), heigh
   }
 }
 
+void OffscreenContext::resize(int width, int height) {
+  std::vector<std::uint8_t> buffer(static_cast<std::size_t>(width) * height * 4, 0);
+  if (!osmesa().makeCurrent(static_cast<OSMesaContext>(ctx_), buffer.data(), GL_UNSIGNED_BYTE, width, height))
+    throw Error("OSMesa could not resize its buffer to " + std::to_string(width) + "x" + std::to_string(height));
+  buffer_.swap(buffer);
+  width_ = width;
+  height_ = height;
+}
+
 OffscreenContext::~OffscreenContext() {
   if (!ctx_) return;
   osmesa().makeCurrent(nullptr, nullptr, 0, 0, 0);  // release the framebuffer before the context

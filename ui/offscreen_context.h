@@ -15,6 +15,8 @@ class OffscreenContext {
   OffscreenContext(const OffscreenContext&) = delete;
   OffscreenContext& operator=(const OffscreenContext&) = delete;
 
+  // A new colour buffer of w x h (the "window" was resized).
+  void resize(int width, int height);
   int width() const { return width_; }
   int height() const { return height_; }
   // For gl::load: OSMesaGetProcAddress of the opened library.

@@ -42,6 +42,10 @@ ScriptPlayer::Actions ScriptPlayer::apply(ImGuiIO& io, int frame, const WidgetRe
       case ViewEvent::Kind::Text: io.AddInputCharactersUTF8(e.text.c_str()); break;
       case ViewEvent::Kind::Screenshot: act.screenshots.push_back(e.text); break;
       case ViewEvent::Kind::Quit: act.quit = true; break;
+      case ViewEvent::Kind::Resize:
+        act.width = e.width;
+        act.height = e.height;
+        break;
     }
   }
   // The scripted state holds across frames (the GLFW backend rewrites io every frame).

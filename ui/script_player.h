@@ -20,6 +20,7 @@ class ScriptPlayer {
   struct Actions {
     std::vector<std::string> screenshots;
     bool quit = false;
+    int width = 0, height = 0;  // a resize asked for (0: none)
   };
   // Applies the events of `frame`; widget positions use `rects` from the frame before.
   // Throws Error for a widget that was not drawn.

@@ -74,10 +74,13 @@ struct Session {
     if (!o.events.empty()) script = ScriptPlayer(ViewScript::load(o.events));
   }
 
-  // Applies the script for frame f; returns the screenshots it asks for at the frame's end.
-  std::vector<std::string> input(int f) {
+  // Applies the script for frame f: the screenshots it asks for at the frame's end go to
+  // `shots`, a resize to `resize` (called before the frame is laid out).
+  template <class Resize>
+  std::vector<std::string> input(int f, Resize&& resize) {
     ScriptPlayer::Actions act = script.apply(ImGui::GetIO(), f, app.rects());
     if (act.quit) app.requestQuit();
+    if (act.width > 0) resize(act.width, act.height);
     return act.screenshots;
   }
   bool done(int f) const { return app.quitRequested() || (frames > 0 && f >= frames); }
@@ -95,7 +98,7 @@ struct Session {
 };
 
 int runHeadless(const ViewOptions& opt) {
-  const int w = opt.windowWidth, h = opt.windowHeight;
+  int w = opt.windowWidth, h = opt.windowHeight;
   ui::OffscreenContext ctx(w, h);
   gl::load(&ui::OffscreenContext::getProc);
   IMGUI_CHECKVERSION();
@@ -113,7 +116,12 @@ int runHeadless(const ViewOptions& opt) {
       Session s(opt);
       if (s.frames == 0) s.frames = std::max(s.script.lastFrame() + 2, 2);
       for (; !s.done(f); ++f) {
-        std::vector<std::string> shots = s.input(f);
+        std::vector<std::string> shots = s.input(f, [&](int nw, int nh) {
+          ctx.resize(nw, nh);
+          w = nw;
+          h = nh;
+          io.DisplaySize = ImVec2(static_cast<float>(w), static_cast<float>(h));
+        });
         ImGui_ImplOpenGL3_NewFrame();
         ImGui::NewFrame();
         s.app.frame(w, h, true);
@@ -172,7 +180,8 @@ int runWindow(const ViewOptions& opt) {
         }
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplGlfw_NewFrame();
-        std::vector<std::string> shots = s.input(f);
+        // A scripted resize shows from the next frame on (the window system answers later).
+        std::vector<std::string> shots = s.input(f, [&](int nw, int nh) { glfwSetWindowSize(window, nw, nh); });
         ImGui::NewFrame();
         int w = 0, h = 0;
         glfwGetWindowSize(window, &w, &h);

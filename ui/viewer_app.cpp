@@ -216,6 +216,8 @@ void ViewerApp::submit(bool sync) {
 
 void ViewerApp::frame(int w, int h, bool sync) {
   beginWidgetFrame(&rects_);
+  windowW_ = w;
+  windowH_ = h;
   pollWorker();
   const float side = showPanels_ ? std::min(290.f, std::floor(0.5f * w)) : 0.f;
   view_ = {side, 0, static_cast<float>(w), static_cast<float>(h)};
@@ -285,6 +287,7 @@ void ViewerApp::finish() {
 void ViewerApp::writeState(const std::string& path, int frames) const {
   nlohmann::json j;
   j["frames"] = frames;
+  j["window"] = {windowW_, windowH_};
   j["volume"] = scene_.spec;
   j["dims"] = {scene_.nx, scene_.ny, scene_.nz};
   j["error"] = scene_.error;

@@ -59,7 +59,7 @@ class ViewerApp {
   bool opening_ = false;
   SceneInfo scene_;
   double renderScale_ = 1;
-  int renderW_ = 0, renderH_ = 0;
+  int renderW_ = 0, renderH_ = 0, windowW_ = 0, windowH_ = 0;
   WidgetRect view_;
 
   TrackerPanelState trackerPanel_;
