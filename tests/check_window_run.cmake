@@ -1,5 +1,5 @@
 # Runs `tcvol view` in an Xvfb window for FRAMES frames of EVENTS; checks the exit status,
-# the screenshot and the frame count in the state file.
+# the screenshot, the frame count, a resize and an open in the state file.
 file(MAKE_DIRECTORY ${OUT})
 file(REMOVE ${OUT}/window.png ${OUT}/window.json)
 execute_process(
@@ -19,6 +19,13 @@ string(JSON frames GET "${state}" frames)
 string(JSON volume GET "${state}" volume)
 if(NOT frames EQUAL ${FRAMES})
   message(FATAL_ERROR "ran ${frames} frames, expected ${FRAMES}")
+endif()
+string(JSON winW GET "${state}" window 0)
+string(JSON winH GET "${state}" window 1)
+string(JSON viewX1 GET "${state}" widgets view 2)
+string(JSON viewY1 GET "${state}" widgets view 3)
+if(NOT winW EQUAL 720 OR NOT winH EQUAL 450 OR NOT viewX1 EQUAL 720 OR NOT viewY1 EQUAL 450)
+  message(FATAL_ERROR "the scripted resize to 720x450 did not reach the view (window ${winW}x${winH}, view to ${viewX1},${viewY1})")
 endif()
 if(NOT volume STREQUAL "builtin:spheres")
   message(FATAL_ERROR "the scripted open of builtin:spheres did not happen (volume ${volume})")

@@ -84,7 +84,7 @@ bool DrawBudgetPanel(BudgetPanelState& st, Settings& s, const FrameReport* last)
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   changed |= ImGui::SliderInt("threads", &s.threads, 0, cores, s.threads == 0 ? "all" : "%d");
   noteItem("budget.threads");
-  changed |= ImGui::SliderInt("level", &s.level, 0, 0);
+  ImGui::TextDisabled("level %d (the LOD hierarchy is not built yet)", s.level);
   ImGui::PopItemWidth();
   return changed;
 }
