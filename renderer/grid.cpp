@@ -1,5 +1,7 @@
 #include "renderer/grid.h"
 
+#include "renderer/gradient.h"
+
 namespace tcvol {
 
 Grid normalisedGrid(const Volume& vol) {
@@ -16,25 +18,8 @@ Grid normalisedGrid(const Volume& vol) {
 }
 
 std::vector<float> gradientField(const Grid& g) {
-  std::vector<float> out(g.voxelCount() * 3);
   const int n[3] = {g.nx, g.ny, g.nz};
-#pragma omp parallel for schedule(static)
-  for (int k = 0; k < g.nz; ++k)
-    for (int j = 0; j < g.ny; ++j)
-      for (int i = 0; i < g.nx; ++i) {
-        const int c[3] = {i, j, k};
-        float* o = &out[g.index(i, j, k) * 3];
-        for (int a = 0; a < 3; ++a) {
-          if (n[a] < 2) { o[a] = 0; continue; }
-          int lo[3] = {i, j, k}, hi[3] = {i, j, k};
-          double denom = 2 * g.spacing[a];
-          if (c[a] == 0) { hi[a] = 1; denom = g.spacing[a]; }
-          else if (c[a] == n[a] - 1) { lo[a] = n[a] - 2; denom = g.spacing[a]; }
-          else { lo[a] = c[a] - 1; hi[a] = c[a] + 1; }
-          o[a] = static_cast<float>((static_cast<double>(g.at(hi[0], hi[1], hi[2])) - g.at(lo[0], lo[1], lo[2])) / denom);
-        }
-      }
-  return out;
+  return centralDifferences(g.v, n, g.spacing);
 }
 
 std::vector<float> valueGradientField(const Grid& g) {

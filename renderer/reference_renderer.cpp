@@ -7,6 +7,7 @@
 #include <glm/geometric.hpp>
 
 #include "renderer/fast_renderer.h"
+#include "renderer/gradient.h"
 
 namespace tcvol {
 
@@ -61,24 +62,7 @@ FrameStats ReferenceRenderer::render(const Settings& s, const Camera& cam, const
   if (out.width != W || out.height != H) out = Image(W, H);
   const bool hasCells = n_[0] > 1 && n_[1] > 1 && n_[2] > 1;
   if (s.shading && grad_.empty() && hasCells) {
-    // Central differences at voxel centres, one-sided on the border (the contract, 3).
-    grad_.resize(v_.size() * 3);
-#pragma omp parallel for schedule(static)
-    for (int k = 0; k < n_[2]; ++k)
-      for (int j = 0; j < n_[1]; ++j)
-        for (int i = 0; i < n_[0]; ++i) {
-          const int c[3] = {i, j, k};
-          std::size_t idx = i + static_cast<std::size_t>(n_[0]) * (j + static_cast<std::size_t>(n_[1]) * k);
-          for (int a = 0; a < 3; ++a) {
-            int lo[3] = {i, j, k}, hi[3] = {i, j, k};
-            double denom = 2 * spacing_[a];
-            if (c[a] == 0) { hi[a] = 1; denom = spacing_[a]; }
-            else if (c[a] == n_[a] - 1) { lo[a] = n_[a] - 2; denom = spacing_[a]; }
-            else { lo[a] = c[a] - 1; hi[a] = c[a] + 1; }
-            auto at = [&](const int* q) { return v_[q[0] + static_cast<std::size_t>(n_[0]) * (q[1] + static_cast<std::size_t>(n_[1]) * q[2])]; };
-            grad_[idx * 3 + a] = (at(hi) - at(lo)) / denom;
-          }
-        }
+    grad_ = centralDifferences(v_, n_, spacing_);
   }
   const double L0 = std::min({spacing_.x, spacing_.y, spacing_.z});
   const double ratio = s.effectiveStep();
