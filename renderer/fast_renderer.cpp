@@ -37,7 +37,9 @@ FrameStats FastRenderer::render(const Settings& s, const Camera& cam, Image& out
   const Grid& g = *grid_;
   const double L0 = std::min({g.spacing.x, g.spacing.y, g.spacing.z});
   const double ratio = s.effectiveStep();
-  if (table_.stepRatio != ratio) table_.build(tf_, ratio);
+  // Opacity correction is relative to the original L0 (an LOD level's L0 is larger).
+  const double opacityRatio = g.opacityLength > 0 ? ratio * L0 / g.opacityLength : ratio;
+  if (table_.stepRatio != opacityRatio) table_.build(tf_, opacityRatio);
   if (s.shading && gradient_.empty()) gradient_ = gradientField(g);
 
   TraversalParams p;

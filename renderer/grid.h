@@ -15,6 +15,9 @@ struct Grid {
   int nx = 0, ny = 0, nz = 0;
   glm::dvec3 spacing{1, 1, 1};
   std::vector<float> v;  // x fastest
+  // The L0 that TF opacities refer to (rendering-model.md 2): an LOD level keeps the original
+  // volume's min spacing here, since its own voxels are larger. 0: this grid's min spacing.
+  double opacityLength = 0;
 
   std::size_t index(int i, int j, int k) const {
     return static_cast<std::size_t>(i) + static_cast<std::size_t>(nx) * (static_cast<std::size_t>(j) + static_cast<std::size_t>(ny) * k);
