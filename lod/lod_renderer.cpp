@@ -1,0 +1,137 @@
+#include "lod/lod_renderer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <string>
+
+#include <glm/geometric.hpp>
+
+#include "renderer/error.h"
+
+namespace tcvol {
+namespace {
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+}  // namespace
+
+Camera downsampledCamera(const Camera& full, double d) {
+  Camera c = full;
+  c.width = std::max(1, static_cast<int>(std::ceil(full.width / d - 1e-9)));
+  c.height = std::max(1, static_cast<int>(std::ceil(full.height / d - 1e-9)));
+  c.scale = full.scale * d;
+  // Full-image coordinate X (pixel x's centre at x + 0.5) maps to X / d in the coarse image.
+  c.panX = (full.width * 0.5 + full.panX) / d - c.width * 0.5;
+  c.panY = (full.height * 0.5 + full.panY) / d - c.height * 0.5;
+  return c;
+}
+
+Camera rowRangeCamera(const Camera& full, int y0, int y1) {
+  Camera c = full;
+  c.height = y1 - y0;
+  c.panY = full.panY + (full.height - c.height) * 0.5 - y0;
+  return c;
+}
+
+void upscaleBilinear(const Image& small, double d, int width, int height, Image& out) {
+  if (out.width != width || out.height != height) out = Image(width, height);
+  const int sw = small.width, sh = small.height;
+  // Per column: the two source columns and the weight, once.
+  std::vector<int> x0(width), x1(width);
+  std::vector<float> fx(width);
+  for (int x = 0; x < width; ++x) {
+    double u = std::clamp((x + 0.5) / d - 0.5, 0.0, static_cast<double>(sw - 1));
+    int i = std::min(static_cast<int>(u), sw - 1);
+    x0[x] = i;
+    x1[x] = std::min(i + 1, sw - 1);
+    fx[x] = static_cast<float>(u - i);
+  }
+#pragma omp parallel for schedule(static)
+  for (int y = 0; y < height; ++y) {
+    double v = std::clamp((y + 0.5) / d - 0.5, 0.0, static_cast<double>(sh - 1));
+    int j = std::min(static_cast<int>(v), sh - 1), j1 = std::min(j + 1, sh - 1);
+    float fy = static_cast<float>(v - j);
+    float* o = out.pixel(0, y);
+    for (int x = 0; x < width; ++x) {
+      const float *a = small.pixel(x0[x], j), *b = small.pixel(x1[x], j), *c = small.pixel(x0[x], j1),
+                  *e = small.pixel(x1[x], j1);
+      for (int ch = 0; ch < 4; ++ch) {
+        float top = a[ch] + fx[x] * (b[ch] - a[ch]), bot = c[ch] + fx[x] * (e[ch] - c[ch]);
+        o[4 * x + ch] = top + fy * (bot - top);
+      }
+    }
+  }
+}
+
+LodRenderer::LodRenderer(std::shared_ptr<const LodHierarchy> lod) : lod_(std::move(lod)) {
+  if (!lod_) throw Error("LodRenderer needs a hierarchy");
+  for (int l = 0; l < lod_->levelCount(); ++l) renderers_.push_back(std::make_unique<FastRenderer>(lod_->gridPtr(l)));
+}
+
+double LodRenderer::setTransferFunction(const TransferFunction& tf) {
+  double ms = 0;
+  for (auto& r : renderers_) ms += r->setTransferFunction(tf);
+  return ms;
+}
+
+std::vector<LevelInfo> LodRenderer::levelInfo() const {
+  std::vector<LevelInfo> out;
+  for (int l = 0; l < levelCount(); ++l) {
+    const Grid& g = lod_->grid(l);
+    LevelInfo li;
+    li.nx = g.nx;
+    li.ny = g.ny;
+    li.nz = g.nz;
+    li.spacingRatio = lod_->spacingRatio(l);
+    li.l0 = std::min({g.spacing.x, g.spacing.y, g.spacing.z});
+    const Grid& g0 = lod_->grid(0);
+    li.l0Original = std::min({g0.spacing.x, g0.spacing.y, g0.spacing.z});
+    li.diagonal = 2 * std::sqrt(glm::dot(lod_->halfExtent(), lod_->halfExtent()));
+    li.boundaryCells = renderers_[static_cast<std::size_t>(l)]->boundaryCells().cellCount;
+    out.push_back(li);
+  }
+  return out;
+}
+
+FrameStats LodRenderer::render(const LodFrame& f, Image& out) {
+  const auto t0 = Clock::now();
+  const Settings& s = f.settings;
+  if (s.level < 0 || s.level >= levelCount())
+    throw Error("level " + std::to_string(s.level) + " out of range: the hierarchy has levels 0.." +
+                std::to_string(levelCount() - 1));
+  if (!(f.downsample >= 1 && f.downsample <= 64)) throw Error("downsample must be in [1, 64]");
+  if (s.mode == RenderMode::Reference) throw Error("the LOD renderer runs the fast or brute-force path only");
+  FastRenderer& r = *renderers_[static_cast<std::size_t>(s.level)];
+  const Camera full = Camera::make(s.camera, lod_->halfExtent(), s.width, s.height);
+  if (out.width != s.width || out.height != s.height) out = Image(s.width, s.height);
+  FrameStats st;
+  if (!f.fullImage()) {
+    if (f.downsample != 1) throw Error("a row range needs downsample 1");
+    const int y0 = std::clamp(f.rowBegin, 0, s.height), y1 = std::clamp(f.rowEnd, 0, s.height);
+    if (y1 <= y0) throw Error("empty row range");
+    st = r.render(s, rowRangeCamera(full, y0, y1), small_);
+    std::copy(small_.rgba.begin(), small_.rgba.end(), out.rgba.begin() + static_cast<std::ptrdiff_t>(y0) * s.width * 4);
+  } else if (f.downsample == 1) {
+    st = r.render(s, full, out);
+  } else {
+    st = r.render(s, downsampledCamera(full, f.downsample), small_);
+    upscaleBilinear(small_, f.downsample, s.width, s.height, out);
+  }
+  st.boundaryCells = r.boundaryCells().cellCount;
+  st.level = s.level;
+  st.ms = msSince(t0);
+  return st;
+}
+
+std::size_t LodRenderer::memoryBytes() const {
+  std::size_t b = lod_->gridBytes();
+  for (auto& r : renderers_) {
+    const BoundaryCells& c = r->boundaryCells();
+    b += r->grid().cellCount() * 5 + c.runs.size() * sizeof(CellRun);
+    b += r->depth().zn.size() * 2 * sizeof(float);
+  }
+  b += small_.rgba.size() * sizeof(float);
+  return b;
+}
+
+}  // namespace tcvol

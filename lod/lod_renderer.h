@@ -1,0 +1,68 @@
+#pragma once
+// Renders one frame at any level of the hierarchy: one FastRenderer per level (boundary
+// cells rebuilt for every level when the TF changes), plus the two image-space knobs the
+// controller uses: a coarser image (rendered at W/d x H/d, upscaled bilinearly) and a range
+// of rows (the pieces of a progressive refinement).
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "lod/lod_hierarchy.h"
+#include "renderer/fast_renderer.h"
+
+namespace tcvol {
+
+// What one frame renders. settings.level picks the level; its step is in units of that
+// level's L0 (the world step grows with the level; opacities stay those of the original L0).
+struct LodFrame {
+  Settings settings;
+  double downsample = 1;         // image sample distance in pixels, >= 1: the VTK knob
+  int rowBegin = 0, rowEnd = 0;  // rows of the full image to render; rowEnd <= rowBegin: all
+  bool fullImage() const { return rowEnd <= rowBegin; }
+};
+
+// What the controller needs to know of a level.
+struct LevelInfo {
+  int nx = 0, ny = 0, nz = 0;
+  double spacingRatio = 1;          // to level 0
+  double l0 = 1;                    // the level's min spacing (world units)
+  double diagonal = 1;              // of the box spanned by the voxel centres (every level's)
+  double l0Original = 1;            // level 0's min spacing
+  std::uint64_t boundaryCells = 0;  // for the current TF
+};
+
+class LodRenderer {
+ public:
+  explicit LodRenderer(std::shared_ptr<const LodHierarchy> lod);
+
+  const LodHierarchy& hierarchy() const { return *lod_; }
+  int levelCount() const { return lod_->levelCount(); }
+  // Rebuilds the boundary cells of every level; returns the ms it took.
+  double setTransferFunction(const TransferFunction& tf);
+  std::vector<LevelInfo> levelInfo() const;
+
+  // Renders `f` into `out` (resized to settings.width x height when it is not that size).
+  // A row range writes only those rows and leaves the others as they were (needs downsample
+  // 1). FrameStats.ms covers the whole call (upscaling included); FrameStats.level is the level.
+  // Throws Error for a level out of range or a bad downsample / row range.
+  FrameStats render(const LodFrame& f, Image& out);
+
+  // Estimated bytes: the float fields of every level, each level's cell ranges (4 B a cell)
+  // and flags (1 B a cell), boundary-cell runs, and the scratch images.
+  std::size_t memoryBytes() const;
+
+ private:
+  std::shared_ptr<const LodHierarchy> lod_;
+  std::vector<std::unique_ptr<FastRenderer>> renderers_;
+  Image small_;  // the coarse image or the tile before it is placed
+};
+
+// The camera of the coarse image for `d` >= 1: ceil(W/d) x ceil(H/d) pixels, d times larger,
+// with the same centre, so that full-image pixel coordinate X maps to X / d.
+Camera downsampledCamera(const Camera& full, double d);
+// The camera of rows [y0, y1) of `full`: the same rays as those rows of the full image.
+Camera rowRangeCamera(const Camera& full, int y0, int y1);
+// Bilinear upscale of `small` (rendered with downsampledCamera(., d)) to W x H.
+void upscaleBilinear(const Image& small, double d, int width, int height, Image& out);
+
+}  // namespace tcvol

@@ -1,0 +1,173 @@
+// Rendering the levels: opacity refers to the original L0 at every level, coarse levels stay
+// close to the reference, coarse image sampling maps pixel centres right, row pieces compose
+// into exactly the full frame.
+#include <cmath>
+#include <memory>
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
+#include "io/builtin_datasets.h"
+#include "lod/lod_renderer.h"
+#include "renderer/error.h"
+#include "renderer/reference_renderer.h"
+#include "tests/test_util.h"
+
+using namespace tcvol;
+
+namespace {
+
+std::shared_ptr<LodHierarchy> hierarchyOf(const Volume& vol) {
+  return std::make_shared<LodHierarchy>(LodHierarchy::fromVolume(vol));
+}
+
+// A slab of constant value: every level holds the same constant, so a ray through it must
+// accumulate the same opacity 1 - (1 - a)^(length / L0) whatever the level's voxel size.
+TEST(LodRenderer, OpacityRefersToTheOriginalL0AtEveryLevel) {
+  auto g = std::make_shared<Grid>();
+  g->nx = g->ny = g->nz = 40;
+  g->v.assign(40 * 40 * 40, 0.5f);
+  auto lod = std::make_shared<LodHierarchy>(g);
+  ASSERT_GT(lod->levelCount(), 4);
+  LodRenderer r(lod);
+  r.setTransferFunction(TransferFunction({{0, 1, 1, 1, 0.05}, {1, 1, 1, 1, 0.05}}));
+  Settings s;
+  s.width = s.height = 9;
+  s.ert = 1;
+  s.camera.zoom = 4;  // the centre rays cross the whole slab along z
+  const double length = 39;  // world length of the centre ray inside the box
+  const double expected = 1 - std::pow(1 - 0.05, length);
+  for (int l : {0, 2, 4}) {
+    LodFrame f;
+    f.settings = s;
+    f.settings.level = l;
+    Image img;
+    r.render(f, img);
+    EXPECT_NEAR(img.pixel(4, 4)[3], expected, 5e-3) << "level " << l;
+  }
+}
+
+TEST(LodRenderer, CoarseLevelsStayCloseToTheReference) {
+  Volume vol = makeBuiltin("efield");
+  TransferFunction tf = TransferFunction::fromSpec("efield");
+  auto lod = hierarchyOf(vol);
+  LodRenderer r(lod);
+  r.setTransferFunction(tf);
+  Settings s;
+  s.width = s.height = 64;
+  s.camera = {30, 20, 0, 1, 0, 0};
+  Image ref;
+  Settings rs = s;
+  rs.mode = RenderMode::Reference;
+  ReferenceRenderer(vol).render(rs, Camera::make(rs.camera, vol.halfExtent(), 64, 64), tf, ref);
+  double last = 1e9;
+  for (int l : {0, 1, 3, 6}) {
+    LodFrame f;
+    f.settings = s;
+    f.settings.level = l;
+    Image img;
+    FrameStats st = r.render(f, img);
+    EXPECT_EQ(st.level, l);
+    const double psnr = compareImages(img, ref).psnr;
+    // Measured at 256^2: 61, 57, 43, 30 dB; the error grows with the level.
+    const double floorDb[] = {50, 45, 0, 36, 0, 0, 24};
+    EXPECT_TRUE(test::psnrAtLeast(img, ref, floorDb[l], "lod-efield-level" + std::to_string(l)));
+    EXPECT_LT(psnr, last + 0.5) << "level " << l;
+    last = psnr;
+  }
+}
+
+TEST(LodRenderer, DownsampledCameraMapsPixelCentres) {
+  Camera full = Camera::make({20, 10, 5, 1.3, 7, -3}, {10, 8, 6}, 101, 64);
+  for (double d : {1.5, 2.0, 3.0}) {
+    Camera c = downsampledCamera(full, d);
+    EXPECT_EQ(c.width, static_cast<int>(std::ceil(101 / d)));
+    EXPECT_GE(c.width * d, 101);
+    for (double xs : {0.5, 3.5, 10.5})
+      for (double ys : {0.5, 7.5}) {
+        glm::dvec3 a = c.rayOrigin(xs, ys), b = full.rayOrigin(xs * d, ys * d);
+        EXPECT_NEAR(glm::length(a - b), 0, 1e-9);
+      }
+  }
+  Camera rows = rowRangeCamera(full, 10, 30);
+  EXPECT_EQ(rows.height, 20);
+  EXPECT_NEAR(glm::length(rows.rayOrigin(5.5, 0.5) - full.rayOrigin(5.5, 10.5)), 0, 1e-12);
+}
+
+TEST(LodRenderer, RowPiecesComposeIntoTheFullFrame) {
+  Volume vol = makeBuiltin("spheres");
+  auto lod = hierarchyOf(vol);
+  LodRenderer r(lod);
+  r.setTransferFunction(TransferFunction::fromSpec("spheres"));
+  LodFrame f;
+  f.settings.width = 57;
+  f.settings.height = 43;
+  f.settings.camera = {33, 21, 7, 1.2, 2, -1};
+  f.settings.shading = true;
+  for (int level : {0, 2}) {
+    f.settings.level = level;
+    Image whole, pieces(57, 43);
+    r.render(f, whole);
+    for (auto [y0, y1] : {std::pair{0, 17}, {17, 18}, {18, 43}}) {
+      LodFrame p = f;
+      p.rowBegin = y0;
+      p.rowEnd = y1;
+      r.render(p, pieces);
+    }
+    EXPECT_TRUE(test::identical(whole, pieces)) << "level " << level;
+  }
+}
+
+TEST(LodRenderer, CoarseImageSamplingIsCloseOnSmoothData) {
+  Volume vol = makeBuiltin("efield");
+  auto lod = hierarchyOf(vol);
+  LodRenderer r(lod);
+  r.setTransferFunction(TransferFunction::fromSpec("efield"));
+  LodFrame f;
+  f.settings.width = f.settings.height = 128;
+  Image full, coarse;
+  r.render(f, full);
+  f.downsample = 2;
+  FrameStats st = r.render(f, coarse);
+  ASSERT_EQ(coarse.width, 128);
+  EXPECT_TRUE(test::psnrAtLeast(coarse, full, 40, "lod-downsample2"));
+  f.downsample = 1.5;
+  FrameStats st15 = r.render(f, coarse);
+  EXPECT_LT(st.castPixels, st15.castPixels);
+}
+
+TEST(LodRenderer, TransferFunctionReachesEveryLevel) {
+  Volume vol = makeBuiltin("marschner-lobb");
+  LodRenderer r(hierarchyOf(vol));
+  r.setTransferFunction(TransferFunction({{0, 0, 0, 0, 0}, {0.5, 0, 0, 0, 0}, {0.51, 1, 1, 1, 0.5}, {1, 1, 1, 1, 0.5}}));
+  auto a = r.levelInfo();
+  r.setTransferFunction(TransferFunction({{0, 0, 0, 0, 0}, {0.2, 0, 0, 0, 0}, {0.21, 1, 1, 1, 0.5}, {1, 1, 1, 1, 0.5}}));
+  auto b = r.levelInfo();
+  ASSERT_EQ(a.size(), b.size());
+  int differ = 0;
+  for (std::size_t l = 0; l < a.size(); ++l) differ += a[l].boundaryCells != b[l].boundaryCells;
+  EXPECT_GE(differ, static_cast<int>(a.size()) - 2);
+  EXPECT_GT(r.memoryBytes(), r.hierarchy().gridBytes());
+  EXPECT_DOUBLE_EQ(b.back().diagonal, b.front().diagonal);
+}
+
+TEST(LodRenderer, BadRequestsAreErrors) {
+  LodRenderer r(hierarchyOf(makeBuiltin("efield")));
+  LodFrame f;
+  f.settings.width = f.settings.height = 16;
+  Image img;
+  f.settings.level = r.levelCount();
+  EXPECT_THROW(r.render(f, img), Error);
+  f.settings.level = 0;
+  f.downsample = 0.5;
+  EXPECT_THROW(r.render(f, img), Error);
+  f.downsample = 2;
+  f.rowBegin = 0;
+  f.rowEnd = 4;
+  EXPECT_THROW(r.render(f, img), Error);
+  f.settings.mode = RenderMode::Reference;
+  f.rowEnd = 0;
+  EXPECT_THROW(r.render(f, img), Error);
+}
+
+}  // namespace
