@@ -36,20 +36,27 @@ FrameStats FastRenderer::render(const Settings& s, const Camera& cam, Image& out
   const int threads = resolveThreads(s.threads);
   const Grid& g = *grid_;
   const double L0 = std::min({g.spacing.x, g.spacing.y, g.spacing.z});
-  const double ratio = s.effectiveStep();
+  const SampleLattice lattice = chooseLattice(cam, g, s);
   // Opacity correction is relative to the original L0 (an LOD level's L0 is larger).
-  const double opacityRatio = g.opacityLength > 0 ? ratio * L0 / g.opacityLength : ratio;
-  if (table_.stepRatio != opacityRatio) table_.build(tf_, opacityRatio);
-  if (s.shading && gradient_.empty()) gradient_ = gradientField(g);
+  const double ratio = lattice.delta / (g.opacityLength > 0 ? g.opacityLength : L0);
+  if (table_.stepRatio != ratio) table_.build(tf_, ratio);
+  if (s.shading && valueGradient_.empty()) valueGradient_ = valueGradientField(g);
 
   TraversalParams p;
   p.grid = &g;
-  p.gradient = s.shading ? gradient_.data() : nullptr;
+  p.valueGradient = s.shading ? valueGradient_.data() : nullptr;
+  p.simd = s.simd;
   p.table = &table_;
   p.camera = cam;
-  p.delta = ratio * L0;
+  p.lattice = lattice;
   p.ert = static_cast<float>(s.ert);
   p.shading = s.shading;
+  p.adaptiveDepth = s.adaptiveDepth;
+  p.densityThreshold = static_cast<float>(s.densityThreshold);
+  p.imageRegion = s.mode == RenderMode::Fast ? s.imageRegion : 1;
+  p.colorThreshold = static_cast<float>(s.colorThreshold);
+  p.schedule = s.schedule;
+  p.nonEmpty = s.mode == RenderMode::Fast && s.emptySkip ? cells_.nonEmpty.data() : nullptr;
   std::copy(s.background, s.background + 3, p.background);
 
   const DepthBuffers* depth = nullptr;
