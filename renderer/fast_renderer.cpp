@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <string>
 
+#include "renderer/error.h"
 #include "renderer/traversal.h"
 
 namespace tcvol {
@@ -30,6 +32,28 @@ double FastRenderer::setTransferFunction(const TransferFunction& tf) {
 }
 
 FrameStats FastRenderer::render(const Settings& s, const Camera& cam, Image& out) {
+  auto t0 = Clock::now();
+  const DepthBuffers* depth = nullptr;
+  double projectionMs = 0;
+  if (s.mode == RenderMode::Fast) {
+    auto tp = Clock::now();
+    ProjectionTemplate tpl = ProjectionTemplate::build(cam, *grid_);
+    depth_.reset(cam.width, cam.height);
+    projectBoundaryCells(cells_, tpl, depth_, resolveThreads(s.threads));
+    projectionMs = msSince(tp);
+    depth = &depth_;
+  }
+  FrameStats st = traverse(s, cam, depth, out);
+  st.projectionMs = projectionMs;
+  if (depth) st.boundaryCells = cells_.cellCount;
+  st.ms = msSince(t0);
+  return st;
+}
+
+FrameStats FastRenderer::traverse(const Settings& s, const Camera& cam, const DepthBuffers* depth, Image& out) {
+  if (depth && (depth->width != cam.width || depth->height != cam.height))
+    throw Error("depth buffers of " + std::to_string(depth->width) + "x" + std::to_string(depth->height) +
+                " for a camera of " + std::to_string(cam.width) + "x" + std::to_string(cam.height));
   auto t0 = Clock::now();
   FrameStats st;
   st.level = s.level;
@@ -59,16 +83,6 @@ FrameStats FastRenderer::render(const Settings& s, const Camera& cam, Image& out
   p.nonEmpty = s.mode == RenderMode::Fast && s.emptySkip ? cells_.nonEmpty.data() : nullptr;
   std::copy(s.background, s.background + 3, p.background);
 
-  const DepthBuffers* depth = nullptr;
-  if (s.mode == RenderMode::Fast) {
-    auto tp = Clock::now();
-    ProjectionTemplate tpl = ProjectionTemplate::build(cam, g);
-    depth_.reset(cam.width, cam.height);
-    projectBoundaryCells(cells_, tpl, depth_, threads);
-    st.projectionMs = msSince(tp);
-    st.boundaryCells = cells_.cellCount;
-    depth = &depth_;
-  }
   auto tt = Clock::now();
   TraversalCounts c = traverseImage(p, depth, out, threads);
   st.traversalMs = msSince(tt);

@@ -32,6 +32,11 @@ class FastRenderer {
   // Renders with `cam` (made from the original volume's extent, which every level shares).
   // Uses s.mode (Fast or Brute), s.effectiveStep(), s.ert, s.shading, s.threads.
   FrameStats render(const Settings& s, const Camera& cam, Image& out);
+  // The traversal half of render(), through caller-made depth buffers of cam's size (nullptr:
+  // every pixel, brute force). For frames cut into pieces: project the boundary cells once
+  // (in parts if need be: projectBoundaryCells accumulates by min / max), then traverse row
+  // ranges with a camera of those rows and their rows of the depth buffers.
+  FrameStats traverse(const Settings& s, const Camera& cam, const DepthBuffers* depth, Image& out);
   // The depth buffers of the last fast frame (tests and the bench read them).
   const DepthBuffers& depth() const { return depth_; }
 
