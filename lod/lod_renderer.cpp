@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <string>
 
 #include <glm/geometric.hpp>
@@ -105,21 +106,93 @@ FrameStats LodRenderer::render(const LodFrame& f, Image& out) {
   const Camera full = Camera::make(s.camera, lod_->halfExtent(), s.width, s.height);
   if (out.width != s.width || out.height != s.height) out = Image(s.width, s.height);
   FrameStats st;
-  if (!f.fullImage()) {
-    if (f.downsample != 1) throw Error("a row range needs downsample 1");
-    const int y0 = std::clamp(f.rowBegin, 0, s.height), y1 = std::clamp(f.rowEnd, 0, s.height);
-    if (y1 <= y0) throw Error("empty row range");
-    st = r.render(s, rowRangeCamera(full, y0, y1), small_);
-    std::copy(small_.rgba.begin(), small_.rgba.end(), out.rgba.begin() + static_cast<std::ptrdiff_t>(y0) * s.width * 4);
+  if (f.piece) {
+    st = renderPiece(f, full, out);
   } else if (f.downsample == 1) {
     st = r.render(s, full, out);
   } else {
     st = r.render(s, downsampledCamera(full, f.downsample), small_);
     upscaleBilinear(small_, f.downsample, s.width, s.height, out);
   }
-  st.boundaryCells = r.boundaryCells().cellCount;
+  if (!f.piece) st.boundaryCells = r.boundaryCells().cellCount;
   st.level = s.level;
   st.ms = msSince(t0);
+  return st;
+}
+
+namespace {
+
+// Same frame: everything that changes the image or its depth buffers.
+bool sameFrame(const Settings& a, const Settings& b) {
+  const CameraParams &p = a.camera, &q = b.camera;
+  return a.level == b.level && a.width == b.width && a.height == b.height && a.mode == b.mode &&
+         p.azimuth == q.azimuth && p.elevation == q.elevation && p.roll == q.roll && p.zoom == q.zoom &&
+         p.panX == q.panX && p.panY == q.panY;
+}
+
+}  // namespace
+
+FrameStats LodRenderer::renderPiece(const LodFrame& f, const Camera& full, Image& out) {
+  const Settings& s = f.settings;
+  FastRenderer& r = *renderers_[static_cast<std::size_t>(s.level)];
+  if (f.downsample != 1) throw Error("a frame in pieces needs downsample 1");
+  const bool fast = s.mode == RenderMode::Fast;
+  FrameStats st;
+  if (f.projectEnd > f.projectBegin) {
+    if (!(f.projectBegin >= 0 && f.projectEnd <= 1)) throw Error("projection part outside [0, 1]");
+    if (f.projectBegin == 0) {
+      pieceSettings_ = s;
+      pieceStarted_ = true;
+      projected_ = 0;
+      pieceDepth_.reset(s.width, s.height);
+    } else if (!pieceStarted_ || !sameFrame(s, pieceSettings_) || f.projectBegin != projected_) {
+      throw Error("projection piece out of order or of another frame");
+    }
+    if (fast) {
+      const auto tp = Clock::now();
+      // The runs holding cells [begin, end) of the count, by cumulative cell count.
+      const BoundaryCells& all = r.boundaryCells();
+      const double total = static_cast<double>(all.cellCount);
+      const auto first = static_cast<std::uint64_t>(std::llround(f.projectBegin * total));
+      const auto last = static_cast<std::uint64_t>(std::llround(f.projectEnd * total));
+      BoundaryCells part;
+      std::uint64_t acc = 0;
+      for (const CellRun& run : all.runs) {
+        const std::uint64_t at = acc;
+        acc += static_cast<std::uint64_t>(run.count);
+        if (at >= first && at < last) {
+          part.runs.push_back(run);
+          part.cellCount += static_cast<std::uint64_t>(run.count);
+        }
+      }
+      projectBoundaryCells(part, ProjectionTemplate::build(full, r.grid()), pieceDepth_, resolveThreads(s.threads));
+      st.projectionMs = std::chrono::duration<double, std::milli>(Clock::now() - tp).count();
+      st.boundaryCells = part.cellCount;
+    }
+    projected_ = f.projectEnd;
+  }
+  if (f.rowEnd > f.rowBegin) {
+    if (!pieceStarted_ || !sameFrame(s, pieceSettings_) || projected_ < 1)
+      throw Error("rows of a frame whose projection is not complete");
+    const int y0 = std::clamp(f.rowBegin, 0, s.height), y1 = std::clamp(f.rowEnd, 0, s.height);
+    if (y1 <= y0) throw Error("empty row range");
+    const Camera rows = rowRangeCamera(full, y0, y1);
+    const DepthBuffers* depth = nullptr;
+    if (fast) {
+      rowDepth_.width = s.width;
+      rowDepth_.height = y1 - y0;
+      const std::size_t from = static_cast<std::size_t>(y0) * s.width, to = static_cast<std::size_t>(y1) * s.width;
+      rowDepth_.zn.assign(pieceDepth_.zn.begin() + static_cast<std::ptrdiff_t>(from), pieceDepth_.zn.begin() + static_cast<std::ptrdiff_t>(to));
+      rowDepth_.zf.assign(pieceDepth_.zf.begin() + static_cast<std::ptrdiff_t>(from), pieceDepth_.zf.begin() + static_cast<std::ptrdiff_t>(to));
+      depth = &rowDepth_;
+    }
+    FrameStats t = r.traverse(s, rows, depth, small_);
+    std::copy(small_.rgba.begin(), small_.rgba.end(), out.rgba.begin() + static_cast<std::ptrdiff_t>(y0) * s.width * 4);
+    st.traversalMs = t.traversalMs;
+    st.samples = t.samples;
+    st.castPixels = t.castPixels;
+    st.viablePixels = t.viablePixels;
+  }
   return st;
 }
 
@@ -130,7 +203,7 @@ std::size_t LodRenderer::memoryBytes() const {
     b += r->grid().cellCount() * 5 + c.runs.size() * sizeof(CellRun);
     b += r->depth().zn.size() * 2 * sizeof(float);
   }
-  b += small_.rgba.size() * sizeof(float);
+  b += small_.rgba.size() * sizeof(float) + (pieceDepth_.zn.size() + rowDepth_.zn.size()) * 2 * sizeof(float);
   return b;
 }
 

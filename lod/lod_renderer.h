@@ -14,11 +14,20 @@ namespace tcvol {
 
 // What one frame renders. settings.level picks the level; its step is in units of that
 // level's L0 (the world step grows with the level; opacities stay those of the original L0).
+//
+// A frame too slow for the budget can be cut into pieces (piece = true, downsample 1): each
+// piece projects the part [projectBegin, projectEnd) of the boundary cells (fractions of
+// their count) into the frame's depth buffers, which the renderer keeps between pieces, and
+// then casts the rows [rowBegin, rowEnd) of the full image (none if rowEnd <= rowBegin),
+// writing only those rows. The first piece has projectBegin 0; parts follow in order, and
+// rows need the whole projection done. Pieces compose into exactly the uncut frame.
 struct LodFrame {
   Settings settings;
-  double downsample = 1;         // image sample distance in pixels, >= 1: the VTK knob
-  int rowBegin = 0, rowEnd = 0;  // rows of the full image to render; rowEnd <= rowBegin: all
-  bool fullImage() const { return rowEnd <= rowBegin; }
+  double downsample = 1;  // image sample distance in pixels, >= 1: the VTK knob
+  bool piece = false;
+  double projectBegin = 0, projectEnd = 0;
+  int rowBegin = 0, rowEnd = 0;
+  bool fullImage() const { return !piece; }
 };
 
 // What the controller needs to know of a level.
@@ -42,9 +51,10 @@ class LodRenderer {
   std::vector<LevelInfo> levelInfo() const;
 
   // Renders `f` into `out` (resized to settings.width x height when it is not that size).
-  // A row range writes only those rows and leaves the others as they were (needs downsample
-  // 1). FrameStats.ms covers the whole call (upscaling included); FrameStats.level is the level.
-  // Throws Error for a level out of range or a bad downsample / row range.
+  // A piece writes only its rows and leaves the others as they were. FrameStats.ms covers the
+  // whole call (upscaling included); FrameStats.level is the level; a piece's boundaryCells
+  // are those it projected. Throws Error for a level out of range, a bad downsample, or a
+  // piece out of order or of another frame.
   FrameStats render(const LodFrame& f, Image& out);
 
   // Estimated bytes: the float fields of every level, each level's cell ranges (4 B a cell)
@@ -52,9 +62,16 @@ class LodRenderer {
   std::size_t memoryBytes() const;
 
  private:
+  FrameStats renderPiece(const LodFrame& f, const Camera& full, Image& out);
+
   std::shared_ptr<const LodHierarchy> lod_;
   std::vector<std::unique_ptr<FastRenderer>> renderers_;
-  Image small_;  // the coarse image or the tile before it is placed
+  Image small_;  // the coarse image or the rows of a piece before they are placed
+  // The frame being rendered in pieces.
+  Settings pieceSettings_;
+  bool pieceStarted_ = false;
+  double projected_ = 0;
+  DepthBuffers pieceDepth_, rowDepth_;
 };
 
 // The camera of the coarse image for `d` >= 1: ceil(W/d) x ceil(H/d) pixels, d times larger,

@@ -94,7 +94,7 @@ TEST(LodRenderer, DownsampledCameraMapsPixelCentres) {
   EXPECT_NEAR(glm::length(rows.rayOrigin(5.5, 0.5) - full.rayOrigin(5.5, 10.5)), 0, 1e-12);
 }
 
-TEST(LodRenderer, RowPiecesComposeIntoTheFullFrame) {
+TEST(LodRenderer, PiecesComposeIntoTheFullFrame) {
   Volume vol = makeBuiltin("spheres");
   auto lod = hierarchyOf(vol);
   LodRenderer r(lod);
@@ -104,18 +104,56 @@ TEST(LodRenderer, RowPiecesComposeIntoTheFullFrame) {
   f.settings.height = 43;
   f.settings.camera = {33, 21, 7, 1.2, 2, -1};
   f.settings.shading = true;
+  struct Piece {
+    double p0, p1;
+    int y0, y1;
+  };
   for (int level : {0, 2}) {
     f.settings.level = level;
     Image whole, pieces(57, 43);
-    r.render(f, whole);
-    for (auto [y0, y1] : {std::pair{0, 17}, {17, 18}, {18, 43}}) {
+    FrameStats ws = r.render(f, whole);
+    std::uint64_t cells = 0, samples = 0;
+    for (Piece q : {Piece{0, 0.3, 0, 0}, Piece{0.3, 0.31, 0, 0}, Piece{0.31, 1, 0, 17}, Piece{0, 0, 17, 18}, Piece{0, 0, 18, 43}}) {
       LodFrame p = f;
-      p.rowBegin = y0;
-      p.rowEnd = y1;
-      r.render(p, pieces);
+      p.piece = true;
+      p.projectBegin = q.p0;
+      p.projectEnd = q.p1;
+      p.rowBegin = q.y0;
+      p.rowEnd = q.y1;
+      FrameStats st = r.render(p, pieces);
+      cells += st.boundaryCells;
+      samples += st.samples;
     }
     EXPECT_TRUE(test::identical(whole, pieces)) << "level " << level;
+    EXPECT_EQ(cells, ws.boundaryCells);  // every cell projected once
+    EXPECT_EQ(samples, ws.samples);
   }
+}
+
+TEST(LodRenderer, PiecesOutOfOrderAreErrors) {
+  LodRenderer r(hierarchyOf(makeBuiltin("efield")));
+  LodFrame f;
+  f.settings.width = f.settings.height = 16;
+  f.piece = true;
+  Image img;
+  f.rowEnd = 8;
+  EXPECT_THROW(r.render(f, img), Error);  // rows before any projection
+  f.projectEnd = 0.5;
+  EXPECT_THROW(r.render(f, img), Error);  // rows before the projection is complete
+  LodFrame next = f;
+  next.projectBegin = 0.7;
+  next.projectEnd = 1;
+  next.rowEnd = 0;
+  EXPECT_THROW(r.render(next, img), Error);  // a gap in the projection
+  next.projectBegin = 0.5;
+  next.settings.camera.azimuth = 10;
+  EXPECT_THROW(r.render(next, img), Error);  // another frame
+  next.settings.camera.azimuth = 0;
+  EXPECT_NO_THROW(r.render(next, img));
+  f.projectBegin = f.projectEnd = 0;
+  EXPECT_NO_THROW(r.render(f, img));
+  f.downsample = 2;
+  EXPECT_THROW(r.render(f, img), Error);
 }
 
 TEST(LodRenderer, CoarseImageSamplingIsCloseOnSmoothData) {
@@ -161,12 +199,8 @@ TEST(LodRenderer, BadRequestsAreErrors) {
   f.settings.level = 0;
   f.downsample = 0.5;
   EXPECT_THROW(r.render(f, img), Error);
-  f.downsample = 2;
-  f.rowBegin = 0;
-  f.rowEnd = 4;
-  EXPECT_THROW(r.render(f, img), Error);
+  f.downsample = 1;
   f.settings.mode = RenderMode::Reference;
-  f.rowEnd = 0;
   EXPECT_THROW(r.render(f, img), Error);
 }
 

@@ -1,0 +1,104 @@
+#include "lod/quality_front.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "renderer/error.h"
+
+namespace tcvol {
+
+LodFrame Candidate::apply(const Settings& base) const {
+  LodFrame f;
+  f.settings = base;
+  if (f.settings.mode == RenderMode::Reference) f.settings.mode = RenderMode::Fast;
+  f.settings.level = level;
+  f.settings.step = step;
+  f.settings.ert = ert;
+  f.settings.imageRegion = imageRegion;
+  f.settings.colorThreshold = colorThreshold;
+  f.downsample = downsample;
+  return f;
+}
+
+bool Candidate::sameSettings(const Candidate& o) const {
+  return level == o.level && step == o.step && ert == o.ert && downsample == o.downsample &&
+         imageRegion == o.imageRegion && colorThreshold == o.colorThreshold;
+}
+
+double QualityFront::heuristicError(const Candidate& c, double r, double pixelVoxels) {
+  const double lv = 1.5 * r, img = c.downsample * pixelVoxels, step = c.step * r;
+  return std::sqrt(lv * lv + img * img + step * step);
+}
+
+QualityFront QualityFront::defaultFront(const std::vector<LevelInfo>& levels) {
+  QualityFront f;
+  const double d = Settings().effectiveStep();  // the default frame's step first
+  for (int l = 0; l < static_cast<int>(levels.size()); ++l)
+    for (double step : {d, 1.5 * d, 2 * d, 2.5 * d})
+      for (double ds : {1.0, 1.25, 1.5, 2.0, 2.5, 3.0, 4.0, 6.0, 8.0}) {
+        Candidate c;
+        c.level = l;
+        c.step = step;
+        c.downsample = ds;
+        c.ert = Settings().ert;
+        f.candidates.push_back(c);
+      }
+  f.rank(levels, 0.5);
+  return f;
+}
+
+void QualityFront::rank(const std::vector<LevelInfo>& levels, double pixelVoxels) {
+  if (measured) return;
+  for (auto& c : candidates) {
+    const double r = c.level < static_cast<int>(levels.size()) ? levels[static_cast<std::size_t>(c.level)].spacingRatio : 1.0;
+    c.expectedError = heuristicError(c, r, pixelVoxels);
+  }
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const Candidate& a, const Candidate& b) { return a.expectedError < b.expectedError; });
+}
+
+QualityFront QualityFront::parse(std::istream& in, const std::string& source) {
+  QualityFront f;
+  f.measured = true;
+  std::string line;
+  int n = 0;
+  while (std::getline(in, line)) {
+    ++n;
+    if (auto h = line.find('#'); h != std::string::npos) line.erase(h);
+    std::istringstream ls(line);
+    std::string first;
+    if (!(ls >> first)) continue;
+    std::istringstream all(line);
+    Candidate c;
+    std::string extra;
+    if (!(all >> c.level >> c.step >> c.ert >> c.downsample >> c.imageRegion >> c.colorThreshold >> c.expectedError) ||
+        (all >> extra))
+      throw Error(source + ":" + std::to_string(n) +
+                  ": expected 'level step ert downsample imageRegion colorThreshold error'");
+    if (c.level < 0 || !(c.step > 0) || !(c.ert > 0 && c.ert <= 1) || !(c.downsample >= 1 && c.downsample <= 64) ||
+        c.imageRegion < 1 || !(c.colorThreshold >= 0) || !std::isfinite(c.expectedError))
+      throw Error(source + ":" + std::to_string(n) + ": value out of range");
+    f.candidates.push_back(c);
+  }
+  if (f.candidates.empty()) throw Error(source + ": no candidates");
+  return f;
+}
+
+QualityFront QualityFront::load(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw Error("cannot open front '" + path + "'");
+  return parse(in, path);
+}
+
+void QualityFront::save(const std::string& path) const {
+  std::ofstream out(path);
+  out << "# level step ert downsample imageRegion colorThreshold expectedError (best first)\n";
+  for (const auto& c : candidates)
+    out << c.level << ' ' << c.step << ' ' << c.ert << ' ' << c.downsample << ' ' << c.imageRegion << ' '
+        << c.colorThreshold << ' ' << c.expectedError << '\n';
+  if (!out) throw Error("cannot write front '" + path + "'");
+}
+
+}  // namespace tcvol

@@ -1,0 +1,50 @@
+#pragma once
+// The speed-against-error front the controller chooses from: candidate settings, each with
+// its expected error, ordered best first. The default front is every level x a few steps x
+// a few image sample distances, ranked by a heuristic error model (docs/lod.md); a measured
+// front (the bench writes one) keeps the order it was measured in.
+#include <istream>
+#include <string>
+#include <vector>
+
+#include "lod/lod_renderer.h"
+
+namespace tcvol {
+
+struct Candidate {
+  int level = 0;
+  double step = 0.5;       // in units of the level's L0
+  double ert = 0.98;
+  double downsample = 1;   // image sample distance (pixels)
+  int imageRegion = 1;     // adaptive image sampling (Settings.imageRegion; 1: off)
+  double colorThreshold = 0;
+  double expectedError = 0;  // lower is better; units of the front (heuristic: voxels of blur)
+
+  // These settings applied to `base` (which gives camera, size, threads, shading...).
+  LodFrame apply(const Settings& base) const;
+  bool sameSettings(const Candidate& o) const;
+};
+
+struct QualityFront {
+  std::vector<Candidate> candidates;  // best (lowest expected error) first
+  bool measured = false;              // false: ranked by heuristicError at each view
+
+  // levels x steps {1, 1.5, 2, 2.5} x the default step x downsample {1, 1.25, 1.5, 2, 2.5, 3,
+  // 4, 6, 8}; the first candidate is level 0 at the default step, downsample 1: the default
+  // full-quality frame.
+  static QualityFront defaultFront(const std::vector<LevelInfo>& levels);
+  // Heuristic blur, in original voxels, combined in quadrature: the level's voxel weighted
+  // 1.5 (its prefilter and coarser trilinear reconstruction), the image sample distance in
+  // voxels, and the world step. pixelVoxels: one full-image pixel in original voxels.
+  static double heuristicError(const Candidate& c, double spacingRatio, double pixelVoxels);
+  // Recomputes the heuristic errors for this view and sorts (stable; no-op when measured).
+  void rank(const std::vector<LevelInfo>& levels, double pixelVoxels);
+
+  // Text: one candidate a line "level step ert downsample imageRegion colorThreshold error",
+  // '#' comments; the order of the file is kept. Throws Error with file:line on bad input.
+  static QualityFront parse(std::istream& in, const std::string& source);
+  static QualityFront load(const std::string& path);
+  void save(const std::string& path) const;
+};
+
+}  // namespace tcvol
