@@ -11,7 +11,7 @@ int runMain(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_help_all_flag("--help-all", "help for every subcommand");
   std::vector<Command> commands;
-  for (auto add : {addRenderCommand, addInfoCommand, addCompareCommand}) commands.push_back(add(app));
+  for (auto add : {addRenderCommand, addInfoCommand, addCompareCommand, addBudgetBenchCommand}) commands.push_back(add(app));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -24,6 +24,7 @@ int runMain(int argc, char** argv);
 Command addRenderCommand(CLI::App& app);
 Command addInfoCommand(CLI::App& app);
 Command addCompareCommand(CLI::App& app);
+Command addBudgetBenchCommand(CLI::App& app);  // app/budget_bench_command.cpp
 
 nlohmann::json settingsJson(const Settings& s);
 nlohmann::json frameJson(const FrameStats& f);

@@ -54,6 +54,7 @@ void addSettingsOptions(CLI::App& app, Settings& s, std::string& sizeText, std::
       ->transform(CLI::CheckedTransformer(std::map<std::string, Schedule>{{"balanced", Schedule::Balanced}, {"dynamic", Schedule::Dynamic}}));
   app.add_option("--level", s.level, "level of detail (0: full resolution)")->check(CLI::NonNegativeNumber);
   app.add_option("--budget", s.budgetMs, "frame budget in ms (0: none)")->check(CLI::NonNegativeNumber);
+  app.add_option("--lod-scale", s.lodScale, "per-axis resolution ratio between LOD levels")->check(CLI::Range(0.05, 0.95));
 }
 
 void applySettingsText(Settings& s, const std::string& sizeText, const std::string& modeText) {

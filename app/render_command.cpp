@@ -8,6 +8,7 @@
 
 #include "app/commands.h"
 #include "app/scene.h"
+#include "lod/lod_session.h"
 #include "renderer/fast_renderer.h"
 #include "renderer/reference_renderer.h"
 
@@ -63,15 +64,16 @@ int runRender(const SceneOptions& opt, Settings s, int frames, double orbitDeg, 
   Scene scene = loadScene(opt);
   std::unique_ptr<FastRenderer> fast;
   std::unique_ptr<ReferenceRenderer> ref;
-  if (s.level > 0) throw Error("--level > 0 needs the level-of-detail hierarchy, not built in this version");
-  if (s.mode == RenderMode::Reference) ref = std::make_unique<ReferenceRenderer>(scene.volume);
+  std::vector<FrameStats> stats;
+  Image first, img;
+  const bool lod = s.level > 0 || s.budgetMs > 0;  // through the LOD hierarchy (lod/lod_session.h)
+  if (lod) stats = renderLodFrames(scene.volume, scene.tf, s, frames, orbitDeg, first);
+  else if (s.mode == RenderMode::Reference) ref = std::make_unique<ReferenceRenderer>(scene.volume);
   else {
     fast = std::make_unique<FastRenderer>(std::make_shared<Grid>(normalisedGrid(scene.volume)));
     fast->setTransferFunction(scene.tf);
   }
-  std::vector<FrameStats> stats;
-  Image first, img;
-  for (int f = 0; f < frames; ++f) {
+  for (int f = 0; f < frames && !lod; ++f) {
     Settings fs = s;
     fs.camera.azimuth = s.camera.azimuth + f * orbitDeg;
     Camera cam = Camera::make(fs.camera, scene.volume.halfExtent(), fs.width, fs.height);

@@ -36,8 +36,14 @@ void CostModel::reset(const Coefficients& prior) {
 }
 
 void CostModel::commitPrior() {
+  // The prior's weight per term: the mean square of that term over the history being
+  // committed (the calibration's spread), so that recent frames which hardly excite a term
+  // (coarse frames with few samples) cannot move its coefficient far from the prior.
+  std::array<double, kTerms> scale;
+  for (int k = 0; k < kTerms; ++k) scale[k] = std::max(weight_ > 0 ? xtx_[k][k] / weight_ : priorScale_[k], 1e-6);
   const double e = relErr_;
   reset(theta_);
+  priorScale_ = scale;
   relErr_ = e;
 }
 
@@ -69,7 +75,7 @@ void CostModel::solve() {
   // The prior's weight per term scales with that term's mean square over the history, so
   // that `ridge` is in observations' worth whatever the feature's units.
   double ridge[kTerms];
-  for (int k = 0; k < kTerms; ++k) ridge[k] = opt_.ridge * std::max(weight_ > 0 ? xtx_[k][k] / weight_ : 1.0, 1e-6);
+  for (int k = 0; k < kTerms; ++k) ridge[k] = opt_.ridge * priorScale_[k];
   for (int round = 0; round < kTerms; ++round) {
     double m[kTerms][kTerms + 1];
     int idx[kTerms], n = 0;

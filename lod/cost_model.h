@@ -19,7 +19,7 @@ struct CostFeatures {
 
 struct CostModelOptions {
   double forgetting = 0.97;  // weight of the past per observation (half-life ~23 frames)
-  double ridge = 0.05;       // weight of the prior, in observations' worth (per term, scaled)
+  double ridge = 0.3;        // weight of the prior, in observations' worth (per term, scaled)
   double driftRate = 0.35;   // moving-average weight of the newest actual / fitted ratio
 };
 
@@ -56,6 +56,7 @@ class CostModel {
   void solve();
   CostModelOptions opt_;
   Coefficients prior_, theta_;
+  std::array<double, kTerms> priorScale_{1, 0.01, 1, 0.1, 0.01};  // ~ typical scaled feature^2
   std::array<std::array<double, kTerms>, kTerms> xtx_{};
   std::array<double, kTerms> xty_{};
   double weight_ = 0;  // total weight of the history

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "renderer/error.h"
@@ -49,11 +50,21 @@ QualityFront QualityFront::defaultFront(const std::vector<LevelInfo>& levels) {
   return f;
 }
 
+double QualityFront::levelContent(const std::vector<LevelInfo>& levels, int level) {
+  if (levels.empty() || level <= 0 || level >= static_cast<int>(levels.size())) return 1;
+  const double c0 = static_cast<double>(levels[0].boundaryCells);
+  if (c0 <= 0) return 1;  // nothing visible at level 0 either
+  const LevelInfo& li = levels[static_cast<std::size_t>(level)];
+  // Boundary cells are a surface: in cells of r voxels their count scales as 1 / r^2.
+  return std::min(1.0, static_cast<double>(li.boundaryCells) * li.spacingRatio * li.spacingRatio / c0);
+}
+
 void QualityFront::rank(const std::vector<LevelInfo>& levels, double pixelVoxels) {
   if (measured) return;
   for (auto& c : candidates) {
     const double r = c.level < static_cast<int>(levels.size()) ? levels[static_cast<std::size_t>(c.level)].spacingRatio : 1.0;
-    c.expectedError = heuristicError(c, r, pixelVoxels);
+    const double q = levelContent(levels, c.level);
+    c.expectedError = q > 0 ? heuristicError(c, r, pixelVoxels) / (q * q) : std::numeric_limits<double>::infinity();
   }
   std::stable_sort(candidates.begin(), candidates.end(),
                    [](const Candidate& a, const Candidate& b) { return a.expectedError < b.expectedError; });

@@ -37,7 +37,12 @@ struct QualityFront {
   // 1.5 (its prefilter and coarser trilinear reconstruction), the image sample distance in
   // voxels, and the world step. pixelVoxels: one full-image pixel in original voxels.
   static double heuristicError(const Candidate& c, double spacingRatio, double pixelVoxels);
-  // Recomputes the heuristic errors for this view and sorts (stable; no-op when measured).
+  // The share of level 0's visible surface a level keeps for the current TF: its boundary
+  // cells times r^2 over level 0's, at most 1. Thin features blurred below the TF's range
+  // vanish from coarse levels; a level that lost all of them (0 cells) is useless.
+  static double levelContent(const std::vector<LevelInfo>& levels, int level);
+  // Recomputes the heuristic errors for this view and sorts (stable; no-op when measured):
+  // heuristicError / content^2, infinite for a level that shows nothing level 0 shows.
   void rank(const std::vector<LevelInfo>& levels, double pixelVoxels);
 
   // Text: one candidate a line "level step ert downsample imageRegion colorThreshold error",

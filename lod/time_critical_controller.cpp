@@ -31,6 +31,7 @@ void TimeCriticalController::setLevels(std::vector<LevelInfo> levels) {
   if (levels.size() != levels_.size()) throw Error("setLevels: the level count changed");
   levels_ = std::move(levels);
   invalid_ = true;
+  rankedPixelVoxels_ = -1;  // the level contents changed: rank again
 }
 
 CostFeatures TimeCriticalController::features(const Candidate& c, const Settings& base, int rows) const {
@@ -85,7 +86,7 @@ bool TimeCriticalController::viewChanged(const Settings& a, const Settings& b) c
 
 void TimeCriticalController::calibrate(const Settings& base, const std::function<FrameStats(const LodFrame&)>& render) {
   // A spread of costs: level 0 and the levels nearest spacing ratios 1.5, 2.5 and 4 (those
-  // with cells), each at full and 2.5x coarser image sampling, and level 0 at step 1.
+  // with cells), each at full, 2.5x and 6x coarser image sampling, and level 0 at step 1.
   std::vector<int> lv{0};
   for (double want : {1.5, 2.5, 4.0}) {
     int best = -1;
@@ -98,7 +99,7 @@ void TimeCriticalController::calibrate(const Settings& base, const std::function
   }
   std::vector<Candidate> cs;
   for (int l : lv)
-    for (double ds : {1.0, 2.5}) {
+    for (double ds : {1.0, 2.5, 6.0}) {
       Candidate c;
       c.level = l;
       c.downsample = ds;
@@ -197,15 +198,29 @@ FrameRequest TimeCriticalController::interactive(const Settings& base) {
   std::vector<double> pred(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) pred[static_cast<std::size_t>(i)] = predict(front_.candidates[static_cast<std::size_t>(i)], base);
   const double T = target(base);
-  int best = -1, cheapest = 0, up = -1, cur = -1;
+  int best = -1, cheapest = -1, up = -1, cur = -1;
   for (int i = 0; i < n; ++i) {
     const double p = pred[static_cast<std::size_t>(i)];
+    if (!std::isfinite(front_.candidates[static_cast<std::size_t>(i)].expectedError)) continue;  // shows nothing
+    if (cheapest < 0) cheapest = i;
     if (best < 0 && p <= T) best = i;
     if (up < 0 && p <= T * opt_.upMargin) up = i;
     if (p < pred[static_cast<std::size_t>(cheapest)]) cheapest = i;
     if (hasCurrent_ && cur < 0 && front_.candidates[static_cast<std::size_t>(i)].sameSettings(current_)) cur = i;
   }
-  if (best < 0) best = cheapest;  // nothing fits: the cheapest, never no frame at all
+  if (cheapest < 0) cheapest = 0;  // every level empty: anything will do
+  if (best < 0) {
+    // Nothing fits: the best of those about as cheap as the cheapest (when a constant cost
+    // dominates, the coarsest settings save nothing), never no frame at all.
+    const double nearCheapest = pred[static_cast<std::size_t>(cheapest)] * 1.25 + 0.05 * base.budgetMs;
+    best = cheapest;
+    for (int i = 0; i < n; ++i)
+      if (std::isfinite(front_.candidates[static_cast<std::size_t>(i)].expectedError) &&
+          pred[static_cast<std::size_t>(i)] <= nearCheapest) {
+        best = i;
+        break;
+      }
+  }
   int choice = cur;
   if (cur < 0 || pred[static_cast<std::size_t>(cur)] > T) {
     choice = best;  // down at once (or a first choice)

@@ -27,7 +27,9 @@ double trueCost(const CostFeatures& f, double scale = 1) {
 
 TEST(CostModel, FitsALinearCost) {
   std::mt19937 rng(1);
-  CostModel m;
+  CostModelOptions weakPrior;  // the default prior is generic: let the data speak
+  weakPrior.ridge = 0.05;
+  CostModel m(weakPrior);
   for (int i = 0; i < 80; ++i) {
     CostFeatures f = randomFeatures(rng);
     m.observe(f, trueCost(f));

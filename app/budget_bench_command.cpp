@@ -1,0 +1,237 @@
+// tcvol bench-budget: frame budgets over recorded camera paths. Per volume, path, budget and
+// policy (the time-critical controller, a fixed level, a VTK-like image sample distance):
+// the fraction of frames within 1.1x the budget, median and p99 ms, the levels chosen, the
+// mean PSNR against the reference of the same view (every Nth frame, cached as PFM), and the
+// time idle refinement takes to the full-quality frame. Writes budget.csv and budget.md.
+// Timings are measurements of this machine at this moment, never pass/fail.
+#include <sys/resource.h>
+
+#include <cinttypes>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <sstream>
+
+#include "app/commands.h"
+#include "app/scene.h"
+#include "lod/budget_bench.h"
+#include "renderer/reference_renderer.h"
+
+namespace tcvol {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct BudgetBenchOptions {
+  std::vector<std::string> volumes{"/usr/share/mricron/templates/ch2.nii.gz", "/usr/share/mricron/templates/ch2better.nii.gz"};
+  std::string tf;
+  std::vector<std::string> paths{"orbit.path", "sixdof.path"};
+  std::vector<double> budgets{10, 20, 33, 50, 100};
+  std::vector<std::string> policies{"controller", "fixed-level", "vtk-isd"};
+  std::string size = "512x512";
+  int refEvery = 6;
+  int pathStride = 1;
+  std::string cache = "build/bench-cache";
+  std::string out = "bench/results";
+  int threads = 0;
+  bool quick = false, noReference = false;
+};
+
+std::string hexKey(const std::string& key) {
+  std::uint64_t h = 1469598103934665603ull;  // FNV-1a
+  for (unsigned char c : key) h = (h ^ c) * 1099511628211ull;
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016" PRIx64, h);
+  return buf;
+}
+
+// The reference image of a view, from the cache or rendered (and then cached).
+Image referenceOf(ReferenceRenderer& ref, const Scene& scene, const Settings& s, const std::string& cacheDir, int& rendered) {
+  std::ostringstream key;
+  key.precision(17);
+  key << "reference v1|" << scene.volumeSpec << '|' << scene.tfSpec << '|' << s.width << 'x' << s.height << '|'
+      << s.camera.azimuth << ' ' << s.camera.elevation << ' ' << s.camera.roll << ' ' << s.camera.zoom << ' '
+      << s.camera.panX << ' ' << s.camera.panY << "|shading " << s.shading;
+  const fs::path file = fs::path(cacheDir) / ("ref-" + hexKey(key.str()) + ".pfm");
+  if (fs::exists(file)) {
+    Image img = readPfm(file.string());
+    if (img.width == s.width && img.height == s.height) return img;
+  }
+  Settings r = s;
+  r.mode = RenderMode::Reference;
+  r.step = 0;
+  Image img;
+  ref.render(r, Camera::make(r.camera, scene.volume.halfExtent(), r.width, r.height), scene.tf, img);
+  fs::create_directories(cacheDir);
+  writeImageAtomically(img, file.string(), true);
+  std::ofstream(file.string() + ".txt") << key.str() << '\n';
+  ++rendered;
+  return img;
+}
+
+BudgetPolicy parsePolicy(const std::string& p) {
+  for (BudgetPolicy q : {BudgetPolicy::Controller, BudgetPolicy::FixedLevel, BudgetPolicy::ImageSampleDistance})
+    if (p == budgetPolicyName(q)) return q;
+  throw Error("unknown policy '" + p + "' (expected controller, fixed-level or vtk-isd)");
+}
+
+double loadAverage() {
+  double l[1] = {0};
+  return getloadavg(l, 1) == 1 ? l[0] : -1;
+}
+
+std::string fmt(double v, int digits = 1) {
+  if (v < 0) return "-";
+  char b[64];
+  std::snprintf(b, sizeof b, "%.*f", digits, v);
+  return b;
+}
+
+int runBudgetBench(BudgetBenchOptions o) {
+  if (o.quick) {
+    o.size = "256x256";
+    o.budgets = {20, 50};
+    o.pathStride = 4;
+    o.refEvery = 5;
+    if (o.volumes.size() > 1) o.volumes.resize(1);
+  }
+  if (o.refEvery < 1 || o.pathStride < 1) throw Error("--ref-every and --path-stride must be at least 1");
+  Settings base;
+  std::string mode;
+  applySettingsText(base, o.size, mode);
+  base.threads = o.threads;
+  std::vector<BudgetPolicy> policies;
+  for (auto& p : o.policies) policies.push_back(parsePolicy(p));
+  fs::create_directories(o.out);
+  const char* wait = std::getenv("OMP_WAIT_POLICY");
+
+  std::ostringstream csv, md;
+  csv << "volume,path,policy,budget_ms,frames,within_1.1,median_ms,p99_ms,mean_level,levels,mean_downsample,mean_psnr,"
+         "psnr_frames,refine_to_final_ms,refine_to_50db_ms,refine_frames,final_psnr,threads,load_avg\n";
+  md << "# Frame budgets: the time-critical controller against a fixed level and a VTK-like policy\n\n"
+     << "Written by `tcvol bench-budget" << (o.quick ? " --quick" : "") << "`. Image " << base.width << "x" << base.height
+     << ", threads " << resolveThreads(base.threads) << ", OMP_WAIT_POLICY " << (wait ? wait : "(unset)")
+     << ". Timings are this machine at this moment (load average at the start: " << fmt(loadAverage(), 2)
+     << "). PSNR is against the reference renderer at the same view, every " << o.refEvery
+     << "th frame of the path (cached PFM). `within` is the share of frames at most 1.1x the budget. Refinement: "
+     << "rendering time at the last view until the full-quality frame is shown, and until the shown image is within "
+     << "50 dB of it; `final` is that frame's PSNR against the reference.\n\n";
+
+  for (const std::string& vspec : o.volumes) {
+    SceneOptions so;
+    so.volume = vspec;
+    so.tf = o.tf;
+    Scene scene = loadScene(so);
+    std::printf("== %s (%" PRId64 "x%" PRId64 "x%" PRId64 "), TF %s\n", vspec.c_str(), scene.volume.nx(), scene.volume.ny(),
+                scene.volume.nz(), scene.tfSpec.c_str());
+    LodOptions lo;
+    lo.scale = base.lodScale;
+    auto lod = std::make_shared<LodHierarchy>(LodHierarchy::fromVolume(scene.volume, lo, [](double f, int done, int count) {
+      std::printf("\rbuilding levels: %3.0f%% (%d of %d)", 100 * f, done, count);
+      std::fflush(stdout);
+    }));
+    std::printf("\n");
+    LodRenderer renderer(lod);
+    const double tfMs = renderer.setTransferFunction(scene.tf);
+    rusage ru{};
+    getrusage(RUSAGE_SELF, &ru);
+    const double level0 = static_cast<double>(lod->grid(0).v.size() * sizeof(float));
+    md << "## " << vspec << "\n\n"
+       << "Volume " << scene.volume.nx() << "x" << scene.volume.ny() << "x" << scene.volume.nz() << " "
+       << voxelTypeName(scene.volume.type()) << " (" << fmt(scene.volume.byteCount() / 1048576.0, 1) << " MiB raw, "
+       << fmt(level0 / 1048576.0, 1) << " MiB as the float level 0), TF " << scene.tfSpec << ". Hierarchy: "
+       << lod->levelCount() << " levels built in " << fmt(lod->buildMs(), 0) << " ms; the levels above 0 add "
+       << fmt(lod->addedGridBytes() / level0, 2) << "x the float level 0; build peak (accounted buffers) "
+       << fmt(lod->buildPeakBytes() / level0, 2) << "x the float level 0 = "
+       << fmt(lod->buildPeakBytes() / static_cast<double>(scene.volume.byteCount()), 2)
+       << "x the raw volume; all levels with their renderers' cell data " << fmt(renderer.memoryBytes() / 1048576.0, 1)
+       << " MiB; boundary cells for the TF " << fmt(tfMs, 0) << " ms; process peak RSS so far "
+       << fmt(ru.ru_maxrss / 1024.0, 0) << " MiB.\n\n";
+    md << "| path | budget ms | policy | within | median ms | p99 ms | levels (level:frames) | mean ds | mean PSNR | refine to final ms | to 50 dB ms | final PSNR |\n"
+       << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+
+    std::unique_ptr<ReferenceRenderer> ref;
+    if (!o.noReference) ref = std::make_unique<ReferenceRenderer>(scene.volume);
+    for (const std::string& pspec : o.paths) {
+      CameraPath full = CameraPath::fromSpec(pspec);
+      CameraPath path;
+      for (std::size_t i = 0; i < full.frames.size(); i += static_cast<std::size_t>(o.pathStride)) path.frames.push_back(full.frames[i]);
+      // References for every refEvery-th frame and the last one.
+      std::map<int, Image> refs;
+      int rendered = 0;
+      if (ref) {
+        const int n = static_cast<int>(path.frames.size());
+        for (int i = 0; i < n; ++i) {
+          if (i % o.refEvery != 0 && i != n - 1) continue;
+          Settings s = base;
+          s.camera = path.frames[static_cast<std::size_t>(i)];
+          std::printf("\rreferences for %s: %d of %d", pspec.c_str(), i + 1, n);
+          std::fflush(stdout);
+          refs[i] = referenceOf(*ref, scene, s, o.cache, rendered);
+        }
+        std::printf(" (%d rendered, the rest cached)\n", rendered);
+      }
+      auto lookup = [&](int i) -> const Image* {  // the last frame's reference is for refinement only
+        auto it = refs.find(i);
+        return i % o.refEvery != 0 || it == refs.end() ? nullptr : &it->second;
+      };
+      const auto last = refs.find(static_cast<int>(path.frames.size()) - 1);
+      const Image* lastRef = last == refs.end() ? nullptr : &last->second;
+      for (double budget : o.budgets) {
+        for (BudgetPolicy p : policies) {
+          Settings s = base;
+          s.budgetMs = budget;
+          const double load = loadAverage();
+          BudgetRun run = runBudgetPath(renderer, path, s, p, lookup, lastRef);
+          std::printf("%-12s %5.0f ms %-11s within %5.1f%%  median %6.1f  p99 %6.1f  levels %-24s ds %4.2f  PSNR %5s  refine %s ms\n",
+                      pspec.c_str(), budget, budgetPolicyName(p), 100 * run.withinFraction(), run.medianMs(),
+                      run.percentileMs(99), run.levelHistogram().c_str(), run.meanDownsample(), fmt(run.meanPsnr(), 2).c_str(),
+                      fmt(run.refineToFinalMs, 0).c_str());
+          csv << vspec << ',' << pspec << ',' << budgetPolicyName(p) << ',' << budget << ',' << run.frames.size() << ','
+              << run.withinFraction() << ',' << run.medianMs() << ',' << run.percentileMs(99) << ',' << run.meanLevel() << ",\""
+              << run.levelHistogram() << "\"," << run.meanDownsample() << ',' << run.meanPsnr() << ',' << run.psnrFrames() << ','
+              << run.refineToFinalMs << ',' << run.refineTo50dBMs << ',' << run.refineFrames << ',' << run.finalPsnr << ','
+              << resolveThreads(base.threads) << ',' << load << '\n';
+          md << "| " << pspec << " | " << budget << " | " << budgetPolicyName(p) << " | " << fmt(100 * run.withinFraction(), 1)
+             << "% | " << fmt(run.medianMs()) << " | " << fmt(run.percentileMs(99)) << " | " << run.levelHistogram() << " | "
+             << fmt(run.meanDownsample(), 2) << " | " << fmt(run.meanPsnr(), 2) << " | " << fmt(run.refineToFinalMs, 0) << " | "
+             << fmt(run.refineTo50dBMs, 0) << " | " << fmt(run.finalPsnr, 2) << " |\n";
+        }
+      }
+    }
+    md << "\n";
+  }
+  md << "Load average at the end: " << fmt(loadAverage(), 2) << ".\n";
+  const fs::path csvPath = fs::path(o.out) / "budget.csv", mdPath = fs::path(o.out) / "budget.md";
+  std::ofstream(csvPath) << csv.str();
+  std::ofstream(mdPath) << md.str();
+  std::printf("wrote %s and %s\n", csvPath.string().c_str(), mdPath.string().c_str());
+  return 0;
+}
+
+}  // namespace
+
+Command addBudgetBenchCommand(CLI::App& app) {
+  auto o = std::make_shared<BudgetBenchOptions>();
+  auto* sub = app.add_subcommand("bench-budget", "frame budgets over camera paths: the controller against a fixed level and VTK-like image sampling");
+  sub->add_option("--volume,-v", o->volumes, "volumes (files or builtin:NAME; default ch2 and ch2better)");
+  sub->add_option("--tf", o->tf, "transfer function (default: each dataset's preset)");
+  sub->add_option("--paths", o->paths, "camera paths (assets/paths names or files)");
+  sub->add_option("--budgets", o->budgets, "frame budgets, ms")->check(CLI::PositiveNumber);
+  sub->add_option("--policies", o->policies, "controller, fixed-level, vtk-isd");
+  sub->add_option("--size", o->size, "image size WxH")->default_str("512x512");
+  sub->add_option("--ref-every", o->refEvery, "PSNR against the reference every Nth frame")->default_val(6);
+  sub->add_option("--path-stride", o->pathStride, "use every Nth frame of the paths")->default_val(1);
+  sub->add_option("--cache", o->cache, "reference image cache")->default_val("build/bench-cache");
+  sub->add_option("--out", o->out, "folder for budget.csv and budget.md")->default_val("bench/results");
+  sub->add_option("--threads", o->threads, "threads (0: every core)")->check(CLI::Range(0, 1024));
+  sub->add_flag("--quick", o->quick, "256x256, budgets 20 and 50, every 4th path frame, the first volume only");
+  sub->add_flag("--no-reference", o->noReference, "timings only, no PSNR");
+  return {sub, [o] { return runBudgetBench(*o); }};
+}
+
+}  // namespace tcvol
