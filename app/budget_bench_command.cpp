@@ -39,6 +39,8 @@ struct BudgetBenchOptions {
   std::string out = "bench/results";
   int threads = 0;
   bool quick = false, noReference = false;
+  // Given on the command line (then --quick leaves them alone).
+  bool hasSize = false, hasBudgets = false, hasStride = false, hasRefEvery = false, hasVolumes = false;
 };
 
 std::string hexKey(const std::string& key) {
@@ -92,12 +94,12 @@ std::string fmt(double v, int digits = 1) {
 }
 
 int runBudgetBench(BudgetBenchOptions o) {
-  if (o.quick) {
-    o.size = "256x256";
-    o.budgets = {20, 50};
-    o.pathStride = 4;
-    o.refEvery = 5;
-    if (o.volumes.size() > 1) o.volumes.resize(1);
+  if (o.quick) {  // smaller defaults; what was given explicitly stays
+    if (!o.hasSize) o.size = "256x256";
+    if (!o.hasBudgets) o.budgets = {20, 50};
+    if (!o.hasStride) o.pathStride = 4;
+    if (!o.hasRefEvery) o.refEvery = 5;
+    if (!o.hasVolumes && o.volumes.size() > 1) o.volumes.resize(1);
   }
   if (o.refEvery < 1 || o.pathStride < 1) throw Error("--ref-every and --path-stride must be at least 1");
   Settings base;
@@ -218,20 +220,27 @@ int runBudgetBench(BudgetBenchOptions o) {
 Command addBudgetBenchCommand(CLI::App& app) {
   auto o = std::make_shared<BudgetBenchOptions>();
   auto* sub = app.add_subcommand("bench-budget", "frame budgets over camera paths: the controller against a fixed level and VTK-like image sampling");
-  sub->add_option("--volume,-v", o->volumes, "volumes (files or builtin:NAME; default ch2 and ch2better)");
+  auto* vol = sub->add_option("--volume,-v", o->volumes, "volumes (files or builtin:NAME; default ch2 and ch2better)");
   sub->add_option("--tf", o->tf, "transfer function (default: each dataset's preset)");
   sub->add_option("--paths", o->paths, "camera paths (assets/paths names or files)");
-  sub->add_option("--budgets", o->budgets, "frame budgets, ms")->check(CLI::PositiveNumber);
+  auto* budgets = sub->add_option("--budgets", o->budgets, "frame budgets, ms")->check(CLI::PositiveNumber);
   sub->add_option("--policies", o->policies, "controller, fixed-level, vtk-isd");
-  sub->add_option("--size", o->size, "image size WxH")->default_str("512x512");
-  sub->add_option("--ref-every", o->refEvery, "PSNR against the reference every Nth frame")->default_val(6);
-  sub->add_option("--path-stride", o->pathStride, "use every Nth frame of the paths")->default_val(1);
+  auto* size = sub->add_option("--size", o->size, "image size WxH")->default_str("512x512");
+  auto* refEvery = sub->add_option("--ref-every", o->refEvery, "PSNR against the reference every Nth frame")->default_val(6);
+  auto* stride = sub->add_option("--path-stride", o->pathStride, "use every Nth frame of the paths")->default_val(1);
   sub->add_option("--cache", o->cache, "reference image cache")->default_val("build/bench-cache");
   sub->add_option("--out", o->out, "folder for budget.csv and budget.md")->default_val("bench/results");
   sub->add_option("--threads", o->threads, "threads (0: every core)")->check(CLI::Range(0, 1024));
-  sub->add_flag("--quick", o->quick, "256x256, budgets 20 and 50, every 4th path frame, the first volume only");
+  sub->add_flag("--quick", o->quick, "defaults 256x256, budgets 20 and 50, every 4th path frame, the first volume");
   sub->add_flag("--no-reference", o->noReference, "timings only, no PSNR");
-  return {sub, [o] { return runBudgetBench(*o); }};
+  return {sub, [o, vol, budgets, size, refEvery, stride] {
+            o->hasVolumes = vol->count() > 0;
+            o->hasBudgets = budgets->count() > 0;
+            o->hasSize = size->count() > 0;
+            o->hasRefEvery = refEvery->count() > 0;
+            o->hasStride = stride->count() > 0;
+            return runBudgetBench(*o);
+          }};
 }
 
 }  // namespace tcvol

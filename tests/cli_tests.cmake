@@ -5,3 +5,6 @@ add_test(NAME cli.bad_input
 add_test(NAME cli.render_writes_outputs
          COMMAND ${CMAKE_COMMAND} -DTCVOL=$<TARGET_FILE:tcvol> -DWORK=${CMAKE_BINARY_DIR}/test-output/cli-render
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_render.cmake)
+add_test(NAME cli.lod_budget
+         COMMAND ${CMAKE_COMMAND} -DTCVOL=$<TARGET_FILE:tcvol> -DWORK=${CMAKE_BINARY_DIR}/test-output/cli-lod
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_lod.cmake)

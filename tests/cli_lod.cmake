@@ -1,0 +1,50 @@
+# tcvol render --budget / --level go through the LOD hierarchy; bench-budget writes its tables.
+file(REMOVE_RECURSE ${WORK})
+file(MAKE_DIRECTORY ${WORK})
+execute_process(COMMAND ${TCVOL} render -v builtin:efield --size 64x64 --frames 4 --orbit 20 --budget 30 --stats ${WORK}/b.json
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "render --budget failed (${rc}): ${err}")
+endif()
+file(READ ${WORK}/b.json j)
+string(JSON n LENGTH "${j}" frames)
+if(NOT n EQUAL 4)
+  message(FATAL_ERROR "expected 4 frames, got ${n}")
+endif()
+string(JSON p GET "${j}" frames 3 predicted_ms)
+if(NOT p GREATER 0)
+  message(FATAL_ERROR "predicted_ms of a budgeted frame is ${p}")
+endif()
+string(JSON l ERROR_VARIABLE e GET "${j}" frames 3 level)
+if(e)
+  message(FATAL_ERROR "frame lacks 'level'")
+endif()
+
+execute_process(COMMAND ${TCVOL} render -v builtin:efield --size 32x32 --level 3 --out ${WORK}/l3.png --stats ${WORK}/l3.json
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT EXISTS ${WORK}/l3.png)
+  message(FATAL_ERROR "render --level 3 failed (${rc}): ${err}")
+endif()
+file(READ ${WORK}/l3.json j)
+string(JSON l GET "${j}" frames 0 level)
+if(NOT l EQUAL 3)
+  message(FATAL_ERROR "render --level 3 reports level ${l}")
+endif()
+
+execute_process(COMMAND ${TCVOL} render -v builtin:efield --size 32x32 --level 99 --out ${WORK}/l99.png
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(rc EQUAL 0 OR EXISTS ${WORK}/l99.png OR NOT err MATCHES "levels 0\\.\\.")
+  message(FATAL_ERROR "render --level 99 should fail naming the levels: rc ${rc}, '${err}'")
+endif()
+
+execute_process(COMMAND ${TCVOL} bench-budget --quick -v builtin:efield --paths orbit.path --budgets 30 --no-reference
+                        --size 48x48 --out ${WORK}/bench
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "bench-budget failed (${rc}): ${err}")
+endif()
+file(STRINGS ${WORK}/bench/budget.csv rows)
+list(LENGTH rows nrows)
+if(NOT nrows EQUAL 4 OR NOT EXISTS ${WORK}/bench/budget.md)
+  message(FATAL_ERROR "budget.csv should hold a header and 3 policies, got ${nrows} rows")
+endif()
