@@ -99,7 +99,7 @@ BudgetRun runBudgetPath(LodRenderer& r, const CameraPath& path, const Settings& 
   Image img, scratch;
   TimeCriticalController ctl(r.levelInfo());
   if (policy != BudgetPolicy::ImageSampleDistance)
-    ctl.calibrate(s0, [&](const LodFrame& f) { return r.render(f, scratch); });
+    ctl.calibrate(s0, [&](const LodFrame& f, Image& img) { return r.render(f, img); });
 
   // The fixed level: the finest whose full frame the calibrated model fits in 0.9 budget,
   // else the coarsest level that still shows something.

@@ -24,8 +24,7 @@ LodSession::LodSession(const Volume& vol, const TransferFunction& tf, const Sett
   controller_ = std::make_unique<TimeCriticalController>(renderer_->levelInfo(), std::move(front), opt);
   t0 = Clock::now();
   if (base.budgetMs > 0) {
-    Image scratch;
-    controller_->calibrate(base, [&](const LodFrame& f) { return renderer_->render(f, scratch); });
+    controller_->calibrate(base, [&](const LodFrame& f, Image& img) { return renderer_->render(f, img); });
   }
   calibrateMs_ = msSince(t0);
 }

@@ -59,12 +59,49 @@ double QualityFront::levelContent(const std::vector<LevelInfo>& levels, int leve
   return std::min(1.0, static_cast<double>(li.boundaryCells) * li.spacingRatio * li.spacingRatio / c0);
 }
 
+namespace {
+
+// Piecewise linear through sorted (x, y) points; below the first x: the first y; beyond the
+// last: the last segment's slope continued (never decreasing).
+double interpolate(const std::vector<std::pair<double, double>>& pts, double x) {
+  if (pts.empty()) return 0;
+  if (x <= pts.front().first) return pts.front().second;
+  for (std::size_t i = 1; i < pts.size(); ++i)
+    if (x <= pts[i].first) {
+      const auto [x0, y0] = pts[i - 1];
+      const auto [x1, y1] = pts[i];
+      return x1 > x0 ? y0 + (y1 - y0) * (x - x0) / (x1 - x0) : y1;
+    }
+  if (pts.size() < 2) return pts.back().second;
+  const auto [x0, y0] = pts[pts.size() - 2];
+  const auto [x1, y1] = pts.back();
+  const double slope = x1 > x0 ? std::max(0.0, (y1 - y0) / (x1 - x0)) : 0.0;
+  return y1 + slope * (x - x1);
+}
+
+}  // namespace
+
+double MeasuredErrors::eval(const Candidate& c, double r, double pixelVoxels) const {
+  const double eL = c.level > 0 ? interpolate(level, r) : 0.0;
+  double eD = 0;
+  if (c.downsample > 1 && !image.empty()) {
+    auto f = [&](double x) { return x <= image.front().first ? 0.0 : interpolate(image, x); };
+    eD = std::max(0.0, f(c.downsample * pixelVoxels) - f(pixelVoxels));
+  }
+  const double m = c.step / defaultStep;
+  const double eS = stepRatio > 1 ? stepError * std::max(0.0, (m - 1) / (stepRatio - 1)) : 0.0;
+  return std::sqrt(eL * eL + eD * eD + eS * eS);
+}
+
 void QualityFront::rank(const std::vector<LevelInfo>& levels, double pixelVoxels) {
   if (measured) return;
   for (auto& c : candidates) {
     const double r = c.level < static_cast<int>(levels.size()) ? levels[static_cast<std::size_t>(c.level)].spacingRatio : 1.0;
     const double q = levelContent(levels, c.level);
-    c.expectedError = q > 0 ? heuristicError(c, r, pixelVoxels) / (q * q) : std::numeric_limits<double>::infinity();
+    const double h = heuristicError(c, r, pixelVoxels);
+    if (!(q > 0)) c.expectedError = std::numeric_limits<double>::infinity();
+    else if (errors.valid) c.expectedError = errors.eval(c, r, pixelVoxels) + 1e-6 * h;  // ties: the heuristic
+    else c.expectedError = h / (q * q);
   }
   std::stable_sort(candidates.begin(), candidates.end(),
                    [](const Candidate& a, const Candidate& b) { return a.expectedError < b.expectedError; });

@@ -5,6 +5,7 @@
 // front (the bench writes one) keeps the order it was measured in.
 #include <istream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "lod/lod_renderer.h"
@@ -25,9 +26,23 @@ struct Candidate {
   bool sameSettings(const Candidate& o) const;
 };
 
+// Errors measured at calibration (RMSE against the full-quality frame of the same view),
+// from which a candidate's expected error is interpolated: the levels at full image sampling,
+// coarser image sampling at level 0 (by pixel size in voxels, so that zoom moves along it),
+// and a coarser step. The parts add in quadrature.
+struct MeasuredErrors {
+  bool valid = false;
+  std::vector<std::pair<double, double>> level;  // (spacing ratio, RMSE), from (1, 0)
+  std::vector<std::pair<double, double>> image;  // (pixel size in original voxels, RMSE), from (p, 0)
+  double stepRatio = 2, stepError = 0;           // RMSE of step x stepRatio at level 0
+  double defaultStep = 0.4;
+  double eval(const Candidate& c, double spacingRatio, double pixelVoxels) const;
+};
+
 struct QualityFront {
   std::vector<Candidate> candidates;  // best (lowest expected error) first
-  bool measured = false;              // false: ranked by heuristicError at each view
+  bool measured = false;              // false: ranked at each view (errors or heuristicError)
+  MeasuredErrors errors;              // from calibration; heuristicError while not valid
 
   // levels x steps {1, 1.5, 2, 2.5} x the default step x downsample {1, 1.25, 1.5, 2, 2.5, 3,
   // 4, 6, 8}; the first candidate is level 0 at the default step, downsample 1: the default
@@ -41,8 +56,9 @@ struct QualityFront {
   // cells times r^2 over level 0's, at most 1. Thin features blurred below the TF's range
   // vanish from coarse levels; a level that lost all of them (0 cells) is useless.
   static double levelContent(const std::vector<LevelInfo>& levels, int level);
-  // Recomputes the heuristic errors for this view and sorts (stable; no-op when measured):
-  // heuristicError / content^2, infinite for a level that shows nothing level 0 shows.
+  // Recomputes the expected errors for this view and sorts (stable; no-op when measured):
+  // the measured errors if valid, else heuristicError / content^2; infinite for a level that
+  // shows nothing level 0 shows.
   void rank(const std::vector<LevelInfo>& levels, double pixelVoxels);
 
   // Text: one candidate a line "level step ert downsample imageRegion colorThreshold error",

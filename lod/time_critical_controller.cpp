@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "renderer/error.h"
+#include "renderer/metrics.h"
 
 namespace tcvol {
 
@@ -84,9 +85,18 @@ bool TimeCriticalController::viewChanged(const Settings& a, const Settings& b) c
          a.densityThreshold != b.densityThreshold || a.emptySkip != b.emptySkip || a.simd != b.simd;
 }
 
-void TimeCriticalController::calibrate(const Settings& base, const std::function<FrameStats(const LodFrame&)>& render) {
+double TimeCriticalController::pixelVoxels(const Settings& base) const {
+  const LevelInfo& l0 = levels_[0];
+  const double zoom = base.camera.zoom > 0 ? base.camera.zoom : 1;
+  return l0.diagonal / (zoom * std::min(base.width, base.height)) / l0.l0Original;
+}
+
+void TimeCriticalController::calibrate(const Settings& base,
+                                       const std::function<FrameStats(const LodFrame&, Image&)>& render) {
   // A spread of costs: level 0 and the levels nearest spacing ratios 1.5, 2.5 and 4 (those
-  // with cells), each at full, 2.5x and 6x coarser image sampling, and level 0 at step 1.
+  // with cells), each at full, 2.5x and 6x coarser image sampling, and level 0 at twice the
+  // step. The first is the full-quality frame, the reference of the measured errors.
+  const Candidate fin = finalCandidate(base);
   std::vector<int> lv{0};
   for (double want : {1.5, 2.5, 4.0}) {
     int best = -1;
@@ -100,23 +110,50 @@ void TimeCriticalController::calibrate(const Settings& base, const std::function
   std::vector<Candidate> cs;
   for (int l : lv)
     for (double ds : {1.0, 2.5, 6.0}) {
-      Candidate c;
+      Candidate c = fin;
       c.level = l;
       c.downsample = ds;
       cs.push_back(c);
     }
-  Candidate coarseStep;
-  coarseStep.step = 1.0;
+  Candidate coarseStep = fin;
+  coarseStep.step = 2 * fin.step;
   cs.push_back(coarseStep);
-  for (const Candidate& c : cs) {
-    LodFrame f = c.apply(base);
-    render(f);  // warm-up: first-use allocations and caches
-    FrameStats st = render(f);
-    request(c, base, FrameKind::Interactive, nullptr);
+  std::vector<Image> images(cs.size());
+  for (std::size_t i = 0; i < cs.size(); ++i) {
+    LodFrame f = cs[i].apply(base);
+    render(f, images[i]);  // warm-up: first-use allocations and caches
+    FrameStats st = render(f, images[i]);
+    request(cs[i], base, FrameKind::Interactive, nullptr);
     report(st);
   }
   model_.commitPrior();
   invalid_ = true;
+
+  // Measured errors, when the images came back.
+  const Image& ref = images[0];
+  if (ref.width != base.width || ref.height != base.height || ref.rgba.empty()) return;
+  MeasuredErrors e;
+  e.valid = true;
+  e.defaultStep = fin.step;
+  e.stepRatio = 2;
+  const double p = pixelVoxels(base);
+  e.level.push_back({1.0, 0.0});
+  e.image.push_back({p, 0.0});
+  for (std::size_t i = 1; i < cs.size(); ++i) {
+    if (images[i].width != ref.width || images[i].height != ref.height) continue;
+    const double rmse = compareImages(images[i], ref).rmse;
+    const Candidate& c = cs[i];
+    if (c.level > 0 && c.downsample == 1) e.level.push_back({levels_[static_cast<std::size_t>(c.level)].spacingRatio, rmse});
+    else if (c.level == 0 && c.downsample > 1) e.image.push_back({c.downsample * p, rmse});
+    else if (c.level == 0 && c.step != fin.step) e.stepError = rmse;
+  }
+  // Sorted, and never less error for a coarser setting (noise in one view).
+  for (auto* v : {&e.level, &e.image}) {
+    std::sort(v->begin(), v->end());
+    for (std::size_t i = 1; i < v->size(); ++i) (*v)[i].second = std::max((*v)[i].second, (*v)[i - 1].second);
+  }
+  front_.errors = e;
+  rankedPixelVoxels_ = -1;
 }
 
 FrameRequest TimeCriticalController::request(const Candidate& c, const Settings& base, FrameKind kind, const Piece* piece) {
@@ -147,13 +184,11 @@ FrameRequest TimeCriticalController::request(const Candidate& c, const Settings&
 
 FrameRequest TimeCriticalController::plan(double nowMs, const Settings& base, bool moving) {
   if (base.width < 1 || base.height < 1) throw Error("plan: empty image");
-  // Rank the heuristic front for this view's pixel size (in original voxels).
-  const LevelInfo& l0 = levels_[0];
-  const double zoom = base.camera.zoom > 0 ? base.camera.zoom : 1;
-  const double pixelVoxels = l0.diagonal / (zoom * std::min(base.width, base.height)) / l0.l0Original;
-  if (rankedPixelVoxels_ < 0 || std::abs(pixelVoxels / rankedPixelVoxels_ - 1) > 0.05) {
-    front_.rank(levels_, pixelVoxels);
-    rankedPixelVoxels_ = pixelVoxels;
+  // Rank the front for this view's pixel size (in original voxels).
+  const double pv = pixelVoxels(base);
+  if (rankedPixelVoxels_ < 0 || std::abs(pv / rankedPixelVoxels_ - 1) > 0.05) {
+    front_.rank(levels_, pv);
+    rankedPixelVoxels_ = pv;
   }
   // A different per-sample cost: forget the fitted history (the coefficients stay as prior).
   if (hasLast_ && (base.threads != last_.threads || base.shading != last_.shading)) model_.commitPrior();

@@ -52,8 +52,9 @@ class TimeCriticalController {
   void invalidate() { invalid_ = true; }
 
   // Renders a spread of settings (each twice, the second one timed) through `render` and
-  // fits the cost model to them; the fit becomes the model's prior.
-  void calibrate(const Settings& base, const std::function<FrameStats(const LodFrame&)>& render);
+  // fits the cost model to them; the fit becomes the model's prior. If `render` fills the
+  // images, their RMSE against the full-quality frame becomes the front's measured errors.
+  void calibrate(const Settings& base, const std::function<FrameStats(const LodFrame&, Image&)>& render);
 
   // The next frame for `base` (camera, size, threads, shading, budgetMs; its level, step and
   // ERT are the controller's to choose). base.budgetMs <= 0: the full-quality frame.
@@ -74,6 +75,7 @@ class TimeCriticalController {
 
  private:
   CostFeatures features(const Candidate& c, const Settings& base, int rows) const;
+  double pixelVoxels(const Settings& base) const;
   Candidate finalCandidate(const Settings& base) const;
   double target(const Settings& base) const;
   bool viewChanged(const Settings& a, const Settings& b) const;

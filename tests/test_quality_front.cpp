@@ -63,6 +63,36 @@ TEST(QualityFront, SmallPixelsMakeImageSamplingCheaperInError) {
   EXPECT_GT(pos(f, 1, 1), pos(f, 0, 2));
 }
 
+TEST(QualityFront, MeasuredErrorsRankTheFront) {
+  // Errors measured on a dataset where coarser levels are cheap in error and coarser image
+  // sampling is dear: the ranking must follow the measurements, not the heuristic.
+  QualityFront f = QualityFront::defaultFront(levels(6));
+  f.errors.valid = true;
+  f.errors.defaultStep = Settings().effectiveStep();
+  f.errors.level = {{1, 0}, {1.5, 0.001}, {2.5, 0.002}};
+  f.errors.image = {{0.5, 0}, {1.25, 0.05}, {3, 0.1}};
+  f.errors.stepError = 0.02;
+  f.rank(levels(6), 0.5);
+  auto pos = [&](int level, double ds) {
+    for (std::size_t i = 0; i < f.candidates.size(); ++i)
+      if (f.candidates[i].level == level && f.candidates[i].downsample == ds && f.candidates[i].step == Settings().effectiveStep())
+        return i;
+    return f.candidates.size();
+  };
+  EXPECT_EQ(pos(0, 1), 0u);
+  EXPECT_LT(pos(3, 1), pos(0, 1.5));
+  Candidate c;
+  c.step = f.errors.defaultStep;
+  c.level = 2;
+  EXPECT_NEAR(f.errors.eval(c, 1.5625, 0.5), 0.001 + 0.001 * 0.0625, 1e-9);  // interpolated in r
+  c.level = 0;
+  c.downsample = 2;  // pixel 1.0 voxel: between 0.5 (0) and 1.25 (0.05)
+  EXPECT_NEAR(f.errors.eval(c, 1, 0.5), 0.05 * 0.5 / 0.75, 1e-9);
+  c.downsample = 1;
+  c.step = 2 * f.errors.defaultStep;
+  EXPECT_NEAR(f.errors.eval(c, 1, 0.5), 0.02, 1e-12);
+}
+
 TEST(QualityFront, TextRoundTripKeepsTheOrder) {
   QualityFront f;
   f.measured = true;

@@ -107,7 +107,7 @@ double fractionWithin(const std::vector<double>& ms, std::size_t from, std::size
 
 TimeCriticalController calibrated(SimRenderer& sim, const Settings& s, ControllerOptions opt = {}) {
   TimeCriticalController c(sim.levels, {}, opt);
-  c.calibrate(s, [&](const LodFrame& f) { return sim.render(f); });
+  c.calibrate(s, [&](const LodFrame& f, Image&) { return sim.render(f); });
   return c;
 }
 
@@ -324,10 +324,12 @@ TEST(TimeCriticalController, RefinementEndsOnTheFullQualityImage) {
   ControllerOptions opt;
   opt.maxPieces = 8;
   TimeCriticalController c(r.levelInfo(), {}, opt);
-  c.calibrate(s, [&](const LodFrame& f) {
-    Image tmp;
-    return r.render(f, tmp);
-  });
+  c.calibrate(s, [&](const LodFrame& f, Image& img) { return r.render(f, img); });
+  // The calibration images gave measured errors: the full-quality frame ranks first.
+  ASSERT_TRUE(c.front().errors.valid);
+  EXPECT_GT(c.front().errors.level.size(), 1u);
+  EXPECT_GT(c.front().errors.image.size(), 1u);
+  EXPECT_GT(c.front().errors.stepError, 0);
   Image shown;
   double now = 0;
   for (int i = 0; i < 5; ++i) {
