@@ -87,6 +87,7 @@ FrameStats FastRenderer::traverse(const Settings& s, const Camera& cam, const De
   TraversalCounts c = traverseImage(p, depth, out, threads);
   st.traversalMs = msSince(tt);
   st.samples = c.samples;
+  st.samplesNeeded = c.samplesNeeded;
   st.castPixels = c.castPixels;
   st.viablePixels = c.viablePixels;
   st.ms = msSince(t0);
