@@ -6,6 +6,7 @@
 // Timings are measurements of this machine at this moment, never pass/fail.
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <cinttypes>
 #include <cmath>
 #include <cstdio>
@@ -18,6 +19,8 @@
 
 #include "app/commands.h"
 #include "app/scene.h"
+#include "bench/bench_config.h"
+#include "bench/reference_cache.h"
 #include "lod/budget_bench.h"
 #include "renderer/reference_renderer.h"
 
@@ -35,44 +38,36 @@ struct BudgetBenchOptions {
   std::string size = "512x512";
   int refEvery = 6;
   int pathStride = 1;
-  std::string cache = "build/bench-cache";
-  std::string out = "bench/results";
+  std::string cache = bench::defaultCacheDir();
+  std::string out = bench::defaultOutDir();
   int threads = 0;
   bool quick = false, noReference = false;
   // Given on the command line (then --quick leaves them alone).
   bool hasSize = false, hasBudgets = false, hasStride = false, hasRefEvery = false, hasVolumes = false;
 };
 
-std::string hexKey(const std::string& key) {
-  std::uint64_t h = 1469598103934665603ull;  // FNV-1a
-  for (unsigned char c : key) h = (h ^ c) * 1099511628211ull;
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016" PRIx64, h);
-  return buf;
-}
-
-// The reference image of a view, from the cache or rendered (and then cached).
-Image referenceOf(ReferenceRenderer& ref, const Scene& scene, const Settings& s, const std::string& cacheDir, int& rendered) {
-  std::ostringstream key;
-  key.precision(17);
-  key << "reference v1|" << scene.volumeSpec << '|' << scene.tfSpec << '|' << s.width << 'x' << s.height << '|'
-      << s.camera.azimuth << ' ' << s.camera.elevation << ' ' << s.camera.roll << ' ' << s.camera.zoom << ' '
-      << s.camera.panX << ' ' << s.camera.panY << "|shading " << s.shading;
-  const fs::path file = fs::path(cacheDir) / ("ref-" + hexKey(key.str()) + ".pfm");
-  if (fs::exists(file)) {
-    Image img = readPfm(file.string());
-    if (img.width == s.width && img.height == s.height) return img;
-  }
-  Settings r = s;
-  r.mode = RenderMode::Reference;
-  r.step = 0;
-  Image img;
-  ref.render(r, Camera::make(r.camera, scene.volume.halfExtent(), r.width, r.height), scene.tf, img);
-  fs::create_directories(cacheDir);
-  writeImageAtomically(img, file.string(), true);
-  std::ofstream(file.string() + ".txt") << key.str() << '\n';
-  ++rendered;
-  return img;
+// The reference image of a view, through the bench's reference cache (shared with tcvol bench).
+Image referenceOf(ReferenceRenderer& ref, bench::ReferenceCache& cache, const Scene& scene, std::uint64_t volumeHash,
+                  const Settings& s) {
+  bench::ReferenceKey key;
+  key.dataset = fs::path(scene.volumeSpec).stem().stem().string();
+  if (key.dataset.rfind("builtin:", 0) == 0) key.dataset = key.dataset.substr(8);
+  key.volumeHash = volumeHash;
+  key.tf = scene.tf.points();
+  key.view = s.camera;
+  key.width = s.width;
+  key.height = s.height;
+  key.shading = s.shading;
+  key.step = 1.0 / 16;
+  std::copy(s.background, s.background + 3, key.background);
+  return cache.getOrRender(key, [&] {
+    Settings r = s;
+    r.mode = RenderMode::Reference;
+    r.step = key.step;
+    Image img;
+    ref.render(r, Camera::make(r.camera, scene.volume.halfExtent(), r.width, r.height), scene.tf, img);
+    return img;
+  });
 }
 
 BudgetPolicy parsePolicy(const std::string& p) {
@@ -158,13 +153,14 @@ int runBudgetBench(BudgetBenchOptions o) {
 
     std::unique_ptr<ReferenceRenderer> ref;
     if (!o.noReference) ref = std::make_unique<ReferenceRenderer>(scene.volume);
+    const std::uint64_t volumeHash = bench::hashVolume(scene.volume);
     for (const std::string& pspec : o.paths) {
       CameraPath full = CameraPath::fromSpec(pspec);
       CameraPath path;
       for (std::size_t i = 0; i < full.frames.size(); i += static_cast<std::size_t>(o.pathStride)) path.frames.push_back(full.frames[i]);
       // References for every refEvery-th frame and the last one.
       std::map<int, Image> refs;
-      int rendered = 0;
+      bench::ReferenceCache cache(o.cache);
       if (ref) {
         const int n = static_cast<int>(path.frames.size());
         for (int i = 0; i < n; ++i) {
@@ -173,9 +169,9 @@ int runBudgetBench(BudgetBenchOptions o) {
           s.camera = path.frames[static_cast<std::size_t>(i)];
           std::printf("\rreferences for %s: %d of %d", pspec.c_str(), i + 1, n);
           std::fflush(stdout);
-          refs[i] = referenceOf(*ref, scene, s, o.cache, rendered);
+          refs[i] = referenceOf(*ref, cache, scene, volumeHash, s);
         }
-        std::printf(" (%d rendered, the rest cached)\n", rendered);
+        std::printf(" (%d rendered, %d cached)\n", cache.misses(), cache.hits());
       }
       auto lookup = [&](int i) -> const Image* {  // the last frame's reference is for refinement only
         auto it = refs.find(i);
@@ -228,8 +224,8 @@ Command addBudgetBenchCommand(CLI::App& app) {
   auto* size = sub->add_option("--size", o->size, "image size WxH")->default_str("512x512");
   auto* refEvery = sub->add_option("--ref-every", o->refEvery, "PSNR against the reference every Nth frame")->default_val(6);
   auto* stride = sub->add_option("--path-stride", o->pathStride, "use every Nth frame of the paths")->default_val(1);
-  sub->add_option("--cache", o->cache, "reference image cache")->default_val("build/bench-cache");
-  sub->add_option("--out", o->out, "folder for budget.csv and budget.md")->default_val("bench/results");
+  sub->add_option("--cache", o->cache, "reference image cache (default <build>/bench-cache)");
+  sub->add_option("--out", o->out, "folder for budget.csv and budget.md (default <source>/bench/results)");
   sub->add_option("--threads", o->threads, "threads (0: every core)")->check(CLI::Range(0, 1024));
   sub->add_flag("--quick", o->quick, "defaults 256x256, budgets 20 and 50, every 4th path frame, the first volume");
   sub->add_flag("--no-reference", o->noReference, "timings only, no PSNR");
