@@ -61,7 +61,7 @@ void CostModel::observe(const CostFeatures& f, double ms) {
   solve();
   const double fitted = predictFitted(f);
   if (fitted > 1e-9) {
-    const double r = std::clamp(ms / fitted, 0.2, 5.0);
+    const double r = std::clamp(ms / fitted, 0.5, 2.0);  // one outlier frame moves it little
     drift_ = std::clamp(drift_ + opt_.driftRate * (r - drift_), 0.2, 5.0);
   }
 }
