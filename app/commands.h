@@ -25,6 +25,7 @@ Command addRenderCommand(CLI::App& app);
 Command addInfoCommand(CLI::App& app);
 Command addCompareCommand(CLI::App& app);
 Command addBenchCommand(CLI::App& app);
+Command addViewCommand(CLI::App& app);
 Command addBudgetBenchCommand(CLI::App& app);  // app/budget_bench_command.cpp
 
 nlohmann::json settingsJson(const Settings& s);

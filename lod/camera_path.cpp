@@ -1,9 +1,9 @@
 #include "lod/camera_path.h"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <iomanip>
 #include <sstream>
 
 #include "renderer/error.h"
@@ -11,63 +11,76 @@
 namespace tcvol {
 
 CameraPath CameraPath::parse(std::istream& in, const std::string& source) {
-  CameraPath p;
+  CameraPath path;
   std::string line;
-  int n = 0;
-  while (std::getline(in, line)) {
-    ++n;
-    if (auto h = line.find('#'); h != std::string::npos) line.erase(h);
-    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+  for (int lineNo = 1; std::getline(in, line); ++lineNo) {
+    if (auto hash = line.find('#'); hash != std::string::npos) line.erase(hash);
     std::istringstream ls(line);
-    CameraParams c;
+    CameraParams p;
     std::string extra;
-    if (!(ls >> c.azimuth >> c.elevation >> c.roll >> c.zoom >> c.panX >> c.panY) || (ls >> extra))
-      throw Error(source + ":" + std::to_string(n) + ": expected 'azimuth elevation roll zoom panX panY'");
-    for (double v : {c.azimuth, c.elevation, c.roll, c.zoom, c.panX, c.panY})
-      if (!std::isfinite(v)) throw Error(source + ":" + std::to_string(n) + ": values must be finite");
-    if (!(c.zoom > 0)) throw Error(source + ":" + std::to_string(n) + ": zoom must be > 0");
-    p.frames.push_back(c);
+    if (!(ls >> p.azimuth)) {
+      ls.clear();
+      if (ls >> extra) throw Error(source + ":" + std::to_string(lineNo) + ": expected 'azimuth elevation roll zoom panX panY'");
+      continue;  // blank or comment
+    }
+    if (!(ls >> p.elevation >> p.roll >> p.zoom >> p.panX >> p.panY) || (ls >> extra))
+      throw Error(source + ":" + std::to_string(lineNo) + ": expected 6 numbers 'azimuth elevation roll zoom panX panY'");
+    for (double v : {p.azimuth, p.elevation, p.roll, p.zoom, p.panX, p.panY})
+      if (!std::isfinite(v)) throw Error(source + ":" + std::to_string(lineNo) + ": values must be finite");
+    if (p.zoom <= 0) throw Error(source + ":" + std::to_string(lineNo) + ": zoom must be > 0");
+    path.frames.push_back(p);
   }
-  if (p.frames.empty()) throw Error(source + ": no frames in the camera path");
-  return p;
+  if (path.frames.empty()) throw Error(source + ": no camera in the path");
+  return path;
 }
 
-CameraPath CameraPath::load(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw Error("cannot open camera path '" + path + "'");
-  return parse(in, path);
+CameraPath CameraPath::load(const std::string& file) {
+  std::ifstream in(file);
+  if (!in) throw Error("cannot open camera path '" + file + "'");
+  return parse(in, file);
+}
+
+void CameraPath::save(const std::string& file, const std::string& comment) const {
+  const std::string tmp = file + ".tcvol-tmp";
+  {
+    std::ofstream out(tmp);
+    if (!out) throw Error("cannot write camera path '" + file + "'");
+    out << "# tcvol camera path: azimuth elevation roll zoom panX panY (degrees, pixels)\n";
+    if (!comment.empty()) out << "# " << comment << '\n';
+    char buf[256];
+    for (const auto& p : frames) {
+      std::snprintf(buf, sizeof buf, "%.6g %.6g %.6g %.6g %.6g %.6g\n", p.azimuth, p.elevation, p.roll, p.zoom, p.panX, p.panY);
+      out << buf;
+    }
+    out.flush();
+    if (!out) {
+      out.close();
+      std::filesystem::remove(tmp);
+      throw Error("cannot write camera path '" + file + "'");
+    }
+  }
+  std::filesystem::rename(tmp, file);
 }
 
 CameraPath CameraPath::fromSpec(const std::string& spec) {
-  std::filesystem::path p(spec);
-  if (!std::filesystem::exists(p) && !p.has_parent_path()) {
-    std::filesystem::path asset = std::filesystem::path(TCVOL_ASSET_DIR) / "paths" / p;
-    if (std::filesystem::exists(asset)) return load(asset.string());
-    for (const char* ext : {".path", ".txt"})
-      if (!p.has_extension() && std::filesystem::exists(asset.string() + ext)) return load(asset.string() + ext);
+  namespace fs = std::filesystem;
+  const fs::path p(spec);
+  if (!fs::exists(p) && !p.has_parent_path()) {
+    const fs::path asset = fs::path(TCVOL_ASSET_DIR) / "paths" / p;
+    if (fs::exists(asset)) return load(asset.string());
+    if (!p.has_extension() && fs::exists(asset.string() + ".path")) return load(asset.string() + ".path");
   }
   return load(spec);
 }
 
-void CameraPath::save(const std::string& path) const {
-  std::ofstream out(path);
-  out << "# azimuth elevation roll zoom panX panY\n" << std::setprecision(17);
-  for (const auto& c : frames)
-    out << c.azimuth << ' ' << c.elevation << ' ' << c.roll << ' ' << c.zoom << ' ' << c.panX << ' ' << c.panY << '\n';
-  if (!out) throw Error("cannot write camera path '" + path + "'");
-}
-
-CameraPath CameraPath::orbit(int frames, double elevation, double zoom) {
-  if (frames < 1) throw Error("an orbit needs at least one frame");
-  CameraPath p;
+CameraPath CameraPath::orbit(const CameraParams& start, int frames, double degrees) {
+  CameraPath path;
   for (int f = 0; f < frames; ++f) {
-    CameraParams c;
-    c.azimuth = 360.0 * f / frames;
-    c.elevation = elevation;
-    c.zoom = zoom;
-    p.frames.push_back(c);
+    CameraParams p = start;
+    p.azimuth = start.azimuth + degrees * f / frames;
+    path.frames.push_back(p);
   }
-  return p;
+  return path;
 }
 
 }  // namespace tcvol

@@ -1,8 +1,9 @@
 #pragma once
-// Recorded camera paths (assets/paths/*.path): one frame a line,
+// Camera paths: one camera a frame, recorded in the viewer and replayed by the viewer and
+// the benches (tcvol bench-budget). Text format (docs/viewer.md): one line per frame,
 //   azimuth elevation roll zoom panX panY
-// (degrees, degrees, degrees, zoom factor > 0, pixels, pixels; CameraParams' meaning), with
-// '#' starting a comment and blank lines ignored. The viewer writes the same format.
+// angles in degrees, zoom > 0, pan in pixels of the image the path was recorded at;
+// '#' starts a comment, blank lines are ignored.
 #include <istream>
 #include <string>
 #include <vector>
@@ -14,16 +15,15 @@ namespace tcvol {
 struct CameraPath {
   std::vector<CameraParams> frames;
 
-  // Throws Error naming source:line for a malformed or non-finite line, a zoom <= 0, or a
-  // path without frames.
+  // Throws Error naming `source` and the line for a malformed line.
   static CameraPath parse(std::istream& in, const std::string& source);
   static CameraPath load(const std::string& path);
-  // A path file name without a directory ("orbit.path") is looked up in assets/paths.
+  // Writes through a temporary file, so a failure leaves no partial path.
+  void save(const std::string& path, const std::string& comment = "") const;
+  // An orbit of `frames` frames, `degrees` of azimuth in all, from `start`.
+  static CameraPath orbit(const CameraParams& start, int frames, double degrees);
+  // A file, or a name in assets/paths ("orbit", "orbit.path", "sixdof.path").
   static CameraPath fromSpec(const std::string& spec);
-  void save(const std::string& path) const;
-
-  // A full turn of azimuth in `frames` steps at a fixed elevation (for tests and defaults).
-  static CameraPath orbit(int frames, double elevation = 20, double zoom = 1);
 };
 
 }  // namespace tcvol

@@ -38,7 +38,7 @@ TEST(BudgetBench, PoliciesOnATinyScene) {
   auto lod = std::make_shared<LodHierarchy>(LodHierarchy::fromVolume(vol));
   LodRenderer r(lod);
   r.setTransferFunction(TransferFunction::fromSpec("efield"));
-  CameraPath path = CameraPath::orbit(4);
+  CameraPath path = CameraPath::orbit(CameraParams{}, 4, 360);
   Settings s;
   s.width = s.height = 40;
   s.budgetMs = 5;
