@@ -19,7 +19,7 @@ struct ViewOptions {
   std::string screenshot;     // PNG of the whole window after the last frame
   std::string events;         // scripted input (app/view_events.h)
   std::string state;          // JSON of the final UI state (tests read it)
-  std::string play, record;   // camera paths (app/camera_path.h)
+  std::string play, record;   // camera paths (lod/camera_path.h)
   std::string panel = "tracker";  // the panel shown first
   bool sync = false;          // wait for each frame's render (headless always does)
 };

@@ -8,3 +8,6 @@ add_test(NAME cli.render_writes_outputs
 add_test(NAME cli.bench
          COMMAND ${CMAKE_COMMAND} -DTCVOL=$<TARGET_FILE:tcvol> -DWORK=${CMAKE_BINARY_DIR}/test-output/cli-bench
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_bench.cmake)
+add_test(NAME cli.lod_budget
+         COMMAND ${CMAKE_COMMAND} -DTCVOL=$<TARGET_FILE:tcvol> -DWORK=${CMAKE_BINARY_DIR}/test-output/cli-lod
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_lod.cmake)

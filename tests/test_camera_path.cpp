@@ -1,10 +1,12 @@
-// Camera path files (app/camera_path.h): parse, round trip, and clear errors.
+// Camera path files (lod/camera_path.h): parse, round trip, and clear errors.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 
-#include "app/camera_path.h"
+#include "lod/camera_path.h"
 #include "renderer/error.h"
 #include "tests/test_util.h"
 
@@ -69,6 +71,22 @@ TEST(CameraPath, ShippedPathsParse) {
     ++n;
   }
   EXPECT_GT(n, 0);
+}
+
+TEST(CameraPath, BenchPathsByName) {
+  EXPECT_EQ(CameraPath::fromSpec("orbit").frames.size(), CameraPath::fromSpec("orbit.path").frames.size());
+  const CameraPath six = CameraPath::fromSpec("sixdof.path");
+  EXPECT_EQ(six.frames.size(), 240u);
+  double zmin = 1e9, zmax = 0, rmax = 0;
+  for (auto& c : six.frames) {
+    zmin = std::min(zmin, c.zoom);
+    zmax = std::max(zmax, c.zoom);
+    rmax = std::max(rmax, std::abs(c.roll));
+  }
+  EXPECT_LT(zmin, 1);  // zooms out and in, and rolls
+  EXPECT_GT(zmax, 2);
+  EXPECT_GT(rmax, 20);
+  EXPECT_THROW(CameraPath::fromSpec("no-such-path"), Error);
 }
 
 }  // namespace

@@ -13,7 +13,7 @@
 #include <glm/vec2.hpp>
 #include <nlohmann/json.hpp>
 
-#include "app/camera_path.h"
+#include "lod/camera_path.h"
 #include "renderer/transfer_function.h"
 #include "renderer/image.h"
 #include "tests/test_util.h"

@@ -6,7 +6,7 @@
 #include <memory>
 #include <string>
 
-#include "app/camera_path.h"
+#include "lod/camera_path.h"
 #include "app/tracker.h"
 #include "app/view_options.h"
 #include "ui/budget_panel.h"

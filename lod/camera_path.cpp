@@ -1,4 +1,4 @@
-#include "app/camera_path.h"
+#include "lod/camera_path.h"
 
 #include <cmath>
 #include <cstdio>
@@ -60,6 +60,17 @@ void CameraPath::save(const std::string& file, const std::string& comment) const
     }
   }
   std::filesystem::rename(tmp, file);
+}
+
+CameraPath CameraPath::fromSpec(const std::string& spec) {
+  namespace fs = std::filesystem;
+  const fs::path p(spec);
+  if (!fs::exists(p) && !p.has_parent_path()) {
+    const fs::path asset = fs::path(TCVOL_ASSET_DIR) / "paths" / p;
+    if (fs::exists(asset)) return load(asset.string());
+    if (!p.has_extension() && fs::exists(asset.string() + ".path")) return load(asset.string() + ".path");
+  }
+  return load(spec);
 }
 
 CameraPath CameraPath::orbit(const CameraParams& start, int frames, double degrees) {

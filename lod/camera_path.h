@@ -1,6 +1,6 @@
 #pragma once
 // Camera paths: one camera a frame, recorded in the viewer and replayed by the viewer and
-// the bench. Text format (docs/viewer.md): one line per frame,
+// the benches (tcvol bench-budget). Text format (docs/viewer.md): one line per frame,
 //   azimuth elevation roll zoom panX panY
 // angles in degrees, zoom > 0, pan in pixels of the image the path was recorded at;
 // '#' starts a comment, blank lines are ignored.
@@ -22,6 +22,8 @@ struct CameraPath {
   void save(const std::string& path, const std::string& comment = "") const;
   // An orbit of `frames` frames, `degrees` of azimuth in all, from `start`.
   static CameraPath orbit(const CameraParams& start, int frames, double degrees);
+  // A file, or a name in assets/paths ("orbit", "orbit.path", "sixdof.path").
+  static CameraPath fromSpec(const std::string& spec);
 };
 
 }  // namespace tcvol

@@ -1,0 +1,85 @@
+#pragma once
+// Renders one frame at any level of the hierarchy: one FastRenderer per level (boundary
+// cells rebuilt for every level when the TF changes), plus the two image-space knobs the
+// controller uses: a coarser image (rendered at W/d x H/d, upscaled bilinearly) and a range
+// of rows (the pieces of a progressive refinement).
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "lod/lod_hierarchy.h"
+#include "renderer/fast_renderer.h"
+
+namespace tcvol {
+
+// What one frame renders. settings.level picks the level; its step is in units of that
+// level's L0 (the world step grows with the level; opacities stay those of the original L0).
+//
+// A frame too slow for the budget can be cut into pieces (piece = true, downsample 1): each
+// piece projects the part [projectBegin, projectEnd) of the boundary cells (fractions of
+// their count) into the frame's depth buffers, which the renderer keeps between pieces, and
+// then casts the rows [rowBegin, rowEnd) of the full image (none if rowEnd <= rowBegin),
+// writing only those rows. The first piece has projectBegin 0; parts follow in order, and
+// rows need the whole projection done. Pieces compose into exactly the uncut frame.
+struct LodFrame {
+  Settings settings;
+  double downsample = 1;  // image sample distance in pixels, >= 1: the VTK knob
+  bool piece = false;
+  double projectBegin = 0, projectEnd = 0;
+  int rowBegin = 0, rowEnd = 0;
+  bool fullImage() const { return !piece; }
+};
+
+// What the controller needs to know of a level.
+struct LevelInfo {
+  int nx = 0, ny = 0, nz = 0;
+  double spacingRatio = 1;          // to level 0
+  double l0 = 1;                    // the level's min spacing (world units)
+  double diagonal = 1;              // of the box spanned by the voxel centres (every level's)
+  double l0Original = 1;            // level 0's min spacing
+  std::uint64_t boundaryCells = 0;  // for the current TF
+};
+
+class LodRenderer {
+ public:
+  explicit LodRenderer(std::shared_ptr<const LodHierarchy> lod);
+
+  const LodHierarchy& hierarchy() const { return *lod_; }
+  int levelCount() const { return lod_->levelCount(); }
+  // Rebuilds the boundary cells of every level; returns the ms it took.
+  double setTransferFunction(const TransferFunction& tf);
+  std::vector<LevelInfo> levelInfo() const;
+
+  // Renders `f` into `out` (resized to settings.width x height when it is not that size).
+  // A piece writes only its rows and leaves the others as they were. FrameStats.ms covers the
+  // whole call (upscaling included); FrameStats.level is the level; a piece's boundaryCells
+  // are those it projected. Throws Error for a level out of range, a bad downsample, or a
+  // piece out of order or of another frame.
+  FrameStats render(const LodFrame& f, Image& out);
+
+  // Estimated bytes: the float fields of every level, each level's cell ranges (4 B a cell)
+  // and flags (1 B a cell), boundary-cell runs, and the scratch images.
+  std::size_t memoryBytes() const;
+
+ private:
+  FrameStats renderPiece(const LodFrame& f, const Camera& full, Image& out);
+
+  std::shared_ptr<const LodHierarchy> lod_;
+  std::vector<std::unique_ptr<FastRenderer>> renderers_;
+  Image small_;  // the coarse image or the rows of a piece before they are placed
+  // The frame being rendered in pieces.
+  Settings pieceSettings_;
+  bool pieceStarted_ = false;
+  double projected_ = 0;
+  DepthBuffers pieceDepth_, rowDepth_;
+};
+
+// The camera of the coarse image for `d` >= 1: ceil(W/d) x ceil(H/d) pixels, d times larger,
+// with the same centre, so that full-image pixel coordinate X maps to X / d.
+Camera downsampledCamera(const Camera& full, double d);
+// The camera of rows [y0, y1) of `full`: the same rays as those rows of the full image.
+Camera rowRangeCamera(const Camera& full, int y0, int y1);
+// Bilinear upscale of `small` (rendered with downsampledCamera(., d)) to W x H.
+void upscaleBilinear(const Image& small, double d, int width, int height, Image& out);
+
+}  // namespace tcvol
