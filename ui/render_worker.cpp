@@ -22,18 +22,23 @@ void toRgba8(const Image& img, std::vector<std::uint8_t>& out) {
   }
 }
 
+// What the panels show of a newly opened volume.
+void describeScene(SceneInfo& info, const std::string& spec, const Scene& scene, const Grid& grid) {
+  info.spec = spec;
+  info.nx = static_cast<int>(scene.volume.nx());
+  info.ny = static_cast<int>(scene.volume.ny());
+  info.nz = static_cast<int>(scene.volume.nz());
+  info.histogram = valueHistogram(grid.v, kHistogramBins);
+  info.defaultTf = scene.tf;
+  info.defaultTfName = scene.tfSpec;
+}
+
 }  // namespace
 
 RenderWorker::RenderWorker(Scene scene, SceneOptions options) : options_(std::move(options)) {
   auto grid = std::make_shared<Grid>(normalisedGrid(scene.volume));
   halfExtent_ = scene.volume.halfExtent();
-  scene_.spec = scene.volumeSpec;
-  scene_.nx = static_cast<int>(scene.volume.nx());
-  scene_.ny = static_cast<int>(scene.volume.ny());
-  scene_.nz = static_cast<int>(scene.volume.nz());
-  scene_.histogram = valueHistogram(grid->v, kHistogramBins);
-  scene_.defaultTf = scene.tf;
-  scene_.defaultTfName = scene.tfSpec;
+  describeScene(scene_, scene.volumeSpec, scene, *grid);
   scene_.version = 1;
   renderer_ = std::make_unique<FastRenderer>(grid);
   renderer_->setTransferFunction(scene.tf);
@@ -108,13 +113,7 @@ void RenderWorker::openVolume(const std::string& spec) {
     halfExtent_ = scene.volume.halfExtent();
     last_.reset();
     std::lock_guard lock(m_);
-    scene_.spec = spec;
-    scene_.nx = static_cast<int>(scene.volume.nx());
-    scene_.ny = static_cast<int>(scene.volume.ny());
-    scene_.nz = static_cast<int>(scene.volume.nz());
-    scene_.histogram = valueHistogram(grid->v, kHistogramBins);
-    scene_.defaultTf = scene.tf;
-    scene_.defaultTfName = scene.tfSpec;
+    describeScene(scene_, spec, scene, *grid);
     scene_.error.clear();
     ++scene_.version;
   } catch (const std::exception& e) {
