@@ -2,19 +2,11 @@
 # Run as: cmake -DTCVOL=... -DWORK=... -P cli_bench.cmake
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
-set(failures 0)
 set(TINY --views 2 --ref-views 1 --no-sweeps --no-thread-scaling --out ${WORK}/out --cache ${WORK}/cache)
 
+include(${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
 function(expect_failure name)
-  execute_process(COMMAND ${TCVOL} bench ${ARGN} RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_QUIET)
-  if(rc EQUAL 0 OR NOT rc MATCHES "^[0-9]+$" OR rc GREATER 125)
-    message(SEND_ERROR "${name}: expected a non-zero exit status, got '${rc}': ${err}")
-  elseif(NOT err MATCHES "error")
-    message(SEND_ERROR "${name}: no error message on stderr: '${err}'")
-  else()
-    string(STRIP "${err}" err)
-    message(STATUS "${name}: exit ${rc}: ${err}")
-  endif()
+  tcvol_expect_failure(${name} bench ${ARGN})
 endfunction()
 
 expect_failure(bench_sizes_not_a_number --sizes abc ${TINY})
