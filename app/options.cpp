@@ -40,7 +40,7 @@ void addSettingsOptions(CLI::App& app, Settings& s, std::string& sizeText, std::
   app.add_option("--pan-y", s.camera.panY, "pan down (pixels)");
   app.add_flag("--shading", s.shading, "Phong head-light shading (the contract, section 3)");
   app.add_option("--mode", modeText, "fast | brute | reference")->default_str("fast");
-  app.add_option("--step", s.step, "sample step in units of L0 (fast: 0.5, reference: 1/16)")->check(CLI::NonNegativeNumber);
+  app.add_option("--step", s.step, "sample step in units of L0 (fast: 0.4, reference: 1/16)")->check(CLI::NonNegativeNumber);
   app.add_option("--ert", s.ert, "early ray termination opacity, (0, 1]")->check(CLI::Range(1e-6, 1.0));
   app.add_option("--threads", s.threads, "threads (0: every core)")->check(CLI::Range(0, 1024));
   app.add_option("--optimal-interpolation", s.optimalInterpolation, "samples on voxel layers (bilinear there), true|false");

@@ -27,6 +27,7 @@ double FastRenderer::setTransferFunction(const TransferFunction& tf) {
   tf_ = tf;
   bins_.build(tf_);
   cells_ = BoundaryCells::build(ranges_, bins_);
+  empty_ = EmptyDistance::build(cells_, grid_->nx, grid_->ny, grid_->nz);
   table_.stepRatio = -1;  // force a rebuild at the next frame
   return msSince(t0);
 }
@@ -80,7 +81,7 @@ FrameStats FastRenderer::traverse(const Settings& s, const Camera& cam, const De
   p.imageRegion = s.mode == RenderMode::Fast ? s.imageRegion : 1;
   p.colorThreshold = static_cast<float>(s.colorThreshold);
   p.schedule = s.schedule;
-  p.nonEmpty = s.mode == RenderMode::Fast && s.emptySkip ? cells_.nonEmpty.data() : nullptr;
+  p.emptyDistance = s.mode == RenderMode::Fast && s.emptySkip ? empty_.d.data() : nullptr;
   std::copy(s.background, s.background + 3, p.background);
 
   auto tt = Clock::now();

@@ -8,6 +8,7 @@
 
 #include "renderer/boundary_cells.h"
 #include "renderer/camera.h"
+#include "renderer/empty_distance.h"
 #include "renderer/frame_stats.h"
 #include "renderer/grid.h"
 #include "renderer/image.h"
@@ -46,6 +47,7 @@ class FastRenderer {
   TransferFunction tf_;
   OpacityBins bins_;
   BoundaryCells cells_;
+  EmptyDistance empty_;  // for skipping inside [Zn, Zf]
   std::vector<float> valueGradient_;  // (v, gx, gy, gz) per voxel, built on the first shaded frame
   TfTable table_;
   DepthBuffers depth_;

@@ -34,12 +34,10 @@ namespace {
 struct Frame {
   const float* v;
   const float* vg;  // value and gradient, 4 floats a voxel (shading)
-  const std::uint8_t* cells;
+  const std::uint8_t* dist;  // empty distance per cell, voxel strides (null: no skipping)
   const float* tf;
   int n[3];
   std::size_t vs[3];  // voxel strides
-  std::size_t cs[3];  // cell strides
-  float maxc[3];
   glm::dvec3 origin, invSpacing, halfExtent, w, dw;
   SampleLattice lat;
   float ert;
@@ -92,7 +90,7 @@ inline bool composite(const Frame& F, float val, const float* g, Accum& acc) {
 // Cell and fraction along one axis. Samples lie inside the box of voxel centres (the lattice
 // is clipped to it), up to float rounding: a position a hair below 0 truncates to cell 0 with
 // a tiny negative fraction, one a hair above n - 1 lands in the last cell with f a hair above 1.
-inline void cellOf(float p, float /*maxP*/, int n, int& i0, float& f) {
+inline void cellOf(float p, int n, int& i0, float& f) {
   int i = static_cast<int>(p);
   if (i > n - 2) i = n - 2;
   if (i < 0) i = 0;
@@ -162,14 +160,14 @@ void castPlain(const Frame& F, const glm::dvec3& o, double tLo, double tHi, doub
     const float fn = static_cast<float>(n);
     int i, j, k;
     float fx, fy, fz;
-    cellOf(bx + fn * sx, F.maxc[0], F.n[0], i, fx);
-    cellOf(by + fn * sy, F.maxc[1], F.n[1], j, fy);
-    cellOf(bz + fn * sz, F.maxc[2], F.n[2], k, fz);
+    cellOf(bx + fn * sx, F.n[0], i, fx);
+    cellOf(by + fn * sy, F.n[1], j, fy);
+    cellOf(bz + fn * sz, F.n[2], k, fz);
     // A sample in an empty cell has zero opacity exactly: skip it.
-    if (F.cells && !F.cells[i + F.cs[1] * j + F.cs[2] * k]) continue;
+    const std::size_t base = i + F.vs[1] * j + F.vs[2] * k;
+    if (F.dist && F.dist[base]) continue;
     ++needed;
     ++taken;
-    const std::size_t base = i + F.vs[1] * j + F.vs[2] * k;
     alignas(16) float s0[4], s1[4], smp[4];
     bilinear<Shade, Simd>(F, base, 1, F.vs[1], fx, fy, s0);
     bilinear<Shade, Simd>(F, base + F.vs[2], 1, F.vs[1], fx, fy, s1);
@@ -184,115 +182,118 @@ void castPlain(const Frame& F, const glm::dvec3& o, double tLo, double tHi, doub
 // the reference axis; every m-th is on a layer (bilinear), the others trilinear between the
 // two layers, or (adaptive depth) the lerp of the neighbouring layer samples when those
 // differ by less than the density threshold.
+//
+// Empty space: a sample in a cell at empty distance D >= 3 skips the next m (D - 2) samples.
+// Each step moves 1/m of a cell along the reference axis and at most 1/m in the plane (the
+// reference axis is the fastest), so those samples stay within ceil(j / m) <= D - 2 cells,
+// plus one for float rounding of the in-plane position: inside the empty cube.
 template <bool Shade, bool Simd>
-void castOptimal(const Frame& F, const glm::dvec3& o, double tLo, double tHi, Accum& acc, Counts& cnt) {
+void castOptimal(const Frame& F, const glm::dvec3& o, double tLo, double tHi, Accum& accOut, Counts& cnt) {
   const int A = F.lat.axis, U = (A + 1) % 3, V = (A + 2) % 3;
-  const int m = F.lat.perLayer;
-  const int N = F.n[A];
+  const long m = F.lat.perLayer;
+  const long N = F.n[A];
   const double d = F.lat.delta;
   const glm::dvec3 p0 = (o - F.origin) * F.invSpacing;
   const bool up = F.dw[A] > 0;
   const double c0 = up ? 0.0 : N - 1.0;
   const double tA = (c0 - p0[A]) / F.dw[A];
-  const long nMax = static_cast<long>(m) * (N - 1);
+  const long nMax = m * (N - 1);
   const long n0 = std::max(0L, static_cast<long>(std::ceil((tLo - tA) / d)));
   const long n1 = std::min(nMax, static_cast<long>(std::floor((tHi - tA) / d)));
   if (n1 < n0) return;
   const float bu = static_cast<float>(p0[U] + tA * F.dw[U]), bv = static_cast<float>(p0[V] + tA * F.dw[V]);
   const float su = static_cast<float>(d * F.dw[U]), sv = static_cast<float>(d * F.dw[V]);
   const std::size_t vA = F.vs[A], vU = F.vs[U], vV = F.vs[V];
-  const std::size_t cA = F.cs[A], cU = F.cs[U], cV = F.cs[V];
+  const int nU = F.n[U], nV = F.n[V];
   const float invM = 1.f / static_cast<float>(m);
+  const std::uint8_t* dist = F.dist;
+  const bool adaptive = F.adaptive;
+  const float dens = F.dens;
 
-  // The layer sample cache for adaptive depth: value (and gradient) at layer sample n.
-  struct LayerSample {
-    long n = -1;
-    bool valid = false;
-    alignas(16) float s[4] = {0, 0, 0, 0};
-  };
-  LayerSample left, right;
-  const std::size_t cellA = static_cast<std::size_t>(std::max(N - 2, 0));
+  // The layer samples around the current interval (adaptive depth): value (and gradient) at
+  // layer sample leftN (valid only when it was non-empty) and rightN (the next layer).
+  alignas(16) float leftS[4] = {0, 0, 0, 0}, rightS[4] = {0, 0, 0, 0};
+  long leftN = -1, rightN = -1;
 
+  Accum acc = accOut;
   std::uint64_t taken = 0, needed = 0;
   alignas(16) float smp[4] = {0, 0, 0, 0};
-  // Walk layer interval k, sample r within it (n = k m + r), without divisions in the loop.
-  long k = n0 / m;
-  long r = n0 - k * m;
-  std::size_t layerV = 0, lowerV = 0, layerC = 0, lowerC = 0;
-  auto enterInterval = [&] {
-    const std::size_t L = up ? static_cast<std::size_t>(k) : static_cast<std::size_t>(N - 1 - k);
-    const std::size_t lower = up ? static_cast<std::size_t>(k) : static_cast<std::size_t>(N - 2 - k);
-    layerV = L * vA;
-    lowerV = lower * vA;
-    layerC = std::min(L, cellA) * cA;
-    lowerC = lower * cA;
+  // Layer interval k, sample r within it (n = k m + r).
+  long k = 0, r = 0;
+  std::size_t layerV = 0, lowerV = 0, layerCell = 0;
+  auto enter = [&](long n) {
+    k = n / m;
+    r = n - k * m;
+    const long L = up ? k : N - 1 - k;
+    layerV = static_cast<std::size_t>(L) * vA;
+    lowerV = static_cast<std::size_t>(up ? k : N - 2 - k) * vA;  // unused on the last layer
+    layerCell = static_cast<std::size_t>(std::min(L, N - 2)) * vA;
   };
-  enterInterval();
+  enter(n0);
   for (long n = n0; n <= n1; ++n, ++r) {
-    if (r == m) {
-      r = 0;
-      ++k;
-      enterInterval();
-    }
+    if (r == m) enter(n);
     const float fn = static_cast<float>(n);
     int iu, iv;
     float fu, fv;
-    cellOf(bu + fn * su, F.maxc[U], F.n[U], iu, fu);
-    cellOf(bv + fn * sv, F.maxc[V], F.n[V], iv, fv);
-    const std::size_t inPlaneV = iu * vU + iv * vV;
-    const std::size_t inPlaneC = iu * cU + iv * cV;
-    if (r == 0) {
-      if (F.cells && !F.cells[layerC + inPlaneC]) {
-        left.valid = false;
+    cellOf(bu + fn * su, nU, iu, fu);
+    cellOf(bv + fn * sv, nV, iv, fv);
+    const std::size_t inPlane = iu * vU + iv * vV;
+    if (dist) {
+      const int D = dist[(r == 0 ? layerCell : lowerV) + inPlane];
+      if (D) {
+        if (D >= 3) {
+          n += m * (D - 2);  // the loop's ++n lands on the first sample not known to be empty
+          enter(n + 1);
+          --r;
+        }
         continue;
       }
-      ++needed;
-      if (F.adaptive && right.n == n) {
-        std::copy(right.s, right.s + 4, smp);  // computed ahead for the samples before it
+    }
+    ++needed;
+    if (r == 0) {
+      if (adaptive && rightN == n) {
+        std::copy(rightS, rightS + 4, smp);  // computed ahead for the samples before it
       } else {
         ++taken;
-        bilinear<Shade, Simd>(F, layerV + inPlaneV, vU, vV, fu, fv, smp);
+        bilinear<Shade, Simd>(F, layerV + inPlane, vU, vV, fu, fv, smp);
       }
-      if (F.adaptive) {
-        left.n = n;
-        left.valid = true;
-        std::copy(smp, smp + 4, left.s);
+      if (adaptive) {
+        leftN = n;
+        std::copy(smp, smp + 4, leftS);
       }
     } else {
-      if (F.cells && !F.cells[lowerC + inPlaneC]) continue;
-      ++needed;
       const float fr = static_cast<float>(r) * invM;
       bool done = false;
       const long nextLayer = n - r + m;
-      if (F.adaptive && left.valid && left.n == n - r && nextLayer <= n1) {
-        if (right.n != nextLayer) {
+      if (adaptive && leftN == n - r && nextLayer <= n1) {
+        if (rightN != nextLayer) {
           // The next layer sample, at its own in-plane position.
           const float fnl = static_cast<float>(nextLayer);
           int ju, jv;
           float gu, gv;
-          cellOf(bu + fnl * su, F.maxc[U], F.n[U], ju, gu);
-          cellOf(bv + fnl * sv, F.maxc[V], F.n[V], jv, gv);
+          cellOf(bu + fnl * su, nU, ju, gu);
+          cellOf(bv + fnl * sv, nV, jv, gv);
           const std::size_t L = up ? static_cast<std::size_t>(k + 1) : static_cast<std::size_t>(N - 2 - k);
-          bilinear<Shade, Simd>(F, L * vA + ju * vU + jv * vV, vU, vV, gu, gv, right.s);
-          right.n = nextLayer;
-          right.valid = true;
+          bilinear<Shade, Simd>(F, L * vA + ju * vU + jv * vV, vU, vV, gu, gv, rightS);
+          rightN = nextLayer;
           ++taken;
         }
-        if (std::abs(right.s[0] - left.s[0]) < F.dens) {
-          lerpSample<Shade, Simd>(left.s, right.s, fr, smp);
+        if (std::abs(rightS[0] - leftS[0]) < dens) {
+          lerpSample<Shade, Simd>(leftS, rightS, fr, smp);
           done = true;
         }
       }
       if (!done) {
         ++taken;
         alignas(16) float s0[4], s1[4];
-        bilinear<Shade, Simd>(F, lowerV + inPlaneV, vU, vV, fu, fv, s0);
-        bilinear<Shade, Simd>(F, lowerV + vA + inPlaneV, vU, vV, fu, fv, s1);
+        bilinear<Shade, Simd>(F, lowerV + inPlane, vU, vV, fu, fv, s0);
+        bilinear<Shade, Simd>(F, lowerV + vA + inPlane, vU, vV, fu, fv, s1);
         lerpSample<Shade, Simd>(s0, s1, up ? fr : 1.f - fr, smp);
       }
     }
     if (composite<Shade>(F, smp[0], smp + 1, acc)) break;
   }
+  accOut = acc;
   cnt.samples += taken;
   cnt.needed += needed;
 }
@@ -422,7 +423,7 @@ TraversalCounts traverseImage(const TraversalParams& p, const DepthBuffers* dept
   F.v = g.v.data();
   F.vg = p.valueGradient;
   F.simd = p.simd;
-  F.cells = p.nonEmpty;
+  F.dist = p.emptyDistance;
   F.tf = p.table->rgba.data();
   F.n[0] = g.nx;
   F.n[1] = g.ny;
@@ -430,10 +431,6 @@ TraversalCounts traverseImage(const TraversalParams& p, const DepthBuffers* dept
   F.vs[0] = 1;
   F.vs[1] = static_cast<std::size_t>(g.nx);
   F.vs[2] = static_cast<std::size_t>(g.nx) * g.ny;
-  F.cs[0] = 1;
-  F.cs[1] = static_cast<std::size_t>(g.cx());
-  F.cs[2] = static_cast<std::size_t>(g.cx()) * g.cy();
-  for (int a = 0; a < 3; ++a) F.maxc[a] = static_cast<float>(F.n[a] - 1);
   F.origin = g.origin();
   F.invSpacing = 1.0 / g.spacing;
   F.halfExtent = g.halfExtent();

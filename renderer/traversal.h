@@ -32,7 +32,7 @@ SampleLattice chooseLattice(const Camera& cam, const Grid& g, const Settings& s)
 struct TraversalParams {
   const Grid* grid = nullptr;
   const float* valueGradient = nullptr;   // (v, gx, gy, gz) per voxel; required when shading
-  const std::uint8_t* nonEmpty = nullptr; // one flag a cell; enables empty-cell skipping
+  const std::uint8_t* emptyDistance = nullptr;  // EmptyDistance::d; enables empty-space skipping
   const TfTable* table = nullptr;         // opacity-corrected for lattice.delta
   Camera camera;
   SampleLattice lattice;

@@ -173,3 +173,57 @@ TEST(Parallel, BitwiseIdenticalForAnyThreadCountAndSchedule) {
 }
 
 }  // namespace
+
+// Skipping by empty distance jumps over many samples at once in large gaps: two small blobs
+// at opposite corners of a mostly empty grid, seen along and across the diagonal between them,
+// must give the image of the unskipped ray bit for bit, on every lattice and step.
+TEST(EmptySpace, DistanceJumpsChangeNoBitAcrossLargeGaps) {
+  Grid g;
+  g.nx = 64;
+  g.ny = 48;
+  g.nz = 56;
+  g.spacing = {1.0, 1.3, 0.8};
+  g.v.assign(static_cast<std::size_t>(g.nx) * g.ny * g.nz, 0.f);
+  auto blob = [&](double cx, double cy, double cz, double r) {
+    for (int k = 0; k < g.nz; ++k)
+      for (int j = 0; j < g.ny; ++j)
+        for (int i = 0; i < g.nx; ++i) {
+          const double d2 = (i - cx) * (i - cx) + (j - cy) * (j - cy) + (k - cz) * (k - cz);
+          g.v[g.index(i, j, k)] = std::max(g.v[g.index(i, j, k)], static_cast<float>(std::exp(-d2 / (r * r))));
+        }
+  };
+  blob(8, 7, 9, 3);
+  blob(54, 40, 45, 4);
+  blob(30, 10, 40, 2);
+  FastRenderer fr(std::make_shared<Grid>(g));
+  fr.setTransferFunction(TransferFunction({{0, 1, 1, 1, 0}, {0.3, 1, 0.8, 0.6, 0}, {0.6, 1, 0.6, 0.3, 0.6}, {1, 1, 1, 1, 1}}));
+  const glm::dvec3 half = 0.5 * glm::dvec3(g.nx - 1, g.ny - 1, g.nz - 1) * g.spacing;
+  const CameraParams views[] = {{45, 35, 0, 1, 0, 0}, {-135, -35, 10, 1, 0, 0}, {30, 20, 0, 1.5, 3, -2},
+                                {0, 0, 0, 1, 0, 0},   {90, 0, 0, 1, 0, 0},     {0, 90, 0, 1, 0, 0}, {123, -61, 77, 0.8, 0, 0}};
+  int compared = 0;
+  for (const CameraParams& v : views)
+    for (double step : {0.25, 0.4, 1.0, 2.5})
+      for (bool optimal : {false, true})
+        for (bool adaptive : {false, true}) {
+          if (adaptive && !optimal) continue;
+          Settings s;
+          s.width = 48;
+          s.height = 40;
+          s.camera = v;
+          s.step = step;
+          s.shading = true;
+          s.optimalInterpolation = optimal;
+          s.adaptiveDepth = adaptive;
+          s.imageRegion = 1;
+          const Camera cam = Camera::make(s.camera, half, s.width, s.height);
+          Image with, without;
+          s.emptySkip = true;
+          const FrameStats a = fr.render(s, cam, with);
+          s.emptySkip = false;
+          const FrameStats b = fr.render(s, cam, without);
+          ASSERT_TRUE(test::identical(with, without)) << "az " << v.azimuth << " step " << step << " optimal " << optimal;
+          EXPECT_LT(a.samples, b.samples);
+          ++compared;
+        }
+  EXPECT_EQ(compared, 7 * 4 * 3);
+}
