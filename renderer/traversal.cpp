@@ -187,7 +187,7 @@ void castPlain(const Frame& F, const glm::dvec3& o, double tLo, double tHi, doub
 // Each step moves 1/m of a cell along the reference axis and at most 1/m in the plane (the
 // reference axis is the fastest), so those samples stay within ceil(j / m) <= D - 2 cells,
 // plus one for float rounding of the in-plane position: inside the empty cube.
-template <bool Shade, bool Simd>
+template <bool Shade, bool Simd, bool Adaptive, bool Skip>
 void castOptimal(const Frame& F, const glm::dvec3& o, double tLo, double tHi, Accum& accOut, Counts& cnt) {
   const int A = F.lat.axis, U = (A + 1) % 3, V = (A + 2) % 3;
   const long m = F.lat.perLayer;
@@ -207,7 +207,6 @@ void castOptimal(const Frame& F, const glm::dvec3& o, double tLo, double tHi, Ac
   const int nU = F.n[U], nV = F.n[V];
   const float invM = 1.f / static_cast<float>(m);
   const std::uint8_t* dist = F.dist;
-  const bool adaptive = F.adaptive;
   const float dens = F.dens;
 
   // The layer samples around the current interval (adaptive depth): value (and gradient) at
@@ -238,7 +237,7 @@ void castOptimal(const Frame& F, const glm::dvec3& o, double tLo, double tHi, Ac
     cellOf(bu + fn * su, nU, iu, fu);
     cellOf(bv + fn * sv, nV, iv, fv);
     const std::size_t inPlane = iu * vU + iv * vV;
-    if (dist) {
+    if constexpr (Skip) {
       const int D = dist[(r == 0 ? layerCell : lowerV) + inPlane];
       if (D) {
         if (D >= 3) {
@@ -251,13 +250,13 @@ void castOptimal(const Frame& F, const glm::dvec3& o, double tLo, double tHi, Ac
     }
     ++needed;
     if (r == 0) {
-      if (adaptive && rightN == n) {
+      if (Adaptive && rightN == n) {
         std::copy(rightS, rightS + 4, smp);  // computed ahead for the samples before it
       } else {
         ++taken;
         bilinear<Shade, Simd>(F, layerV + inPlane, vU, vV, fu, fv, smp);
       }
-      if (adaptive) {
+      if constexpr (Adaptive) {
         leftN = n;
         std::copy(smp, smp + 4, leftS);
       }
@@ -265,7 +264,7 @@ void castOptimal(const Frame& F, const glm::dvec3& o, double tLo, double tHi, Ac
       const float fr = static_cast<float>(r) * invM;
       bool done = false;
       const long nextLayer = n - r + m;
-      if (adaptive && leftN == n - r && nextLayer <= n1) {
+      if (Adaptive && leftN == n - r && nextLayer <= n1) {
         if (rightN != nextLayer) {
           // The next layer sample, at its own in-plane position.
           const float fnl = static_cast<float>(nextLayer);
@@ -298,6 +297,25 @@ void castOptimal(const Frame& F, const glm::dvec3& o, double tLo, double tHi, Ac
   cnt.needed += needed;
 }
 
+// The castOptimal instance for this frame's switches.
+template <bool Adaptive, bool Skip>
+void castOptimalWith(const Frame& F, bool shading, const glm::dvec3& o, double tLo, double tHi, Accum& acc, Counts& cnt) {
+  if (!shading) castOptimal<false, false, Adaptive, Skip>(F, o, tLo, tHi, acc, cnt);
+  else if (F.simd) castOptimal<true, true, Adaptive, Skip>(F, o, tLo, tHi, acc, cnt);
+  else castOptimal<true, false, Adaptive, Skip>(F, o, tLo, tHi, acc, cnt);
+}
+
+void castOptimalFor(const Frame& F, bool shading, const glm::dvec3& o, double tLo, double tHi, Accum& acc, Counts& cnt) {
+  const bool skip = F.dist != nullptr;
+  if (F.adaptive) {
+    if (skip) castOptimalWith<true, true>(F, shading, o, tLo, tHi, acc, cnt);
+    else castOptimalWith<true, false>(F, shading, o, tLo, tHi, acc, cnt);
+  } else {
+    if (skip) castOptimalWith<false, true>(F, shading, o, tLo, tHi, acc, cnt);
+    else castOptimalWith<false, false>(F, shading, o, tLo, tHi, acc, cnt);
+  }
+}
+
 // One pixel: its ray, clipped to the box and to [Zn, Zf]. A pixel is viable when its
 // [Zn, Zf] is not empty (every pixel, for brute force).
 void castPixel(const Frame& F, const TraversalParams& p, const DepthBuffers* depth, int x, int y, float* out,
@@ -319,9 +337,7 @@ void castPixel(const Frame& F, const TraversalParams& p, const DepthBuffers* dep
     tHi = std::min(tHi, tOut);
     ++cnt.cast;
     if (F.lat.optimal) {
-      if (!p.shading) castOptimal<false, false>(F, o, tLo, tHi, acc, cnt);
-      else if (F.simd) castOptimal<true, true>(F, o, tLo, tHi, acc, cnt);
-      else castOptimal<true, false>(F, o, tLo, tHi, acc, cnt);
+      castOptimalFor(F, p.shading, o, tLo, tHi, acc, cnt);
     } else {
       if (!p.shading) castPlain<false, false>(F, o, tLo, tHi, tIn, acc, cnt);
       else if (F.simd) castPlain<true, true>(F, o, tLo, tHi, tIn, acc, cnt);
