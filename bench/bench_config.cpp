@@ -77,6 +77,34 @@ std::vector<NamedConfig> sweepConfigs(const Settings& base, bool quick) {
   return out;
 }
 
+std::vector<NamedConfig> combinedConfigs() {
+  // Several parameters at once, towards the fast end of the front: the sweeps move one at a
+  // time, but the peers' accuracy (35-40 dB) is reached fastest by coarser steps together with
+  // adaptive image sampling. Two samples a layer interval at step 1 (optimal interpolation).
+  struct Combo {
+    const char* name;
+    double step, ert;
+    int region;
+    double colour, density;
+  };
+  const Combo combos[] = {{"step 1, ERT 0.99", 1.0, 0.99, 1, 0.03, 0.02},
+                          {"step 1, I 3, colour 0.05", 1.0, 0.98, 3, 0.05, 0.02},
+                          {"step 1, I 3, colour 0.1", 1.0, 0.98, 3, 0.1, 0.02},
+                          {"step 1.5, I 3, colour 0.1, density 0.05", 1.5, 0.98, 3, 0.1, 0.05},
+                          {"step 1.5, I 5, colour 0.1, ERT 0.95", 1.5, 0.95, 5, 0.1, 0.05}};
+  std::vector<NamedConfig> out;
+  for (const Combo& c : combos) {
+    Settings s = allAccelerations();
+    s.step = c.step;
+    s.ert = c.ert;
+    s.imageRegion = c.region;
+    s.colorThreshold = c.colour;
+    s.densityThreshold = c.density;
+    out.push_back({c.name, "combined", "", 0, s});
+  }
+  return out;
+}
+
 std::string defaultOutDir() { return std::string(TCVOL_BENCH_SOURCE_DIR) + "/results"; }
 std::string defaultCacheDir() { return TCVOL_BENCH_CACHE_DIR; }
 

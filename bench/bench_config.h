@@ -21,7 +21,7 @@ DatasetSpec resolveDataset(const std::string& nameOrSpec);
 
 struct NamedConfig {
   std::string name;   // "brute", "+boundary cells", ..., "ERT 0.95"
-  std::string group;  // "ladder", "sweep", "threads"
+  std::string group;  // "ladder", "sweep", "combined", "threads"
   std::string param;  // the swept parameter ("colour threshold", ...); empty on the ladder
   double value = 0;   // its value
   Settings settings;  // size, camera, shading and (unless group "threads") threads are set per run
@@ -41,6 +41,8 @@ Settings allAccelerations();
 NamedConfig defaultConfig();
 // One parameter varied at a time from `base`: colour threshold, density threshold, ERT, step.
 std::vector<NamedConfig> sweepConfigs(const Settings& base, bool quick);
+// Fast settings that change several parameters together (group "combined"; full runs only).
+std::vector<NamedConfig> combinedConfigs();
 
 struct BenchConfig {
   std::vector<DatasetSpec> datasets;

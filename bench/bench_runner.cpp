@@ -155,8 +155,11 @@ class Runner {
       for (bool shading : shadings()) {
         ErrorViews ev = errorViews(d, orbit, size, size, shading);
         std::vector<NamedConfig> configs = ladderConfigs();
-        if (c_.sweeps)
+        if (c_.sweeps) {
           for (auto& s : sweepConfigs(allAccelerations(), c_.quick)) configs.push_back(s);
+          if (!c_.quick)
+            for (auto& s : combinedConfigs()) configs.push_back(s);
+        }
         for (auto& cfg : configs) addRow(runConfig(d, cfg, orbit, ev, size, size, shading, c_.threads));
         addRow(runConfig(d, defaultConfig(), orbit, ev, size, size, shading, c_.threads));
         if (c_.threadScaling) {

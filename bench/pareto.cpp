@@ -44,6 +44,7 @@ std::string esc(const std::string& s) {
 const char* colourOf(const std::string& kind) {
   if (kind == "ladder") return "#1f77b4";
   if (kind == "sweep") return "#ff7f0e";
+  if (kind == "combined") return "#2ca02c";
   if (kind == "threads") return "#7f7f7f";
   return "#d62728";  // peer
 }
@@ -67,8 +68,8 @@ std::string paretoSvg(const std::vector<ParetoPanel>& panels, const std::string&
   s += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   s += "<text x=\"12\" y=\"24\" font-size=\"15\">" + esc(title) + "</text>\n";
   // Legend.
-  double lx = W - 470;
-  for (const char* k : {"ladder", "sweep", "threads", "peer"}) {
+  double lx = W - 545;
+  for (const char* k : {"ladder", "sweep", "combined", "threads", "peer"}) {
     s += "<circle cx=\"" + fmt("%.1f", lx) + "\" cy=\"20\" r=\"4\" fill=\"" + colourOf(k) + "\"/>";
     s += "<text x=\"" + fmt("%.1f", lx + 8) + "\" y=\"24\">" + k + "</text>\n";
     lx += 75;

@@ -10,7 +10,7 @@ struct ParetoPoint {
   double ms = 0;    // x: median frame ms (plotted on a log axis)
   double psnr = 0;  // y: dB (infinite PSNR is plotted at the panel's top)
   std::string label;
-  std::string kind = "ladder";  // "ladder", "sweep", "threads", "peer": the marker style
+  std::string kind = "ladder";  // "ladder", "sweep", "combined", "threads", "peer": the marker style
 };
 
 // Indices of the points no other point dominates (another is at least as fast and at least as

@@ -65,3 +65,13 @@ TEST(BenchConfig, DatasetsByNameOrSpec) {
   EXPECT_EQ(fullConfig().views, 36);
   EXPECT_EQ(fullConfig().refViews, 6);
 }
+
+TEST(BenchConfig, CombinedConfigsAreFasterSettingsThanTheDefaults) {
+  const auto c = combinedConfigs();
+  ASSERT_FALSE(c.empty());
+  for (auto& x : c) {
+    EXPECT_EQ(x.group, "combined");
+    EXPECT_GE(x.settings.effectiveStep(), Settings{}.effectiveStep()) << x.name;
+    EXPECT_GE(differences(allAccelerations(), x.settings), 2) << x.name;
+  }
+}

@@ -32,7 +32,7 @@ TEST(Pareto, SvgHasOnePointPerSettingAndTheFront) {
     for (auto pos = svg.find(what); pos != std::string::npos; pos = svg.find(what, pos + 1)) ++n;
     return n;
   };
-  EXPECT_EQ(count("<circle"), 2 * 3 + 4u);  // 3 settings per panel + the legend's 4 markers
+  EXPECT_EQ(count("<circle"), 2 * 3 + 5u);  // 3 settings per panel + the legend's 5 markers
   EXPECT_EQ(count("<polyline"), 2u);        // one front per panel
   EXPECT_EQ(count("<rect x="), 2 * 2u);     // frame + peer marker per panel
   EXPECT_NE(svg.find("c &lt;&amp;&gt;"), std::string::npos);  // labels are escaped
