@@ -301,8 +301,8 @@ class Runner {
     return runConfig(d, def, orbit, ev, size, size, shading, threads);
   }
 
-  void addPeerRow(const std::string& peer, Dataset& d, const PeerOutput& po, const ErrorViews& ev, const Row& ours, int size,
-                  bool shading) {
+  PeerRow addPeerRow(const std::string& peer, Dataset& d, const PeerOutput& po, const ErrorViews& ev, const Row& ours, int size,
+                     bool shading) {
     PeerRow p;
     p.peer = peer;
     p.dataset = d.spec.name;
@@ -331,6 +331,41 @@ class Runner {
                 p.oursMedianMs, tablePsnr(p.oursPsnr), p.timeRatio);
     std::fflush(stdout);
     res_.peerRows.push_back(p);
+    return p;
+  }
+
+  // Beside the defaults: our fastest measured setting (any group) at this dataset, size and
+  // shading whose PSNR is at least the peer's and at least floorDb, timed again at the peer's
+  // thread count if it was measured at another. Nothing when no setting is that accurate.
+  void addMatchedPeerRow(const std::string& peer, Dataset& d, const PeerOutput& po, const ErrorViews& ev,
+                         const std::vector<CameraParams>& orbit, const PeerRow& vsDefaults, int size, bool shading, double floorDb) {
+    const double need = std::max(vsDefaults.peerPsnr, floorDb);
+    const Row* best = nullptr;
+    for (auto& r : res_.rows)
+      if (r.dataset == d.spec.name && r.width == size && r.shading == shading && r.psnr >= need &&
+          (!best || r.medianMs < best->medianMs))
+        best = &r;
+    if (!best) {
+      char msg[200];
+      std::snprintf(msg, sizeof msg, "%s on %s %d^2 %s: no setting measured at this size reaches %.1f dB", peer.c_str(),
+                    d.spec.name.c_str(), size, shading ? "shaded" : "unshaded", need);
+      note(msg);
+      return;
+    }
+    Row ours = *best;
+    if (ours.threads != po.threads) {
+      std::vector<NamedConfig> all = ladderConfigs();
+      for (auto& s : sweepConfigs(allAccelerations(), c_.quick)) all.push_back(s);
+      for (auto& s : combinedConfigs()) all.push_back(s);
+      all.push_back(defaultConfig());
+      auto it = std::find_if(all.begin(), all.end(), [&](const NamedConfig& c) { return c.name == ours.config && c.group == ours.group; });
+      if (it == all.end()) return;
+      ours = runConfig(d, *it, orbit, ev, size, size, shading, po.threads);
+    }
+    char label[160];
+    std::snprintf(label, sizeof label, "fastest >= %.1f dB: %s", need, ours.config.c_str());
+    ours.config = label;
+    addPeerRow(peer, d, po, ev, ours, size, shading);
   }
 
   void runPeers(Dataset& d, const std::vector<CameraParams>& orbit) {
@@ -351,7 +386,8 @@ class Runner {
           note("VolPack on " + d.spec.name + ": " + po.note);
           continue;
         }
-        addPeerRow("volpack", d, po, ev, oursFor(d, orbit, ev, size, shading, 1), size, shading);
+        const PeerRow p = addPeerRow("volpack", d, po, ev, oursFor(d, orbit, ev, size, shading, 1), size, shading);
+        addMatchedPeerRow("volpack", d, po, ev, orbit, p, size, shading, 40.0);  // the target: no slower at >= 40 dB
       }
     }
     // VTK: two threads, 512^2.
@@ -370,7 +406,8 @@ class Runner {
         note("VTK on " + d.spec.name + ": " + po.note);
         continue;
       }
-      addPeerRow("vtk", d, po, ev, oursFor(d, orbit, ev, size, shading, c_.peerVtkThreads), size, shading);
+      const PeerRow p = addPeerRow("vtk", d, po, ev, oursFor(d, orbit, ev, size, shading, c_.peerVtkThreads), size, shading);
+      addMatchedPeerRow("vtk", d, po, ev, orbit, p, size, shading, 0.0);  // the target: at a PSNR no worse than VTK's
     }
   }
 
