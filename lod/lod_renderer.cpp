@@ -94,7 +94,7 @@ std::vector<LevelInfo> LodRenderer::levelInfo() const {
   return out;
 }
 
-FrameStats LodRenderer::render(const LodFrame& f, Image& out) {
+FrameStats LodRenderer::render(const LodFrame& f, Image& out, int slot) {
   const auto t0 = Clock::now();
   const Settings& s = f.settings;
   if (s.level < 0 || s.level >= levelCount())
@@ -102,12 +102,13 @@ FrameStats LodRenderer::render(const LodFrame& f, Image& out) {
                 std::to_string(levelCount() - 1));
   if (!(f.downsample >= 1 && f.downsample <= 64)) throw Error("downsample must be in [1, 64]");
   if (s.mode == RenderMode::Reference) throw Error("the LOD renderer runs the fast or brute-force path only");
+  if (slot < 0 || slot >= kPieceSlots) throw Error("piece slot out of range");
   FastRenderer& r = *renderers_[static_cast<std::size_t>(s.level)];
   const Camera full = Camera::make(s.camera, lod_->halfExtent(), s.width, s.height);
   if (out.width != s.width || out.height != s.height) out = Image(s.width, s.height);
   FrameStats st;
   if (f.piece) {
-    st = renderPiece(f, full, out);
+    st = renderPiece(f, full, pieces_[slot], out);
   } else if (f.downsample == 1) {
     st = r.render(s, full, out);
   } else {
@@ -132,7 +133,7 @@ bool sameFrame(const Settings& a, const Settings& b) {
 
 }  // namespace
 
-FrameStats LodRenderer::renderPiece(const LodFrame& f, const Camera& full, Image& out) {
+FrameStats LodRenderer::renderPiece(const LodFrame& f, const Camera& full, PieceState& p, Image& out) {
   const Settings& s = f.settings;
   FastRenderer& r = *renderers_[static_cast<std::size_t>(s.level)];
   if (f.downsample != 1) throw Error("a frame in pieces needs downsample 1");
@@ -141,11 +142,11 @@ FrameStats LodRenderer::renderPiece(const LodFrame& f, const Camera& full, Image
   if (f.projectEnd > f.projectBegin) {
     if (!(f.projectBegin >= 0 && f.projectEnd <= 1)) throw Error("projection part outside [0, 1]");
     if (f.projectBegin == 0) {
-      pieceSettings_ = s;
-      pieceStarted_ = true;
-      projected_ = 0;
-      pieceDepth_.reset(s.width, s.height);
-    } else if (!pieceStarted_ || !sameFrame(s, pieceSettings_) || f.projectBegin != projected_) {
+      p.settings = s;
+      p.started = true;
+      p.projected = 0;
+      p.depth.reset(s.width, s.height);
+    } else if (!p.started || !sameFrame(s, p.settings) || f.projectBegin != p.projected) {
       throw Error("projection piece out of order or of another frame");
     }
     if (fast) {
@@ -165,14 +166,14 @@ FrameStats LodRenderer::renderPiece(const LodFrame& f, const Camera& full, Image
           part.cellCount += static_cast<std::uint64_t>(run.count);
         }
       }
-      projectBoundaryCells(part, ProjectionTemplate::build(full, r.grid()), pieceDepth_, resolveThreads(s.threads));
+      projectBoundaryCells(part, ProjectionTemplate::build(full, r.grid()), p.depth, resolveThreads(s.threads));
       st.projectionMs = std::chrono::duration<double, std::milli>(Clock::now() - tp).count();
       st.boundaryCells = part.cellCount;
     }
-    projected_ = f.projectEnd;
+    p.projected = f.projectEnd;
   }
   if (f.rowEnd > f.rowBegin) {
-    if (!pieceStarted_ || !sameFrame(s, pieceSettings_) || projected_ < 1)
+    if (!p.started || !sameFrame(s, p.settings) || p.projected < 1)
       throw Error("rows of a frame whose projection is not complete");
     const int y0 = std::clamp(f.rowBegin, 0, s.height), y1 = std::clamp(f.rowEnd, 0, s.height);
     if (y1 <= y0) throw Error("empty row range");
@@ -182,8 +183,8 @@ FrameStats LodRenderer::renderPiece(const LodFrame& f, const Camera& full, Image
       rowDepth_.width = s.width;
       rowDepth_.height = y1 - y0;
       const std::size_t from = static_cast<std::size_t>(y0) * s.width, to = static_cast<std::size_t>(y1) * s.width;
-      rowDepth_.zn.assign(pieceDepth_.zn.begin() + static_cast<std::ptrdiff_t>(from), pieceDepth_.zn.begin() + static_cast<std::ptrdiff_t>(to));
-      rowDepth_.zf.assign(pieceDepth_.zf.begin() + static_cast<std::ptrdiff_t>(from), pieceDepth_.zf.begin() + static_cast<std::ptrdiff_t>(to));
+      rowDepth_.zn.assign(p.depth.zn.begin() + static_cast<std::ptrdiff_t>(from), p.depth.zn.begin() + static_cast<std::ptrdiff_t>(to));
+      rowDepth_.zf.assign(p.depth.zf.begin() + static_cast<std::ptrdiff_t>(from), p.depth.zf.begin() + static_cast<std::ptrdiff_t>(to));
       depth = &rowDepth_;
     }
     FrameStats t = r.traverse(s, rows, depth, small_);
@@ -203,7 +204,8 @@ std::size_t LodRenderer::memoryBytes() const {
     b += r->grid().cellCount() * 5 + c.runs.size() * sizeof(CellRun);
     b += r->depth().zn.size() * 2 * sizeof(float);
   }
-  b += small_.rgba.size() * sizeof(float) + (pieceDepth_.zn.size() + rowDepth_.zn.size()) * 2 * sizeof(float);
+  b += (small_.rgba.size() + rowDepth_.zn.size() * 2) * sizeof(float);
+  for (const PieceState& p : pieces_) b += p.depth.zn.size() * 2 * sizeof(float);
   return b;
 }
 

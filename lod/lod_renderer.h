@@ -21,6 +21,8 @@ namespace tcvol {
 // then casts the rows [rowBegin, rowEnd) of the full image (none if rowEnd <= rowBegin),
 // writing only those rows. The first piece has projectBegin 0; parts follow in order, and
 // rows need the whole projection done. Pieces compose into exactly the uncut frame.
+// The renderer keeps kPieceSlots frames in pieces apart (render's `slot`): a stereo viewer
+// refines both eyes piece by piece, interleaved.
 struct LodFrame {
   Settings settings;
   double downsample = 1;  // image sample distance in pixels, >= 1: the VTK knob
@@ -54,24 +56,31 @@ class LodRenderer {
   // A piece writes only its rows and leaves the others as they were. FrameStats.ms covers the
   // whole call (upscaling included); FrameStats.level is the level; a piece's boundaryCells
   // are those it projected. Throws Error for a level out of range, a bad downsample, or a
-  // piece out of order or of another frame.
-  FrameStats render(const LodFrame& f, Image& out);
+  // piece out of order or of another frame. `slot` in [0, kPieceSlots) picks the frame in
+  // pieces a piece belongs to (full frames ignore it).
+  static constexpr int kPieceSlots = 2;
+  FrameStats render(const LodFrame& f, Image& out, int slot = 0);
 
   // Estimated bytes: the float fields of every level, each level's cell ranges (4 B a cell)
   // and flags (1 B a cell), boundary-cell runs, and the scratch images.
   std::size_t memoryBytes() const;
 
  private:
-  FrameStats renderPiece(const LodFrame& f, const Camera& full, Image& out);
+  // A frame being rendered in pieces: its settings, how much of its projection is done, and
+  // its depth buffers.
+  struct PieceState {
+    Settings settings;
+    bool started = false;
+    double projected = 0;
+    DepthBuffers depth;
+  };
+  FrameStats renderPiece(const LodFrame& f, const Camera& full, PieceState& p, Image& out);
 
   std::shared_ptr<const LodHierarchy> lod_;
   std::vector<std::unique_ptr<FastRenderer>> renderers_;
   Image small_;  // the coarse image or the rows of a piece before they are placed
-  // The frame being rendered in pieces.
-  Settings pieceSettings_;
-  bool pieceStarted_ = false;
-  double projected_ = 0;
-  DepthBuffers pieceDepth_, rowDepth_;
+  PieceState pieces_[kPieceSlots];
+  DepthBuffers rowDepth_;  // scratch: the depth buffers of a piece's rows
 };
 
 // The camera of the coarse image for `d` >= 1: ceil(W/d) x ceil(H/d) pixels, d times larger,

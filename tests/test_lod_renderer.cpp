@@ -3,6 +3,7 @@
 // into exactly the full frame.
 #include <cmath>
 #include <memory>
+#include <tuple>
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -128,6 +129,36 @@ TEST(LodRenderer, PiecesComposeIntoTheFullFrame) {
     EXPECT_EQ(cells, ws.boundaryCells);  // every cell projected once
     EXPECT_EQ(samples, ws.samples);
   }
+}
+
+// Stereo refines both eyes piece by piece, interleaved: each slot keeps its own frame.
+TEST(LodRenderer, TwoSlotsRenderTwoFramesInInterleavedPieces) {
+  LodRenderer r(hierarchyOf(makeBuiltin("spheres")));
+  r.setTransferFunction(TransferFunction::fromSpec("spheres"));
+  LodFrame eye[2];
+  for (int e = 0; e < 2; ++e) {
+    eye[e].settings.width = 40;
+    eye[e].settings.height = 30;
+    eye[e].settings.level = 1;
+    eye[e].settings.camera = {e == 0 ? -3.0 : 3.0, 15, 0, 1.1, 0, 0};
+  }
+  Image whole[2], pieces[2];
+  for (int e = 0; e < 2; ++e) {
+    r.render(eye[e], whole[e]);
+    pieces[e] = Image(40, 30);
+  }
+  for (auto [p0, p1, y0, y1] : {std::tuple{0.0, 0.5, 0, 0}, std::tuple{0.5, 1.0, 0, 12}, std::tuple{0.0, 0.0, 12, 30}})
+    for (int e = 0; e < 2; ++e) {
+      LodFrame p = eye[e];
+      p.piece = true;
+      p.projectBegin = p0;
+      p.projectEnd = p1;
+      p.rowBegin = y0;
+      p.rowEnd = y1;
+      r.render(p, pieces[e], e);
+    }
+  for (int e = 0; e < 2; ++e) EXPECT_TRUE(test::identical(whole[e], pieces[e])) << "eye " << e;
+  EXPECT_THROW(r.render(eye[0], pieces[0], LodRenderer::kPieceSlots), Error);
 }
 
 TEST(LodRenderer, PiecesOutOfOrderAreErrors) {

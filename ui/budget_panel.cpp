@@ -25,40 +25,64 @@ void section(const char* title) {
   ImGui::Separator();
   ImGui::TextDisabled("%s", title);
 }
+
+// What the controller chose for the last frame, and what it is doing.
+void drawChoice(const FrameReport& last, const WorkerReport& worker, bool timeCritical) {
+  const FrameStats& f = last.stats;
+  ImGui::Text("measured %.1f ms  predicted %.1f ms", f.ms, f.predictedMs);
+  noteItem("budget.measured");
+  ImGui::Text("level %d of 0..%d  image sampling d %.2g", f.level, worker.levels - 1, last.downsample);
+  noteItem("budget.choice");
+  ImGui::Text("step %.2f L0  image region %d", last.settings.effectiveStep(), last.settings.imageRegion);
+  if (!timeCritical) ImGui::TextUnformatted("fixed level (time-critical off)");
+  else if (worker.idle) ImGui::TextUnformatted(last.final ? "idle: full quality shown" : "idle");
+  else if (last.kind == FrameKind::Refine && last.rowEnd > last.rowBegin)
+    ImGui::Text("refining: rows %d-%d of %d", last.rowBegin, last.rowEnd, last.height);
+  else ImGui::Text("%s%s", frameKindName(last.kind), last.final ? " (full quality)" : "");
+  noteItem("budget.state");
+  ImGui::Text("%dx%d  %s", last.width, last.height, renderModeName(last.settings.mode));
+  const double spp = f.castPixels ? static_cast<double>(f.samples) / f.castPixels : 0.0;
+  ImGui::Text("samples/pixel %.1f  cells %llu", spp, static_cast<unsigned long long>(f.boundaryCells));
+  ImGui::Text("cast %llu of %llu viable px", static_cast<unsigned long long>(f.castPixels),
+              static_cast<unsigned long long>(f.viablePixels));
+}
+
+void drawPlot(const BudgetPanelState& st, double budgetMs) {
+  const float top = std::max(static_cast<float>(budgetMs) * 1.5f, *std::max_element(st.history.begin(), st.history.end()));
+  char overlay[64];
+  std::snprintf(overlay, sizeof overlay, "frame ms (budget %.0f)", budgetMs);
+  ImGui::PlotLines("##frametimes", st.history.data(), static_cast<int>(st.history.size()), 0, overlay, 0.f, top,
+                   ImVec2(ImGui::GetContentRegionAvail().x, 50));
+  noteItem("budget.plot");
+  // The budget as a line across the plot.
+  const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+  const float y = b.y - (b.y - a.y) * static_cast<float>(budgetMs) / top;
+  ImGui::GetWindowDrawList()->AddLine(ImVec2(a.x, y), ImVec2(b.x, y), IM_COL32(240, 90, 90, 200));
+}
+
 }  // namespace
 
-bool DrawBudgetPanel(BudgetPanelState& st, Settings& s, const FrameReport* last) {
+bool DrawBudgetPanel(BudgetPanelState& st, Settings& s, const FrameReport* last, const WorkerReport& worker) {
   bool changed = false;
   ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x - 110);
-  const double bLo = 1, bHi = 200;
-  changed |= ImGui::SliderScalar("budget (ms)", ImGuiDataType_Double, &s.budgetMs, &bLo, &bHi, "%.0f");
+  changed |= checkbox("time-critical", "budget.timecritical", st.timeCritical);
+  ImGui::BeginDisabled(!st.timeCritical);
+  // Logarithmic: 1 ms and 1 s are both a drag away, with the usual 10-100 ms in the middle.
+  const double bLo = 1, bHi = 1000;
+  changed |= ImGui::SliderScalar("budget (ms)", ImGuiDataType_Double, &s.budgetMs, &bLo, &bHi, "%.0f",
+                                 ImGuiSliderFlags_Logarithmic);
   noteItem("budget.slider");
+  ImGui::EndDisabled();
+  ImGui::BeginDisabled(st.timeCritical);
+  s.level = std::clamp(s.level, 0, std::max(0, worker.levels - 1));
+  changed |= ImGui::SliderInt("level", &s.level, 0, std::max(0, worker.levels - 1));
+  noteItem("budget.level");
+  ImGui::EndDisabled();
   ImGui::Text("frame budget: %.0f ms (%.1f fps)", s.budgetMs, s.budgetMs > 0 ? 1000.0 / s.budgetMs : 0.0);
   noteItem("budget.value");
-  if (last) {
-    const FrameStats& f = last->stats;
-    ImGui::Text("measured %.1f ms  predicted %.1f ms", f.ms, f.predictedMs);
-    noteItem("budget.measured");
-    ImGui::Text("level %d  %dx%d  %s", f.level, last->width, last->height, renderModeName(last->settings.mode));
-    const double spp = f.castPixels ? static_cast<double>(f.samples) / f.castPixels : 0.0;
-    ImGui::Text("samples/pixel %.1f  cells %llu", spp, static_cast<unsigned long long>(f.boundaryCells));
-    ImGui::Text("cast %llu of %llu viable px", static_cast<unsigned long long>(f.castPixels),
-                static_cast<unsigned long long>(f.viablePixels));
-  } else {
-    ImGui::TextUnformatted("no frame yet");
-  }
-  if (!st.history.empty()) {
-    const float top = std::max(static_cast<float>(s.budgetMs) * 1.5f, *std::max_element(st.history.begin(), st.history.end()));
-    char overlay[64];
-    std::snprintf(overlay, sizeof overlay, "frame ms (budget %.0f)", s.budgetMs);
-    ImGui::PlotLines("##frametimes", st.history.data(), static_cast<int>(st.history.size()), 0, overlay, 0.f, top,
-                     ImVec2(ImGui::GetContentRegionAvail().x, 50));
-    noteItem("budget.plot");
-    // The budget as a line across the plot.
-    const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
-    const float y = b.y - (b.y - a.y) * static_cast<float>(s.budgetMs) / top;
-    ImGui::GetWindowDrawList()->AddLine(ImVec2(a.x, y), ImVec2(b.x, y), IM_COL32(240, 90, 90, 200));
-  }
+  if (last) drawChoice(*last, worker, st.timeCritical);
+  else ImGui::TextUnformatted("no frame yet");
+  if (!st.history.empty()) drawPlot(st, s.budgetMs);
 
   section("accelerations");
   changed |= checkbox("optimal interpolation", "budget.optimal", s.optimalInterpolation);
@@ -84,7 +108,6 @@ bool DrawBudgetPanel(BudgetPanelState& st, Settings& s, const FrameReport* last)
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   changed |= ImGui::SliderInt("threads", &s.threads, 0, cores, s.threads == 0 ? "all" : "%d");
   noteItem("budget.threads");
-  ImGui::TextDisabled("level %d (the LOD hierarchy is not built yet)", s.level);
   ImGui::PopItemWidth();
   return changed;
 }

@@ -29,7 +29,13 @@ bool DrawDataPanel(DataPanelState& st, const SceneInfo& scene, bool opening, std
   ImGui::TextWrapped("%s", scene.spec.c_str());
   noteItem("data.current");
   ImGui::Text("%dx%dx%d voxels, TF %s", scene.nx, scene.ny, scene.nz, scene.defaultTfName.c_str());
-  if (opening) ImGui::TextDisabled("opening...");
+  ImGui::Text("%d levels of detail", scene.levels);
+  if (!scene.openStage.empty()) {  // loading, building the levels, calibrating: on the render thread
+    ImGui::ProgressBar(static_cast<float>(scene.openProgress), ImVec2(-1, 0), scene.openStage.c_str());
+    noteItem("data.progress");
+  } else if (opening) {
+    ImGui::TextDisabled("opening...");
+  }
   if (!scene.error.empty()) {
     ImGui::PushTextWrapPos(0);
     ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", scene.error.c_str());

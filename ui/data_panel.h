@@ -1,6 +1,7 @@
 #pragma once
 // Opening data: a path (or builtin:NAME) field, the built-in datasets, what is shown now,
-// and the error of the last failed open (the previous volume stays).
+// a progress bar while a volume is loaded and its levels built, and the error of the last
+// failed open (the previous volume stays).
 #include <string>
 
 #include "ui/render_worker.h"

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "app/commands.h"
 #include "app/histogram.h"
 #include "renderer/image.h"
 
@@ -33,15 +34,67 @@ void describeScene(SceneInfo& info, const std::string& spec, const Scene& scene,
   info.defaultTfName = scene.tfSpec;
 }
 
+// Everything the image depends on besides the TF and the volume: a change means the camera
+// (or a setting) moved. The budget only changes how the controller gets there, and the
+// fixed level matters only without a budget.
+std::string imageKey(const Settings& s) {
+  nlohmann::json j = settingsJson(s);
+  j.erase("budget_ms");
+  if (s.budgetMs > 0) j.erase("level");
+  return j.dump();
+}
+
+bool samePoints(const TransferFunction& a, const TransferFunction& b) {
+  const auto &p = a.points(), &q = b.points();
+  return std::equal(p.begin(), p.end(), q.begin(), q.end(), [](const TfPoint& x, const TfPoint& y) {
+    return x.v == y.v && x.r == y.r && x.g == y.g && x.b == y.b && x.a == y.a;
+  });
+}
+
+void add(FrameStats& sum, const FrameStats& st) {
+  sum.ms += st.ms;
+  sum.projectionMs += st.projectionMs;
+  sum.traversalMs += st.traversalMs;
+  sum.samples += st.samples;
+  sum.samplesNeeded += st.samplesNeeded;
+  sum.viablePixels += st.viablePixels;
+  sum.castPixels += st.castPixels;
+  sum.boundaryCells += st.boundaryCells;
+  sum.level = st.level;
+}
+
+// One view's share of the views' sum: what the controller planned each view for.
+FrameStats perView(const FrameStats& sum, int n) {
+  FrameStats v = sum;
+  v.ms /= n;
+  v.projectionMs /= n;
+  v.traversalMs /= n;
+  v.samples /= static_cast<std::uint64_t>(n);
+  v.samplesNeeded /= static_cast<std::uint64_t>(n);
+  v.viablePixels /= static_cast<std::uint64_t>(n);
+  v.castPixels /= static_cast<std::uint64_t>(n);
+  v.boundaryCells /= static_cast<std::uint64_t>(n);
+  return v;
+}
+
 }  // namespace
 
+std::vector<Settings> eyeViews(const Settings& s) {
+  if (s.stereo == StereoMode::Off) return {s};
+  Settings eye = s;
+  if (s.stereo == StereoMode::SideBySide) eye.width = std::max(1, s.width / 2);
+  eye.budgetMs = s.budgetMs / 2;
+  std::vector<Settings> v(2, eye);
+  v[0].camera.azimuth -= 0.5 * s.eyeSeparation;
+  v[1].camera.azimuth += 0.5 * s.eyeSeparation;
+  return v;
+}
+
 RenderWorker::RenderWorker(Scene scene, SceneOptions options) : options_(std::move(options)) {
-  auto grid = std::make_shared<Grid>(normalisedGrid(scene.volume));
-  halfExtent_ = scene.volume.halfExtent();
-  describeScene(scene_, scene.volumeSpec, scene, *grid);
+  describeScene(scene_, scene.volumeSpec, scene, normalisedGrid(scene.volume));
   scene_.version = 1;
-  renderer_ = std::make_unique<FastRenderer>(grid);
-  renderer_->setTransferFunction(scene.tf);
+  scene_.openStage = "waiting for the first frame";
+  firstScene_ = std::move(scene);
   thread_ = std::thread([this] { run(); });
 }
 
@@ -58,13 +111,14 @@ void RenderWorker::submit(RenderJob job) {
   {
     std::lock_guard lock(m_);
     pending_ = std::move(job);
+    settled_ = false;
   }
   cv_.notify_all();
 }
 
 bool RenderWorker::takeFrame(RenderedFrame& out) {
   std::lock_guard lock(m_);
-  if (finishedId_ == 0 || finished_.id <= out.id || finished_.rgba8.empty()) return false;
+  if (finished_.seq <= out.seq || finished_.rgba8.empty()) return false;
   out = std::move(finished_);
   finished_.rgba8.clear();
   return true;
@@ -77,117 +131,238 @@ SceneInfo RenderWorker::scene() const {
 
 bool RenderWorker::waitFor(std::uint64_t id, double seconds) {
   std::unique_lock lock(m_);
-  return cv_.wait_for(lock, std::chrono::duration<double>(seconds), [&] { return finishedId_ >= id; });
+  return cv_.wait_for(lock, std::chrono::duration<double>(seconds), [&] { return finishedJob_ >= id; });
 }
 
-void RenderWorker::setController(Controller c) {
-  std::lock_guard lock(m_);
-  controller_ = std::move(c);
+bool RenderWorker::waitSettled(double seconds) {
+  std::unique_lock lock(m_);
+  return cv_.wait_for(lock, std::chrono::duration<double>(seconds), [&] { return settled_ && !pending_; });
+}
+
+double RenderWorker::nowMs() const {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_).count();
 }
 
 void RenderWorker::run() {
+  RenderJob job;
+  bool more = false;  // the last job has more to render (refinement) without a new job
   for (;;) {
-    RenderJob job;
+    bool fresh = false;
     {
       std::unique_lock lock(m_);
-      cv_.wait(lock, [&] { return quit_ || pending_.has_value(); });
+      if (!pending_ && !more) {
+        settled_ = true;
+        cv_.notify_all();
+      }
+      cv_.wait(lock, [&] { return quit_ || pending_.has_value() || more; });
       if (quit_) return;
-      job = std::move(*pending_);
-      pending_.reset();
+      if (pending_) {
+        job = std::move(*pending_);
+        pending_.reset();
+        fresh = true;
+      }
     }
-    process(job);
+    more = process(job, fresh);
+    if (fresh) {
+      std::lock_guard lock(m_);
+      finishedJob_ = job.id;
+    }
+    cv_.notify_all();
   }
 }
 
-void RenderWorker::openVolume(const std::string& spec) {
+void RenderWorker::setError(const std::string& e) {
+  std::lock_guard lock(m_);
+  scene_.error = e;
+  ++scene_.errorVersion;
+}
+
+void RenderWorker::setStage(const std::string& stage, double fraction) {
+  std::lock_guard lock(m_);
+  scene_.openStage = stage;
+  scene_.openProgress = fraction;
+}
+
+std::unique_ptr<LodSession> RenderWorker::buildSession(const Volume& vol, const TransferFunction& tf, const Settings& base) {
+  // Calibrated at one view's size, with a budget even when there is none now: the user may
+  // switch time-critical rendering on later.
+  Settings cal = eyeViews(base)[0];
+  cal.camera = base.camera;
+  if (cal.budgetMs <= 0) cal.budgetMs = 33;
+  setStage("building levels", 0);
+  auto progress = [this](double fraction, int, int) {
+    setStage(fraction < 1 ? "building levels" : "boundary cells and calibration", fraction);
+  };
+  auto session = std::make_unique<LodSession>(vol, tf, cal, progress);
+  lastKey_.clear();
+  fixedShown_ = false;
+  return session;
+}
+
+void RenderWorker::openVolume(const std::string& spec, const Settings& base) {
   SceneOptions opt = options_;
   opt.volume = spec;
   opt.tf.clear();  // the new volume's own preset
   opt.window.clear();
   try {
+    setStage("loading " + spec, 0);
     Scene scene = loadScene(opt);
-    auto grid = std::make_shared<Grid>(normalisedGrid(scene.volume));
-    auto renderer = std::make_unique<FastRenderer>(grid);
-    renderer->setTransferFunction(scene.tf);
-    renderer_ = std::move(renderer);
-    halfExtent_ = scene.volume.halfExtent();
-    last_.reset();
+    auto session = buildSession(scene.volume, scene.tf, base);  // the old one stays if this throws
+    session_ = std::move(session);
+    tf_ = scene.tf;
     std::lock_guard lock(m_);
-    describeScene(scene_, spec, scene, *grid);
+    describeScene(scene_, spec, scene, session_->hierarchy().grid(0));
+    scene_.levels = session_->hierarchy().levelCount();
     scene_.error.clear();
     ++scene_.version;
   } catch (const std::exception& e) {
-    std::lock_guard lock(m_);
-    scene_.error = e.what();
-    ++scene_.errorVersion;
+    setError(e.what());
   }
+  setStage("", 0);
 }
 
-void RenderWorker::process(RenderJob& job) {
+// Opens what the job asks for and applies its TF; true when the image changed by either.
+bool RenderWorker::prepare(const RenderJob& job, const Settings& s) {
+  if (firstScene_) {  // the first volume, with the TF the UI shows
+    try {
+      tf_ = job.tf ? *job.tf : firstScene_->tf;
+      session_ = buildSession(firstScene_->volume, tf_, s);
+      tfVersion_ = job.tfVersion;
+      std::lock_guard lock(m_);
+      scene_.levels = session_->hierarchy().levelCount();
+    } catch (const std::exception& e) {
+      setError(e.what());
+    }
+    firstScene_.reset();
+    setStage("", 0);
+    return true;
+  }
+  bool changed = false;
   if (job.volumeVersion > volumeVersion_) {
     volumeVersion_ = job.volumeVersion;
     const std::uint64_t before = scene().version;
-    openVolume(job.volumeSpec);
+    openVolume(job.volumeSpec, s);
     // The new volume shows with its preset until the UI sends a newer TF.
-    if (scene().version != before) tfVersion_ = job.tfVersion;
+    if (scene().version != before) {
+      tfVersion_ = job.tfVersion;
+      changed = true;
+    }
   }
-  FrameStats stats;
-  double classifyMs = 0;
-  if (job.tf && job.tfVersion > tfVersion_) {
-    classifyMs = renderer_->setTransferFunction(*job.tf);
+  if (session_ && job.tf && job.tfVersion > tfVersion_) {
     tfVersion_ = job.tfVersion;
+    if (!samePoints(*job.tf, tf_)) {  // the UI echoes a new volume's preset back: nothing to redo
+      classifyMs_ += session_->setTransferFunction(*job.tf);
+      tf_ = *job.tf;
+      changed = true;
+    }
   }
-  Controller controller;
-  {
-    std::lock_guard lock(m_);
-    controller = controller_;
-  }
-  Settings s = controller ? controller(job.settings, last_ ? &*last_ : nullptr) : job.settings;
+  return changed;
+}
+
+bool RenderWorker::process(const RenderJob& job, bool fresh) {
+  Settings s = job.settings;
   if (s.mode == RenderMode::Reference) s.mode = RenderMode::Fast;  // far too slow to be interactive
   try {
-    const auto t0 = std::chrono::steady_clock::now();
-    if (s.level > 0) throw Error("level > 0 needs the level-of-detail hierarchy, not built in this version");
-    if (s.stereo == StereoMode::Off) {
-      Camera cam = Camera::make(s.camera, halfExtent_, s.width, s.height);
-      stats = renderer_->render(s, cam, image_);
-    } else {
-      Settings eye = s;
-      if (s.stereo == StereoMode::SideBySide) eye.width = std::max(1, s.width / 2);
-      for (int e = 0; e < 2; ++e) {
-        eye.camera.azimuth = s.camera.azimuth + (e == 0 ? -0.5 : 0.5) * s.eyeSeparation;
-        Camera cam = Camera::make(eye.camera, halfExtent_, eye.width, eye.height);
-        FrameStats st = renderer_->render(eye, cam, eye_[e]);
-        stats.samples += st.samples;
-        stats.viablePixels += st.viablePixels;
-        stats.castPixels += st.castPixels;
-        stats.projectionMs += st.projectionMs;
-        stats.traversalMs += st.traversalMs;
-        stats.predictedMs += st.predictedMs;
-        stats.level = st.level;
-      }
-      image_ = s.stereo == StereoMode::Anaglyph ? anaglyph(eye_[0], eye_[1]) : sideBySide(eye_[0], eye_[1]);
+    const bool tfOrVolume = fresh && prepare(job, s);
+    if (!session_) return false;
+    const std::string key = imageKey(s);
+    const bool changed = tfOrVolume || key != lastKey_;
+    lastKey_ = key;
+    if (s.budgetMs > 0) {
+      fixedShown_ = false;
+      // A new job that changes the image, or one the user is still interacting with, is a
+      // moving frame; otherwise the controller goes on refining what it showed last.
+      return renderTimeCritical(job, s, fresh && (changed || job.interacting)) && !job.interacting;
     }
-    stats.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    stats.classifyMs += classifyMs;
-    stats.boundaryCells = renderer_->boundaryCells().cellCount;
-    last_ = stats;
-    RenderedFrame frame;
-    frame.id = job.id;
-    frame.settings = s;
-    frame.stats = stats;
-    frame.width = image_.width;
-    frame.height = image_.height;
-    toRgba8(image_, frame.rgba8);
-    std::lock_guard lock(m_);
-    finished_ = std::move(frame);
-    finishedId_ = job.id;
+    renderFixedLevel(job, s, changed);
   } catch (const std::exception& e) {
-    std::lock_guard lock(m_);
-    scene_.error = e.what();
-    ++scene_.errorVersion;
-    finishedId_ = job.id;  // nothing new to show, but the job is done
+    setError(e.what());
   }
-  cv_.notify_all();
+  return false;
+}
+
+// Renders `f` for every view (the view's camera replaces f's) and shows the result.
+FrameStats RenderWorker::renderViews(const LodFrame& f, const std::vector<Settings>& views, const Image*& shown) {
+  FrameStats sum;
+  for (std::size_t e = 0; e < views.size(); ++e) {
+    LodFrame v = f;
+    v.settings.camera = views[e].camera;
+    add(sum, session_->renderer().render(v, eye_[e], static_cast<int>(e)));
+  }
+  shown = &eye_[0];
+  if (views.size() == 2) {
+    image_ = views[0].stereo == StereoMode::Anaglyph ? anaglyph(eye_[0], eye_[1]) : sideBySide(eye_[0], eye_[1]);
+    shown = &image_;
+  }
+  return sum;
+}
+
+bool RenderWorker::renderTimeCritical(const RenderJob& job, const Settings& s, bool moving) {
+  const std::vector<Settings> views = eyeViews(s);
+  const int n = static_cast<int>(views.size());
+  // One plan for all views, on the centre camera: stereo renders both eyes alike, each with
+  // its share of the budget.
+  Settings base = views[0];
+  base.camera = s.camera;
+  TimeCriticalController& ctl = session_->controller();
+  const FrameRequest r = ctl.plan(nowMs(), base, moving);
+  if (r.kind == FrameKind::Idle) {
+    std::lock_guard lock(m_);
+    scene_.idle = true;
+    return false;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  const Image* shown = nullptr;
+  FrameStats sum = renderViews(r.frame, views, shown);
+  FrameStats one = perView(sum, n);
+  ctl.report(one);
+  sum.predictedMs = one.predictedMs * n;
+  sum.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  publish(job, s, sum, r.frame, *shown, r.kind, r.final);
+  return true;
+}
+
+void RenderWorker::renderFixedLevel(const RenderJob& job, const Settings& s, bool changed) {
+  if (!changed && fixedShown_) return;
+  session_->controller().invalidate();  // the image changes behind the controller's back
+  LodFrame f;
+  f.settings = eyeViews(s)[0];
+  f.settings.level = std::clamp(s.level, 0, session_->hierarchy().levelCount() - 1);
+  const auto t0 = std::chrono::steady_clock::now();
+  const Image* shown = nullptr;
+  FrameStats sum = renderViews(f, eyeViews(s), shown);
+  sum.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  fixedShown_ = true;
+  publish(job, s, sum, f, *shown, FrameKind::Interactive, f.settings.level == 0);
+  std::lock_guard lock(m_);
+  scene_.idle = true;  // nothing more to do until something changes
+}
+
+void RenderWorker::publish(const RenderJob& job, const Settings& s, FrameStats stats, const LodFrame& f,
+                           const Image& img, FrameKind kind, bool final) {
+  stats.classifyMs += classifyMs_;
+  classifyMs_ = 0;
+  RenderedFrame frame;
+  frame.seq = ++seq_;
+  frame.jobId = job.id;
+  frame.settings = f.settings;  // the level and sampling rendered; the rest as asked
+  frame.settings.camera = s.camera;
+  frame.settings.width = s.width;
+  frame.settings.budgetMs = s.budgetMs;
+  frame.stats = stats;
+  frame.kind = kind;
+  frame.final = final;
+  frame.downsample = f.downsample;
+  if (f.piece) {
+    frame.rowBegin = f.rowBegin;
+    frame.rowEnd = f.rowEnd;
+  }
+  frame.width = img.width;
+  frame.height = img.height;
+  toRgba8(img, frame.rgba8);
+  std::lock_guard lock(m_);
+  finished_ = std::move(frame);
+  scene_.idle = false;
 }
 
 }  // namespace tcvol::ui

@@ -1,12 +1,19 @@
 #pragma once
 // The viewer's render thread. The UI hands it a job (a Settings snapshot, the TF, the
-// volume to show) once per frame and never waits for it; the worker renders into its own
-// float image, converts the finished frame to RGBA8 and publishes it; the UI uploads only
-// finished frames. Opening a volume also happens here, so a slow or bad file never blocks
-// the event loop: a bad file leaves an error message and the previous volume.
+// volume to show) whenever something changed and never waits for it; the worker renders
+// into its own float image, converts each finished frame to RGBA8 and publishes it; the UI
+// uploads only finished frames.
+//
+// Each opened volume gets a LodSession (hierarchy, renderers, time-critical controller),
+// built on this thread, so a slow or bad file never blocks the event loop: a bad file
+// leaves an error message and the previous volume and session. With a budget
+// (Settings.budgetMs > 0) the controller plans every frame; once the camera (or anything
+// that changes the image) stops changing, the worker goes on by itself, refining in
+// budget-sized pieces up to the full-quality frame, then idles until the next job. Without
+// a budget it renders Settings.level, once per change.
+#include <chrono>
 #include <condition_variable>
 #include <cstdint>
-#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -16,7 +23,7 @@
 
 #include "app/options.h"
 #include "app/scene.h"
-#include "renderer/fast_renderer.h"
+#include "lod/lod_session.h"
 #include "renderer/frame_stats.h"
 #include "renderer/settings.h"
 #include "renderer/transfer_function.h"
@@ -30,34 +37,45 @@ struct RenderJob {
   std::uint64_t tfVersion = 0;
   std::string volumeSpec;  // opened when volumeVersion is new
   std::uint64_t volumeVersion = 0;
+  // The user holds a control that moves the view (a drag in the view or on a panel
+  // widget, a camera path playing): the camera counts as moving and nothing is refined.
+  bool interacting = false;
 };
 
 struct RenderedFrame {
-  std::uint64_t id = 0;
-  Settings settings;  // as rendered (after the controller)
-  FrameStats stats;
+  std::uint64_t seq = 0;    // the worker's frame counter (refinement frames have no job of their own)
+  std::uint64_t jobId = 0;  // the job it belongs to
+  Settings settings;        // as rendered: the controller's level, step, image region (budgetMs: the job's)
+  FrameStats stats;         // stereo: both eyes together
+  FrameKind kind = FrameKind::Interactive;
+  bool final = false;       // the image is the full-quality frame
+  double downsample = 1;    // image sample distance of the frame
+  int rowBegin = 0, rowEnd = 0;  // a refinement piece's rows (both 0: the whole image)
   int width = 0, height = 0;
   std::vector<std::uint8_t> rgba8;  // round(255 clamp(C)) like writePng, alpha 255
 };
 
-// The volume currently shown, and the outcome of the last open request.
+// The volume currently shown, the outcome of the last open request, and what the worker
+// is doing.
 struct SceneInfo {
   std::uint64_t version = 0;  // bumped when a volume was opened
   std::string spec;
   int nx = 0, ny = 0, nz = 0;
+  int levels = 1;                 // of its hierarchy (1 until it is built)
   std::vector<double> histogram;  // 128 bins of v
   TransferFunction defaultTf;     // the opened volume's preset
   std::string defaultTfName;
   std::uint64_t errorVersion = 0;  // bumped with each failed open or render
   std::string error;
+  // Opening: the stage ("" when nothing is being opened) and the fraction of the level build.
+  std::string openStage;
+  double openProgress = 0;
+  bool idle = false;  // the full-quality image (or the fixed level) is shown: nothing to do
 };
 
 class RenderWorker {
  public:
-  // Hook for the time-critical controller: the settings to render with, from the ones the
-  // user asked for and the last frame's statistics (nullptr before the first frame).
-  using Controller = std::function<Settings(const Settings& requested, const FrameStats* last)>;
-
+  // `scene`: the first volume; its session is built on the worker thread with the first job.
   RenderWorker(Scene scene, SceneOptions options);
   ~RenderWorker();
   RenderWorker(const RenderWorker&) = delete;
@@ -69,30 +87,53 @@ class RenderWorker {
   SceneInfo scene() const;
   // Waits until job `id` (or a later one) is finished; false on timeout.
   bool waitFor(std::uint64_t id, double seconds);
-  void setController(Controller c);
+  // Waits until the worker has nothing left to do for the jobs it was given (refinement
+  // done, or the job is an interaction); false on timeout.
+  bool waitSettled(double seconds);
 
  private:
   void run();
-  void process(RenderJob& job);
-  void openVolume(const std::string& spec);
+  // One step for `job`: fresh = the job was just taken (else: go on refining it).
+  // Returns whether another step would render more without a new job.
+  bool process(const RenderJob& job, bool fresh);
+  bool prepare(const RenderJob& job, const Settings& s);
+  void openVolume(const std::string& spec, const Settings& base);
+  std::unique_ptr<LodSession> buildSession(const Volume& vol, const TransferFunction& tf, const Settings& base);
+  bool renderTimeCritical(const RenderJob& job, const Settings& s, bool moving);
+  void renderFixedLevel(const RenderJob& job, const Settings& s, bool changed);
+  FrameStats renderViews(const LodFrame& f, const std::vector<Settings>& views, const Image*& shown);
+  void publish(const RenderJob& job, const Settings& s, FrameStats stats, const LodFrame& f, const Image& img,
+               FrameKind kind, bool final);
+  void setError(const std::string& e);
+  void setStage(const std::string& stage, double fraction);
+  double nowMs() const;
 
   SceneOptions options_;
   // Owned by the worker thread once it runs.
-  std::unique_ptr<FastRenderer> renderer_;
-  glm::dvec3 halfExtent_{1, 1, 1};
+  std::optional<Scene> firstScene_;  // until the first job builds its session
+  std::unique_ptr<LodSession> session_;
+  TransferFunction tf_;     // the session's
+  double classifyMs_ = 0;   // of a TF change, reported with the next frame
   std::uint64_t tfVersion_ = 0, volumeVersion_ = 0;
+  std::string lastKey_;     // what the previous job's image depended on
+  bool fixedShown_ = false;  // the fixed-level image of lastKey_ is shown
   Image image_, eye_[2];
-  std::optional<FrameStats> last_;
+  std::uint64_t seq_ = 0;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 
   mutable std::mutex m_;
   std::condition_variable cv_;
   std::optional<RenderJob> pending_;
   RenderedFrame finished_;
-  std::uint64_t finishedId_ = 0;
+  std::uint64_t finishedJob_ = 0;
+  bool settled_ = false;
   SceneInfo scene_;
-  Controller controller_;
   bool quit_ = false;
   std::thread thread_;
 };
+
+// The views a frame renders: one, or the two eyes of a stereo mode (azimuth -+ e/2;
+// side-by-side: each half the width), each with budgetMs shared out.
+std::vector<Settings> eyeViews(const Settings& s);
 
 }  // namespace tcvol::ui

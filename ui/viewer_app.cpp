@@ -36,6 +36,11 @@ ViewerApp::ViewerApp(const ViewOptions& opt) : opt_(opt), settings_(opt.settings
   worker_ = std::make_unique<RenderWorker>(std::move(scene), opt.scene);
   scene_ = worker_->scene();
   sceneVersion_ = scene_.version;
+  // Budget 0 on the command line: time-critical rendering off, at --level; the slider keeps
+  // the viewer's default budget for when it is switched on.
+  budgetPanel_.timeCritical = settings_.budgetMs > 0;
+  if (!budgetPanel_.timeCritical) settings_.budgetMs = 33;
+  frameLog_ = nlohmann::json::array();
   for (int i = 0; i < kTabCount; ++i)
     if (opt.panel == kTabs[i]) selectTab_ = i;
   if (!opt.play.empty()) {
@@ -90,7 +95,7 @@ void ViewerApp::drawPanels(float width, float height) {
         case 0:
           if (DrawTrackerPanel(trackerPanel_, pose_)) isPlaying_ = false;
           break;
-        case 1: DrawBudgetPanel(budgetPanel_, settings_, report_.get()); break;
+        case 1: DrawBudgetPanel(budgetPanel_, settings_, report_.get(), {scene_.levels, scene_.idle}); break;
         case 2:
           if (DrawTfEditor(tfEditor_, tf_, scene_.histogram)) ++tfVersion_;
           break;
@@ -191,15 +196,23 @@ void ViewerApp::updatePath() {
   ++playFrame_;
 }
 
-void ViewerApp::submit(bool sync) {
+// Sends the snapshot when it (or the interaction state) changed. Synchronous runs wait for
+// the job, or, when nothing changed, until the worker has refined as far as it goes, so
+// that a scripted screenshot of a still view shows the full-quality image.
+void ViewerApp::submit(bool sync, bool interacting) {
   Settings snap = settings_;
   snap.width = renderW_;
   snap.height = renderH_;
+  if (!budgetPanel_.timeCritical) snap.budgetMs = 0;
   if (isPlaying_ && playFrame_ > 0) snap.camera = playing_.frames[playFrame_ - 1];
   else snap.camera = applyTracker(settings_.camera, pose_, renderW_, renderH_);
   if (recording_) recorded_.frames.push_back(snap.camera);
   std::string key = settingsJson(snap).dump();
-  if (key == lastSubmitted_ && tfVersion_ == lastTfVersion_ && volumeVersion_ == lastVolumeVersion_) return;
+  if (key == lastSubmitted_ && tfVersion_ == lastTfVersion_ && volumeVersion_ == lastVolumeVersion_ &&
+      interacting == lastInteracting_) {
+    if (sync && !worker_->waitSettled(60)) message_ = "render still running after 60 s";
+    return;
+  }
   RenderJob job;
   job.id = ++submittedId_;
   job.settings = snap;
@@ -207,11 +220,42 @@ void ViewerApp::submit(bool sync) {
   job.tfVersion = tfVersion_;
   job.volumeSpec = openSpec_;
   job.volumeVersion = volumeVersion_;
+  job.interacting = interacting;
   worker_->submit(std::move(job));
   lastSubmitted_ = std::move(key);
   lastTfVersion_ = tfVersion_;
   lastVolumeVersion_ = volumeVersion_;
+  lastInteracting_ = interacting;
   if (sync && !worker_->waitFor(submittedId_, 60)) message_ = "render still running after 60 s";
+}
+
+// The newest finished frame, if any: onto the texture, into the budget panel and the log.
+void ViewerApp::showFrame() {
+  if (!worker_->takeFrame(frame_)) return;
+  texture_.upload(frame_);
+  if (!report_) report_ = std::make_unique<FrameReport>();
+  report_->stats = frame_.stats;
+  report_->settings = frame_.settings;
+  report_->kind = frame_.kind;
+  report_->final = frame_.final;
+  report_->downsample = frame_.downsample;
+  report_->rowBegin = frame_.rowBegin;
+  report_->rowEnd = frame_.rowEnd;
+  report_->width = frame_.width;
+  report_->height = frame_.height;
+  recordFrameTime(budgetPanel_, frame_.stats.ms);
+  nlohmann::json e = frameJson(frame_.stats);
+  e["ui_frame"] = frameCount_;
+  e["job"] = frame_.jobId;
+  e["kind"] = frameKindName(frame_.kind);
+  e["final"] = frame_.final;
+  e["budget_ms"] = frame_.settings.budgetMs;
+  e["step"] = frame_.settings.effectiveStep();
+  e["downsample"] = frame_.downsample;
+  e["image_region"] = frame_.settings.imageRegion;
+  frameLog_.push_back(std::move(e));
+  constexpr std::size_t kLogFrames = 1000;
+  if (frameLog_.size() > kLogFrames) frameLog_.erase(frameLog_.begin());
 }
 
 void ViewerApp::frame(int w, int h, bool sync) {
@@ -231,18 +275,14 @@ void ViewerApp::frame(int w, int h, bool sync) {
   if (reset) resetView();
   handleShortcuts();
   updatePath();
-  submit(sync);
+  // A control held with the mouse (a view drag, a pad, a slider) or a path playing: the
+  // view is moving even in a frame where it did not change, so the worker does not refine.
+  const bool interacting =
+      viewInput_.dragButton >= 0 || isPlaying_ || (ImGui::IsAnyItemActive() && ImGui::IsMouseDown(ImGuiMouseButton_Left));
+  submit(sync, interacting);
   if (sync) pollWorker();  // a volume opened during this frame's render shows its error now
-
-  if (worker_->takeFrame(frame_)) {
-    texture_.upload(frame_);
-    if (!report_) report_ = std::make_unique<FrameReport>();
-    report_->stats = frame_.stats;
-    report_->settings = frame_.settings;
-    report_->width = frame_.width;
-    report_->height = frame_.height;
-    recordFrameTime(budgetPanel_, frame_.stats.ms);
-  }
+  showFrame();
+  ++frameCount_;
   ImDrawList* bg = ImGui::GetBackgroundDrawList();
   bg->AddRectFilled(ImVec2(view_.x0, view_.y0), ImVec2(view_.x1, view_.y1), IM_COL32(0, 0, 0, 255));
   noteRect("image", texture_.draw(bg, view_));
@@ -256,6 +296,11 @@ void ViewerApp::frame(int w, int h, bool sync) {
     noteRect(widget, {view_.x0 + 6, y, view_.x0 + 6 + size.x, y + size.y});
     y -= ImGui::GetTextLineHeightWithSpacing();
   };
+  if (!scene_.openStage.empty()) {
+    char line[128];
+    std::snprintf(line, sizeof line, "opening: %s %.0f%%", scene_.openStage.c_str(), 100 * scene_.openProgress);
+    status(line, IM_COL32(200, 200, 120, 255), "progress");
+  }
   if (!scene_.error.empty()) status("error: " + scene_.error, IM_COL32(255, 100, 100, 255), "error");
   if (!message_.empty()) status(message_, IM_COL32(200, 200, 200, 255), "message");
   if (isPlaying_ || recording_) {
@@ -306,9 +351,14 @@ void ViewerApp::writeState(const std::string& path, int frames) const {
   j["render_scale"] = renderScale_;
   j["tf"] = nlohmann::json::array();
   for (auto& p : tf_.points()) j["tf"].push_back({p.v, p.r, p.g, p.b, p.a});
-  j["shown_frame"] = frame_.id;
+  j["time_critical"] = budgetPanel_.timeCritical;
+  j["levels"] = scene_.levels;
+  j["idle"] = scene_.idle;
+  j["shown_frame"] = frame_.seq;
+  j["shown_job"] = frame_.jobId;
   j["submitted_frame"] = submittedId_;
   if (report_) j["last_frame"] = frameJson(report_->stats);
+  j["frame_log"] = frameLog_;
   j["recorded_frames"] = recorded_.frames.size();
   j["widgets"] = nlohmann::json::object();
   for (auto& [name, r] : rects_) j["widgets"][name] = {r.x0, r.y0, r.x1, r.y1};

@@ -6,6 +6,8 @@
 #include <memory>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "lod/camera_path.h"
 #include "app/tracker.h"
 #include "app/view_options.h"
@@ -48,7 +50,8 @@ class ViewerApp {
   void handleShortcuts();
   void resetView();
   void updatePath();
-  void submit(bool sync);
+  void submit(bool sync, bool interacting);
+  void showFrame();
 
   ViewOptions opt_;
   Settings settings_;  // the user's settings; settings_.camera is the mouse-driven base camera
@@ -79,7 +82,10 @@ class ViewerApp {
   std::uint64_t submittedId_ = 0;
   std::string lastSubmitted_;  // the snapshot last sent, as JSON text
   std::uint64_t lastTfVersion_ = 0, lastVolumeVersion_ = 0;
+  bool lastInteracting_ = false;
   RenderedFrame frame_;
+  int frameCount_ = 0;           // UI frames drawn
+  nlohmann::json frameLog_;      // the frames shown, newest last (capped): --state writes it
   std::unique_ptr<FrameReport> report_;
   ViewTexture texture_;
   WidgetRects rects_;
