@@ -4,6 +4,7 @@
 // adds the golden and a diff there. Golden images change only by scripts/update-golden.sh.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -45,12 +46,13 @@ std::string readText(const fs::path& p) {
 }
 
 // Runs the viewer headless with `events` (may be empty) and extra arguments.
-ViewRun runView(const std::string& name, const std::string& events, const std::string& extra = "") {
+ViewRun runView(const std::string& name, const std::string& events, const std::string& extra = "",
+                const std::string& size = kSize) {
   const fs::path dir = test::outputDir();
   const fs::path png = dir / (name + ".png"), state = dir / (name + ".json"), log = dir / (name + ".log");
   fs::remove(png);
   fs::remove(state);
-  std::string cmd = std::string("'") + TCVOL_BINARY + "' view --headless --size " + kSize + " --screenshot '" +
+  std::string cmd = std::string("'") + TCVOL_BINARY + "' view --headless --size " + size + " --screenshot '" +
                     png.string() + "' --state '" + state.string() + "' " + extra;
   if (!events.empty()) {
     const fs::path ev = dir / (name + ".events");
@@ -108,6 +110,15 @@ TEST(ViewerScreenshot, DefaultSceneMatchesGolden) {
   EXPECT_TRUE(test::psnrAtLeast(r.shot, ref, 35.0, "view-default-vs-golden"));
   EXPECT_EQ(r.state["volume"], "builtin:efield");
   EXPECT_EQ(r.state["error"], "");
+  // The view is still: the controller refined up to the full-quality frame (level 0, full
+  // image sampling, the default settings) and went idle, so the golden is deterministic.
+  EXPECT_TRUE(r.state["time_critical"].get<bool>());
+  EXPECT_TRUE(r.state["idle"].get<bool>());
+  ASSERT_FALSE(r.state["frame_log"].empty());
+  const auto& last = r.state["frame_log"].back();
+  EXPECT_TRUE(last["final"].get<bool>());
+  EXPECT_EQ(last["level"], 0);
+  EXPECT_EQ(last["downsample"], 1.0);
 }
 
 TEST(ViewerScreenshot, TrackerPadDragMovesTheVolume) {
@@ -138,11 +149,65 @@ TEST(ViewerScreenshot, BudgetSliderChangesTheShownBudget) {
   const double budget = r.state["settings"]["budget_ms"];
   EXPECT_NE(budget, 33);
   EXPECT_GE(budget, 1);
-  EXPECT_LE(budget, 200);
+  EXPECT_LE(budget, 1000);
   // What the panel prints as the budget is not what it printed before.
   ASSERT_TRUE(r.state["widgets"].contains("budget.value"));
   const Image a = crop(base.shot, base.state["widgets"]["budget.value"]), b = crop(r.shot, r.state["widgets"]["budget.value"]);
   EXPECT_FALSE(test::identical(a, b)) << "the shown budget did not change";
+}
+
+// Every frame's level at budgets within [lo, hi] (frames of a moving camera only).
+std::vector<int> levelsAtBudget(const nlohmann::json& log, double lo, double hi) {
+  std::vector<int> out;
+  for (const auto& e : log)
+    if (e["kind"] == "interactive" && e["budget_ms"].get<double>() >= lo && e["budget_ms"].get<double>() <= hi)
+      out.push_back(e["level"].get<int>());
+  return out;
+}
+
+// ch2 at 512x512 while the orbit path plays: at 500 ms the controller can afford level 0
+// (about 100 ms a frame here), at 1 ms nothing fits and it takes the coarse end of the
+// front. Asserts on the chosen levels only, never on timings.
+TEST(ViewerScreenshot, BudgetSliderChangesTheChosenLevel) {
+  const fs::path ch2 = "/usr/share/mricron/templates/ch2.nii.gz";
+  if (!fs::exists(ch2)) GTEST_SKIP() << ch2 << " is missing (Debian package mricron-data)";
+  const fs::path assets = TCVOL_ASSET_DIR;
+  // The panel takes 290 of the 802 pixels: a 512x512 view.
+  const ViewRun r = runView("view-budget-level", "",
+                            "'" + ch2.string() + "' --budget 500 --frames 44 --play '" +
+                                (assets / "paths" / "orbit.path").string() + "' --events '" +
+                                (assets / "events" / "budget-drag.events").string() + "'",
+                            "802x512");
+  ASSERT_EQ(r.rc, 0) << r.log;
+  EXPECT_EQ(r.state["settings"]["width"], 512);
+  EXPECT_EQ(r.state["settings"]["height"], 512);
+  EXPECT_DOUBLE_EQ(r.state["settings"]["budget_ms"].get<double>(), 1);
+  const std::vector<int> large = levelsAtBudget(r.state["frame_log"], 400, 1000);
+  const std::vector<int> small = levelsAtBudget(r.state["frame_log"], 0, 2);
+  ASSERT_GE(large.size(), 10u) << r.state["frame_log"].dump();
+  ASSERT_GE(small.size(), 8u) << r.state["frame_log"].dump();
+  // The last frames of each phase, after the controller settled on a choice.
+  const int levelLarge = *std::max_element(large.end() - 5, large.end());
+  const int levelSmall = *std::min_element(small.end() - 5, small.end());
+  EXPECT_GT(levelSmall, levelLarge) << r.state["frame_log"].dump();
+  // The budget panel shows the chosen level.
+  EXPECT_TRUE(r.state["widgets"].contains("budget.choice"));
+}
+
+// Time-critical off: the level slider's level, rendered once, then nothing more to do.
+TEST(ViewerScreenshot, TimeCriticalOffRendersTheFixedLevel) {
+  const ViewRun r = runView("view-fixed-level", "2 click @tab.budget 0.5 0.5\n8 move 0 0\n", "--budget 0 --level 3");
+  ASSERT_EQ(r.rc, 0) << r.log;
+  EXPECT_FALSE(r.state["time_critical"].get<bool>());
+  EXPECT_EQ(r.state["last_frame"]["level"], 3);
+  EXPECT_TRUE(r.state["idle"].get<bool>());
+  // Switched on by its checkbox: the still view refines to level 0.
+  const ViewRun on = runView("view-fixed-level-on", "2 click @tab.budget 0.5 0.5\n5 click @budget.timecritical 0.1 0.5\n10 move 0 0\n",
+                             "--budget 0 --level 3");
+  ASSERT_EQ(on.rc, 0) << on.log;
+  EXPECT_TRUE(on.state["time_critical"].get<bool>());
+  EXPECT_EQ(on.state["last_frame"]["level"], 0);
+  EXPECT_TRUE(on.state["frame_log"].back()["final"].get<bool>());
 }
 
 TEST(ViewerScreenshot, BadFileShowsTheErrorAndKeepsTheVolume) {
