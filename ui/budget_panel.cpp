@@ -34,6 +34,11 @@ void drawChoice(const FrameReport& last, const WorkerReport& worker, bool timeCr
   ImGui::Text("level %d of 0..%d  image sampling d %.2g", f.level, worker.levels - 1, last.downsample);
   noteItem("budget.choice");
   ImGui::Text("step %.2f L0  image region %d", last.settings.effectiveStep(), last.settings.imageRegion);
+  // The front's units: the RMSE against the full-quality frame measured at calibration,
+  // interpolated for the candidate (docs/lod.md, section 4).
+  if (last.expectedError >= 0) ImGui::Text("expected error %.4f", last.expectedError);
+  else ImGui::TextUnformatted("expected error -");
+  noteItem("budget.error");
   if (!timeCritical) ImGui::TextUnformatted("fixed level (time-critical off)");
   else if (worker.idle) ImGui::TextUnformatted(last.final ? "idle: full quality shown" : "idle");
   else if (last.kind == FrameKind::Refine && last.rowEnd > last.rowBegin)

@@ -25,6 +25,7 @@ struct FrameReport {
   FrameKind kind = FrameKind::Interactive;
   bool final = false;
   double downsample = 1;
+  double expectedError = -1;  // the controller's (-1: none)
   int rowBegin = 0, rowEnd = 0;  // a refinement piece's rows
   int width = 0, height = 0;
 };

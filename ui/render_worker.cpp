@@ -318,7 +318,7 @@ bool RenderWorker::renderTimeCritical(const RenderJob& job, const Settings& s, b
   ctl.report(one);
   sum.predictedMs = one.predictedMs * n;
   sum.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  publish(job, s, sum, r.frame, *shown, r.kind, r.final);
+  publish(job, s, sum, r.frame, *shown, r.kind, r.final, r.expectedError);
   return true;
 }
 
@@ -339,7 +339,7 @@ void RenderWorker::renderFixedLevel(const RenderJob& job, const Settings& s, boo
 }
 
 void RenderWorker::publish(const RenderJob& job, const Settings& s, FrameStats stats, const LodFrame& f,
-                           const Image& img, FrameKind kind, bool final) {
+                           const Image& img, FrameKind kind, bool final, double expectedError) {
   stats.classifyMs += classifyMs_;
   classifyMs_ = 0;
   RenderedFrame frame;
@@ -353,6 +353,7 @@ void RenderWorker::publish(const RenderJob& job, const Settings& s, FrameStats s
   frame.kind = kind;
   frame.final = final;
   frame.downsample = f.downsample;
+  frame.expectedError = expectedError;
   if (f.piece) {
     frame.rowBegin = f.rowBegin;
     frame.rowEnd = f.rowEnd;

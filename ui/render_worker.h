@@ -50,6 +50,7 @@ struct RenderedFrame {
   FrameKind kind = FrameKind::Interactive;
   bool final = false;       // the image is the full-quality frame
   double downsample = 1;    // image sample distance of the frame
+  double expectedError = -1;  // the controller's, in its front's units (RMSE once calibrated); -1: none
   int rowBegin = 0, rowEnd = 0;  // a refinement piece's rows (both 0: the whole image)
   int width = 0, height = 0;
   std::vector<std::uint8_t> rgba8;  // round(255 clamp(C)) like writePng, alpha 255
@@ -103,7 +104,7 @@ class RenderWorker {
   void renderFixedLevel(const RenderJob& job, const Settings& s, bool changed);
   FrameStats renderViews(const LodFrame& f, const std::vector<Settings>& views, const Image*& shown);
   void publish(const RenderJob& job, const Settings& s, FrameStats stats, const LodFrame& f, const Image& img,
-               FrameKind kind, bool final);
+               FrameKind kind, bool final, double expectedError = -1);
   void setError(const std::string& e);
   void setStage(const std::string& stage, double fraction);
   double nowMs() const;

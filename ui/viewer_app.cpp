@@ -239,6 +239,7 @@ void ViewerApp::showFrame() {
   report_->kind = frame_.kind;
   report_->final = frame_.final;
   report_->downsample = frame_.downsample;
+  report_->expectedError = frame_.expectedError;
   report_->rowBegin = frame_.rowBegin;
   report_->rowEnd = frame_.rowEnd;
   report_->width = frame_.width;
@@ -247,11 +248,13 @@ void ViewerApp::showFrame() {
   nlohmann::json e = frameJson(frame_.stats);
   e["ui_frame"] = frameCount_;
   e["job"] = frame_.jobId;
+  e["seq"] = frame_.seq;  // the worker's frame count: refinement pieces shown in between are skipped
   e["kind"] = frameKindName(frame_.kind);
   e["final"] = frame_.final;
   e["budget_ms"] = frame_.settings.budgetMs;
   e["step"] = frame_.settings.effectiveStep();
   e["downsample"] = frame_.downsample;
+  e["expected_error"] = frame_.expectedError;
   e["image_region"] = frame_.settings.imageRegion;
   frameLog_.push_back(std::move(e));
   constexpr std::size_t kLogFrames = 1000;
