@@ -281,7 +281,13 @@ TEST(ViewerScreenshot, ResizeChangesTheRenderSize) {
   // The panels take half of a narrow window; the image is the rest at render scale 1.
   EXPECT_EQ(r.state["settings"]["width"], 200);
   EXPECT_EQ(r.state["settings"]["height"], 300);
-  EXPECT_EQ(r.state["last_frame"]["cast_pixels"].get<double>() > 0, true);
+  // Frames at the new size were rendered and show something (the last one may be a
+  // refinement piece of empty rows).
+  const nlohmann::json size = {200, 300};
+  EXPECT_EQ(r.state["frame_log"].back()["size"], size);
+  bool cast = false;
+  for (const auto& e : r.state["frame_log"]) cast |= e["size"] == size && e["cast_pixels"].get<double>() > 0;
+  EXPECT_TRUE(cast) << r.state["frame_log"].dump();
   const ViewRun scaled = runView("view-render-scale", "", "--frames 2 --render-scale 0.5");
   ASSERT_EQ(scaled.rc, 0) << scaled.log;
   EXPECT_EQ(scaled.state["settings"]["width"], 120);  // (480 - 240) / 2

@@ -26,30 +26,28 @@ void section(const char* title) {
   ImGui::TextDisabled("%s", title);
 }
 
-// What the controller chose for the last frame, and what it is doing.
+// What the controller chose for the last frame, and what it is doing (compact: the panel
+// must fit a small window).
 void drawChoice(const FrameReport& last, const WorkerReport& worker, bool timeCritical) {
   const FrameStats& f = last.stats;
   ImGui::Text("measured %.1f ms  predicted %.1f ms", f.ms, f.predictedMs);
   noteItem("budget.measured");
-  ImGui::Text("level %d of 0..%d  image sampling d %.2g", f.level, worker.levels - 1, last.downsample);
+  ImGui::Text("level %d/%d  d %.2g  step %.2f  region %d", f.level, worker.levels - 1, last.downsample,
+              last.settings.effectiveStep(), last.settings.imageRegion);
   noteItem("budget.choice");
-  ImGui::Text("step %.2f L0  image region %d", last.settings.effectiveStep(), last.settings.imageRegion);
-  // The front's units: the RMSE against the full-quality frame measured at calibration,
-  // interpolated for the candidate (docs/lod.md, section 4).
-  if (last.expectedError >= 0) ImGui::Text("expected error %.4f", last.expectedError);
-  else ImGui::TextUnformatted("expected error -");
-  noteItem("budget.error");
-  if (!timeCritical) ImGui::TextUnformatted("fixed level (time-critical off)");
-  else if (worker.idle) ImGui::TextUnformatted(last.final ? "idle: full quality shown" : "idle");
+  char state[64];
+  if (!timeCritical) std::snprintf(state, sizeof state, "fixed level");
+  else if (worker.idle) std::snprintf(state, sizeof state, "%s", last.final ? "idle, full quality" : "idle");
   else if (last.kind == FrameKind::Refine && last.rowEnd > last.rowBegin)
-    ImGui::Text("refining: rows %d-%d of %d", last.rowBegin, last.rowEnd, last.height);
-  else ImGui::Text("%s%s", frameKindName(last.kind), last.final ? " (full quality)" : "");
+    std::snprintf(state, sizeof state, "refining rows %d-%d", last.rowBegin, last.rowEnd);
+  else std::snprintf(state, sizeof state, "%s%s", frameKindName(last.kind), last.final ? ", full quality" : "");
+  // The expected error is in the front's units: the RMSE against the full-quality frame
+  // measured at calibration, interpolated for the candidate (docs/lod.md, section 4).
+  if (last.expectedError >= 0) ImGui::Text("%s  error %.4f", state, last.expectedError);
+  else ImGui::TextUnformatted(state);
   noteItem("budget.state");
-  ImGui::Text("%dx%d  %s", last.width, last.height, renderModeName(last.settings.mode));
   const double spp = f.castPixels ? static_cast<double>(f.samples) / f.castPixels : 0.0;
-  ImGui::Text("samples/pixel %.1f  cells %llu", spp, static_cast<unsigned long long>(f.boundaryCells));
-  ImGui::Text("cast %llu of %llu viable px", static_cast<unsigned long long>(f.castPixels),
-              static_cast<unsigned long long>(f.viablePixels));
+  ImGui::Text("%dx%d  spp %.1f  cells %llu", last.width, last.height, spp, static_cast<unsigned long long>(f.boundaryCells));
 }
 
 void drawPlot(const BudgetPanelState& st, double budgetMs) {
@@ -57,7 +55,7 @@ void drawPlot(const BudgetPanelState& st, double budgetMs) {
   char overlay[64];
   std::snprintf(overlay, sizeof overlay, "frame ms (budget %.0f)", budgetMs);
   ImGui::PlotLines("##frametimes", st.history.data(), static_cast<int>(st.history.size()), 0, overlay, 0.f, top,
-                   ImVec2(ImGui::GetContentRegionAvail().x, 50));
+                   ImVec2(ImGui::GetContentRegionAvail().x, 40));
   noteItem("budget.plot");
   // The budget as a line across the plot.
   const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
@@ -71,17 +69,20 @@ bool DrawBudgetPanel(BudgetPanelState& st, Settings& s, const FrameReport* last,
   bool changed = false;
   ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x - 110);
   changed |= checkbox("time-critical", "budget.timecritical", st.timeCritical);
+  // Time-critical off: this fixed level instead of the controller's choice.
+  ImGui::SameLine();
+  ImGui::BeginDisabled(st.timeCritical);
+  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - 50);
+  s.level = std::clamp(s.level, 0, std::max(0, worker.levels - 1));
+  changed |= ImGui::SliderInt("level", &s.level, 0, std::max(0, worker.levels - 1));
+  noteItem("budget.level");
+  ImGui::EndDisabled();
   ImGui::BeginDisabled(!st.timeCritical);
   // Logarithmic: 1 ms and 1 s are both a drag away, with the usual 10-100 ms in the middle.
   const double bLo = 1, bHi = 1000;
   changed |= ImGui::SliderScalar("budget (ms)", ImGuiDataType_Double, &s.budgetMs, &bLo, &bHi, "%.0f",
                                  ImGuiSliderFlags_Logarithmic);
   noteItem("budget.slider");
-  ImGui::EndDisabled();
-  ImGui::BeginDisabled(st.timeCritical);
-  s.level = std::clamp(s.level, 0, std::max(0, worker.levels - 1));
-  changed |= ImGui::SliderInt("level", &s.level, 0, std::max(0, worker.levels - 1));
-  noteItem("budget.level");
   ImGui::EndDisabled();
   ImGui::Text("frame budget: %.0f ms (%.1f fps)", s.budgetMs, s.budgetMs > 0 ? 1000.0 / s.budgetMs : 0.0);
   noteItem("budget.value");

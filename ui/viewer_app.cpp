@@ -250,6 +250,7 @@ void ViewerApp::showFrame() {
   e["job"] = frame_.jobId;
   e["seq"] = frame_.seq;  // the worker's frame count: refinement pieces shown in between are skipped
   e["kind"] = frameKindName(frame_.kind);
+  e["size"] = {frame_.width, frame_.height};
   e["final"] = frame_.final;
   e["budget_ms"] = frame_.settings.budgetMs;
   e["step"] = frame_.settings.effectiveStep();
