@@ -93,7 +93,9 @@ struct Session {
   }
   void finish(int framesRun) {
     app.finish();
-    if (!opt.state.empty()) app.writeState(opt.state, framesRun);
+    if (opt.state.empty()) return;
+    app.settle();  // a window run does not wait for its frames: an open may still be running
+    app.writeState(opt.state, framesRun);
   }
 };
 

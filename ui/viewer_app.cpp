@@ -326,6 +326,12 @@ void ViewerApp::frame(int w, int h, bool sync) {
   }
 }
 
+void ViewerApp::settle() {
+  if (!worker_->waitSettled(60)) message_ = "render still running after 60 s";
+  pollWorker();
+  showFrame();
+}
+
 void ViewerApp::finish() {
   if (!opt_.record.empty()) {
     recorded_.save(opt_.record, "recorded by tcvol view (" + scene_.spec + ")");

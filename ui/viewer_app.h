@@ -38,6 +38,9 @@ class ViewerApp {
   void setMessage(const std::string& m) { message_ = m; }
   // Widget rectangles of the frame drawn last.
   const WidgetRects& rects() const { return rects_; }
+  // Waits (up to a minute) until the worker has done what it was asked (an open in flight,
+  // refinement) and takes its outcome, so that the state written next is well defined.
+  void settle();
   // Writes the final state (settings, pose, volume, error, TF, widgets) as JSON.
   void writeState(const std::string& path, int frames) const;
   // End of the session: saves the --record path.
