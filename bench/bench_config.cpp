@@ -33,7 +33,7 @@ std::vector<NamedConfig> ladderConfigs() {
   add("brute");
   s.mode = RenderMode::Fast;
   add("+boundary cells");
-  s.ert = 0.98;
+  s.ert = defaults.ert;
   add("+ERT");
   s.emptySkip = true;
   add("+empty skipping");

@@ -213,7 +213,7 @@ class Runner {
         return img;
       });
       const Camera cam = Camera::make(orbit[i], d.vol.halfExtent(), W, H);
-      ev.needed[i] = countNeededSamples(*d.grid, d.tf, cam, Settings{}.effectiveStep(), 0.98, c_.threads).needed;
+      ev.needed[i] = countNeededSamples(*d.grid, d.tf, cam, Settings{}.effectiveStep(), Settings{}.ert, c_.threads).needed;
     }
     return ev;
   }

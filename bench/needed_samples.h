@@ -5,7 +5,7 @@
 // the project's default step, Settings{}.effectiveStep() = 0.4 L0 today), the number of samples
 // whose classified (opacity-corrected) alpha is > 0, counted from the entry into the box up to
 // and including the sample at which the accumulated opacity first reaches the default ERT
-// (0.98). That is what an oracle that skipped every empty sample and stopped at the default
+// (Settings{}.ert, 0.99). That is what an oracle that skipped every empty sample and stopped at the default
 // ERT would take. A row's "taken / needed" is its samples over this count, on the same views:
 // 1 would be perfect skipping at the default step; brute force is far above it; a coarser
 // step or lower ERT can go below 1.

@@ -32,7 +32,7 @@ std::vector<int> parseIndexList(const std::string& text) {
 int run(int argc, char** argv) {
   CLI::App app{"tcvol-peer-volpack: the bench orbit rendered by VolPack (shear-warp), for comparison"};
   std::string volume, tfSpec = "grey-ramp", size = "256x256", outDir, statsPath, save;
-  double elevation = 20, ert = 0.98;
+  double elevation = 20, ert = 0.99;
   int views = 36;
   bool shading = false;
   app.add_option("--volume,-v", volume, "volume file or builtin:NAME")->required();

@@ -134,7 +134,7 @@ void writeMarkdown(const BenchResults& r, const std::string& path) {
        "single view.\n";
   o << "- samples/px: samples taken / (W H), mean over the orbit. taken/needed: samples taken / samples needed on the "
        "reference views (needed = non-empty samples on the plain lattice at the default step "
-    << f("%g", Settings{}.effectiveStep()) << " L0, up to opacity 0.98; bench/needed_samples.h).\n";
+    << f("%g", Settings{}.effectiveStep()) << " L0, up to opacity " << f("%g", Settings{}.ert) << "; bench/needed_samples.h).\n";
   o << "- Reference images: " << r.refHits << " from the cache, " << r.refMisses << " rendered (" << c.cacheDir << ").\n";
   o << "- Each ladder row adds one acceleration to the row above it; sweeps vary one parameter of the all-on row.\n\n";
 

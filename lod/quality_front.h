@@ -15,7 +15,7 @@ namespace tcvol {
 struct Candidate {
   int level = 0;
   double step = 0.5;       // in units of the level's L0
-  double ert = 0.98;
+  double ert = 0.99;  // Settings().ert
   double downsample = 1;   // image sample distance (pixels)
   int imageRegion = 1;     // adaptive image sampling (Settings.imageRegion; 1: off)
   double colorThreshold = 0;

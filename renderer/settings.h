@@ -29,7 +29,7 @@ struct Settings {
   // brute 0.5: half a voxel, the rate at which thin TF features stay above 35 dB; reference 1/16).
   RenderMode mode = RenderMode::Fast;
   double step = 0;
-  double ert = 0.98;  // early ray termination opacity (1 = off); the reference never stops early
+  double ert = 0.99;  // early ray termination opacity (1 = off); the reference never stops early
   int threads = 0;    // 0: every core
 
   // Accelerations (each switchable; the issue on accelerations sets the defaults).

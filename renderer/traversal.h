@@ -36,7 +36,7 @@ struct TraversalParams {
   const TfTable* table = nullptr;         // opacity-corrected for lattice.delta
   Camera camera;
   SampleLattice lattice;
-  float ert = 0.98f;
+  float ert = 0.99f;
   bool shading = false;
   bool simd = false;  // vector-extension interpolation of (v, g); same results as scalar
   bool adaptiveDepth = false;

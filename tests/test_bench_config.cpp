@@ -27,7 +27,7 @@ TEST(BenchConfig, LadderAddsOneAccelerationPerRow) {
   EXPECT_EQ(l[1].name, "+boundary cells");
   EXPECT_EQ(l[1].settings.mode, RenderMode::Fast);
   EXPECT_EQ(l[2].name, "+ERT");
-  EXPECT_EQ(l[2].settings.ert, 0.98);
+  EXPECT_EQ(l[2].settings.ert, Settings{}.ert);
   for (std::size_t i = 1; i < l.size(); ++i) {
     EXPECT_EQ(differences(l[i - 1].settings, l[i].settings), 1) << l[i].name;
     EXPECT_EQ(l[i].group, "ladder");

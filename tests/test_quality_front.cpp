@@ -30,7 +30,7 @@ TEST(QualityFront, DefaultFrontStartsAtTheFullQualityFrame) {
   EXPECT_EQ(best.level, 0);
   EXPECT_EQ(best.step, Settings().effectiveStep());
   EXPECT_EQ(best.downsample, 1);
-  EXPECT_EQ(best.ert, 0.98);
+  EXPECT_EQ(best.ert, Settings().ert);
   for (std::size_t i = 1; i < f.candidates.size(); ++i)
     EXPECT_LE(f.candidates[i - 1].expectedError, f.candidates[i].expectedError);
   EXPECT_FALSE(f.measured);

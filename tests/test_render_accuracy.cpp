@@ -68,7 +68,7 @@ TEST_P(Accuracy, FastMatchesReference) {
       fast.render(fine, cam, img);
       EXPECT_TRUE(test::psnrAtLeast(img, ref, 50, tag + "-fine"));
 
-      // Default settings: every acceleration at its default, step 0.4 L0, ERT 0.98.
+      // Default settings: every acceleration at its default, step 0.4 L0, ERT 0.99.
       Image def;
       fast.render(s, cam, def);
       EXPECT_TRUE(test::psnrAtLeast(def, ref, 35, tag + "-default"));
