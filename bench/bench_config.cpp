@@ -72,7 +72,7 @@ std::vector<NamedConfig> sweepConfigs(const Settings& base, bool quick) {
   sweep("colour threshold", quick ? V{0.005, 0.05} : V{0.005, 0.01, 0.05, 0.1}, [](Settings& s, double v) { s.colorThreshold = v; });
   sweep("density threshold", quick ? V{0.005, 0.05} : V{0.005, 0.01, 0.05, 0.1},
         [](Settings& s, double v) { s.densityThreshold = v; });
-  sweep("ERT", quick ? V{0.9, 1.0} : V{0.9, 0.95, 0.99, 1.0}, [](Settings& s, double v) { s.ert = v; });
+  sweep("ERT", quick ? V{0.9, 1.0} : V{0.9, 0.95, 0.98, 1.0}, [](Settings& s, double v) { s.ert = v; });
   sweep("step", quick ? V{0.25, 1.0} : V{0.25, 0.75, 1.0, 1.5}, [](Settings& s, double v) { s.step = v; });
   return out;
 }

@@ -23,3 +23,10 @@ if(TARGET tcvol_ui)
   add_dependencies(tcvol_tests tcvol)
   include(${CMAKE_CURRENT_SOURCE_DIR}/viewer_tests.cmake)
 endif()
+# The budget bench's plot script (standard-library Python).
+find_program(TCVOL_PYTHON3 python3)
+if(TCVOL_PYTHON3)
+  add_test(NAME bench_plot_budget
+           COMMAND ${CMAKE_COMMAND} -DPYTHON=${TCVOL_PYTHON3} -DSCRIPT=${CMAKE_SOURCE_DIR}/bench/plot_budget.py
+                   -DWORK=${CMAKE_BINARY_DIR}/test-output/plot-budget -P ${CMAKE_CURRENT_SOURCE_DIR}/check_plot_budget.cmake)
+endif()
