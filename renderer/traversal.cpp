@@ -220,17 +220,24 @@ void castOptimal(const Frame& F, const glm::dvec3& o, double tLo, double tHi, Ac
   // Layer interval k, sample r within it (n = k m + r).
   long k = 0, r = 0;
   std::size_t layerV = 0, lowerV = 0, layerCell = 0;
-  auto enter = [&](long n) {
-    k = n / m;
-    r = n - k * m;
+  auto offsets = [&] {  // of interval k
     const long L = up ? k : N - 1 - k;
     layerV = static_cast<std::size_t>(L) * vA;
     lowerV = static_cast<std::size_t>(up ? k : N - 2 - k) * vA;  // unused on the last layer
     layerCell = static_cast<std::size_t>(std::min(L, N - 2)) * vA;
   };
+  auto enter = [&](long n) {  // at sample n: a division, only at the start and after a jump
+    k = n / m;
+    r = n - k * m;
+    offsets();
+  };
   enter(n0);
   for (long n = n0; n <= n1; ++n, ++r) {
-    if (r == m) enter(n);
+    if (r == m) {
+      ++k;
+      r = 0;
+      offsets();
+    }
     const float fn = static_cast<float>(n);
     int iu, iv;
     float fu, fv;
