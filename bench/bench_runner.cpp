@@ -220,6 +220,7 @@ class Runner {
 
   Row runConfig(Dataset& d, const NamedConfig& cfg, const std::vector<CameraParams>& orbit, const ErrorViews& ev, int W, int H,
                 bool shading, int threads) {
+    ran_[cfg.group + "/" + cfg.name] = cfg;
     Settings s = cfg.settings;
     s.width = W;
     s.height = H;
@@ -354,13 +355,8 @@ class Runner {
     }
     Row ours = *best;
     if (ours.threads != po.threads) {
-      std::vector<NamedConfig> all = ladderConfigs();
-      for (auto& s : sweepConfigs(allAccelerations(), c_.quick)) all.push_back(s);
-      for (auto& s : combinedConfigs()) all.push_back(s);
-      all.push_back(defaultConfig());
-      auto it = std::find_if(all.begin(), all.end(), [&](const NamedConfig& c) { return c.name == ours.config && c.group == ours.group; });
-      if (it == all.end()) return;
-      ours = runConfig(d, *it, orbit, ev, size, size, shading, po.threads);
+      const NamedConfig cfg = ran_.at(ours.group + "/" + ours.config);  // every row comes from runConfig
+      ours = runConfig(d, cfg, orbit, ev, size, size, shading, po.threads);
     }
     char label[160];
     std::snprintf(label, sizeof label, "fastest >= %.1f dB: %s", need, ours.config.c_str());
@@ -413,6 +409,7 @@ class Runner {
 
   BenchConfig c_;
   BenchResults res_;
+  std::map<std::string, NamedConfig> ran_;  // "group/name" -> the configuration, of every row
   ReferenceCache cache_;
   bool volpackNoted_ = false, vtkNoted_ = false;
 };
