@@ -44,14 +44,29 @@ def panel(x0, y0, title, series, budgets, lo, hi):
     return out
 
 
-def main(src, dst):
+def read(src):
     data = defaultdict(lambda: defaultdict(list))
-    for r in csv.DictReader(open(src)):
-        psnr = float(r["mean_psnr"])
-        if not math.isfinite(psnr) or psnr <= 0:
-            continue  # a run without references
-        key = (os.path.basename(r["volume"]).split(".")[0], r["path"].replace(".path", ""))
-        data[key][r["policy"]].append((float(r["budget_ms"]), psnr, 100 * float(r["within_1.1"])))
+    try:
+        with open(src, newline="") as f:
+            for n, r in enumerate(csv.DictReader(f), start=2):
+                try:
+                    psnr = float(r["mean_psnr"])
+                    point = (float(r["budget_ms"]), psnr, 100 * float(r["within_1.1"]))
+                    key = (os.path.basename(r["volume"]).split(".")[0], r["path"].replace(".path", ""))
+                    policy = r["policy"]
+                except KeyError as e:
+                    sys.exit(f"{src}: no column {e} (not a tcvol bench-budget budget.csv?)")
+                except (TypeError, ValueError):
+                    sys.exit(f"{src}:{n}: not a number where one is expected")
+                if math.isfinite(psnr) and psnr > 0 and point[0] > 0:  # else: a run without references
+                    data[key][policy].append(point)
+    except OSError as e:
+        sys.exit(f"{src}: {e.strerror}")
+    return data
+
+
+def main(src, dst):
+    data = read(src)
     if not data:
         sys.exit(f"{src}: no rows with a PSNR (was the bench run with --no-reference?)")
     budgets = sorted({b for s in data.values() for pts in s.values() for b, _, _ in pts})

@@ -1,5 +1,6 @@
 # bench/plot_budget.py: a small budget.csv gives an SVG with one line per policy; a CSV without
-# PSNRs (a --no-reference run) fails with a message and writes nothing.
+# PSNRs (a --no-reference run), a missing file, a CSV of another kind and a non-number fail with
+# a one-line message and write nothing.
 # Run as: cmake -DPYTHON=... -DSCRIPT=... -DWORK=... -P check_plot_budget.cmake
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
@@ -30,3 +31,14 @@ execute_process(COMMAND ${PYTHON} ${SCRIPT} ${WORK}/none.csv ${WORK}/none.svg RE
 if(rc EQUAL 0 OR EXISTS ${WORK}/none.svg OR NOT err MATCHES "no rows with a PSNR")
   message(FATAL_ERROR "a CSV without PSNRs must fail with a message and no SVG (rc ${rc}: ${err})")
 endif()
+foreach(bad missing other nan)
+  if(bad STREQUAL "other")
+    file(WRITE ${WORK}/${bad}.csv "a,b\n1,2\n")
+  elseif(bad STREQUAL "nan")
+    file(WRITE ${WORK}/${bad}.csv "${head}\n/d/ch2.nii.gz,orbit.path,controller,ten,72,0.98,7,11,2.4,x,2.5,35,12,83,74,14,41.9,2,0.7\n")
+  endif()
+  execute_process(COMMAND ${PYTHON} ${SCRIPT} ${WORK}/${bad}.csv ${WORK}/${bad}.svg RESULT_VARIABLE rc ERROR_VARIABLE err)
+  if(rc EQUAL 0 OR EXISTS ${WORK}/${bad}.svg OR err MATCHES "Traceback" OR NOT err MATCHES "${bad}.csv")
+    message(FATAL_ERROR "bad input '${bad}' must fail with a message naming the file and no SVG (rc ${rc}: ${err})")
+  endif()
+endforeach()
