@@ -178,12 +178,7 @@ TEST(Parallel, BitwiseIdenticalForAnyThreadCountAndSchedule) {
 // at opposite corners of a mostly empty grid, seen along and across the diagonal between them,
 // must give the image of the unskipped ray bit for bit, on every lattice and step.
 TEST(EmptySpace, DistanceJumpsChangeNoBitAcrossLargeGaps) {
-  Grid g;
-  g.nx = 64;
-  g.ny = 48;
-  g.nz = 56;
-  g.spacing = {1.0, 1.3, 0.8};
-  g.v.assign(static_cast<std::size_t>(g.nx) * g.ny * g.nz, 0.f);
+  Grid g = test::zeroGrid(64, 48, 56, {1.0, 1.3, 0.8});
   auto blob = [&](double cx, double cy, double cz, double r) {
     for (int k = 0; k < g.nz; ++k)
       for (int j = 0; j < g.ny; ++j)

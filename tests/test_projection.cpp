@@ -37,12 +37,7 @@ bool crossesCell(const Camera& cam, const Grid& g, int i, int j, int k, int x, i
 }
 
 TEST(Projection, DepthBuffersCoverEveryCrossingRay) {
-  Grid g;
-  g.nx = 7;
-  g.ny = 6;
-  g.nz = 5;
-  g.spacing = {1.0, 0.7, 1.6};
-  g.v.assign(static_cast<std::size_t>(g.nx) * g.ny * g.nz, 0.f);
+  Grid g = test::zeroGrid(7, 6, 5, {1.0, 0.7, 1.6});
   // One bright voxel: its 8 cells are non-empty (and boundary cells).
   g.v[g.index(3, 2, 2)] = 1.f;
   auto grid = std::make_shared<Grid>(g);

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "renderer/grid.h"
 #include "renderer/image.h"
 #include "renderer/metrics.h"
 
@@ -27,6 +28,17 @@ inline ::testing::AssertionResult psnrAtLeast(const Image& img, const Image& ref
   writePng(diffImage(img, ref), (dir / (name + "-diff.png")).string());
   return ::testing::AssertionFailure() << name << ": PSNR " << e.psnr << " dB < " << minPsnr << " (max err " << e.maxAbs
                                        << "); images in " << dir.string();
+}
+
+// An nx x ny x nz grid of zeros with the given voxel spacing.
+inline Grid zeroGrid(int nx, int ny, int nz, glm::dvec3 spacing) {
+  Grid g;
+  g.nx = nx;
+  g.ny = ny;
+  g.nz = nz;
+  g.spacing = spacing;
+  g.v.assign(static_cast<std::size_t>(nx) * ny * nz, 0.f);
+  return g;
 }
 
 inline bool identical(const Image& a, const Image& b) { return a.width == b.width && a.height == b.height && a.rgba == b.rgba; }
