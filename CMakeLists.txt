@@ -36,13 +36,33 @@ find_package(nlohmann_json REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
+# The layers, each depending only on those before it (docs/architecture.md):
+# renderer <- io <- lod <- view <- ui <- app, and bench beside app (renderer, io, lod).
+# A layer's headers are reachable only through its library: tcvol_layer_headers() gives the
+# library one include directory holding a single link, named after the layer, to its source
+# folder, so `#include "view/x.h"` compiles only in a target that links tcvol_view. The
+# ctest `Layering` (tests/check_layering.py) checks every #include line as well.
+function(tcvol_layer_include_dir layer out)
+  set(dir ${CMAKE_BINARY_DIR}/layers/${layer})
+  if(NOT EXISTS ${dir}/${layer})
+    file(MAKE_DIRECTORY ${dir})
+    file(CREATE_LINK ${CMAKE_SOURCE_DIR}/${layer} ${dir}/${layer} SYMBOLIC)
+  endif()
+  set(${out} ${dir} PARENT_SCOPE)
+endfunction()
+function(tcvol_layer_headers target layer)
+  tcvol_layer_include_dir(${layer} dir)
+  target_include_directories(${target} PUBLIC ${dir})
+endfunction()
+
 add_subdirectory(renderer)
 add_subdirectory(io)
 add_subdirectory(lod)
+add_subdirectory(view)
 if(TCVOL_BUILD_UI)
   add_subdirectory(ui)
 endif()
-add_subdirectory(bench)  # before app: tcvol_app links tcvol_bench
+add_subdirectory(bench)
 add_subdirectory(app)
 
 if(TCVOL_BUILD_TESTS)

@@ -1,10 +1,17 @@
-file(GLOB TCVOL_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(REMOVE_ITEM TCVOL_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
-add_library(tcvol_app STATIC ${TCVOL_APP_SOURCES})
-target_link_libraries(tcvol_app PUBLIC tcvol_bench tcvol_io tcvol_lod tcvol_renderer CLI11::CLI11 nlohmann_json::nlohmann_json)
+# The tcvol executable: main() and one file per subcommand (app/commands.h).
+add_library(tcvol_app STATIC
+  bench_command.cpp
+  budget_bench_command.cpp
+  commands.cpp
+  compare_command.cpp
+  info_command.cpp
+  render_command.cpp
+  view_command.cpp)
+tcvol_layer_headers(tcvol_app app)
+target_link_libraries(tcvol_app PUBLIC tcvol_bench tcvol_view tcvol_lod tcvol_io tcvol_renderer CLI11::CLI11 nlohmann_json::nlohmann_json)
+if(TARGET tcvol_ui)
+  target_link_libraries(tcvol_app PUBLIC tcvol_ui)
+  target_compile_definitions(tcvol_app PRIVATE TCVOL_HAVE_UI=1)
+endif()
 add_executable(tcvol main.cpp)
 target_link_libraries(tcvol PRIVATE tcvol_app)
-if(TARGET tcvol_ui)
-  target_link_libraries(tcvol PRIVATE tcvol_ui)
-  target_compile_definitions(tcvol PRIVATE TCVOL_HAVE_UI=1)
-endif()

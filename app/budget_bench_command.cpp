@@ -18,10 +18,10 @@
 #include <sstream>
 
 #include "app/commands.h"
-#include "app/scene.h"
+#include "view/scene.h"
 #include "bench/bench_config.h"
 #include "bench/reference_cache.h"
-#include "lod/budget_bench.h"
+#include "bench/budget_bench.h"
 #include "renderer/reference_renderer.h"
 
 namespace tcvol {

@@ -8,7 +8,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include "app/options.h"
+#include "view/options.h"
 #include "renderer/frame_stats.h"
 #include "renderer/settings.h"
 
@@ -27,8 +27,5 @@ Command addCompareCommand(CLI::App& app);
 Command addBenchCommand(CLI::App& app);
 Command addViewCommand(CLI::App& app);
 Command addBudgetBenchCommand(CLI::App& app);  // app/budget_bench_command.cpp
-
-nlohmann::json settingsJson(const Settings& s);
-nlohmann::json frameJson(const FrameStats& f);
 
 }  // namespace tcvol

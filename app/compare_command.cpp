@@ -2,7 +2,7 @@
 #include <cstdio>
 
 #include "app/commands.h"
-#include "app/scene.h"
+#include "view/scene.h"
 #include "renderer/metrics.h"
 
 namespace tcvol {

@@ -1,5 +1,6 @@
 // tcvol render: one image or an orbit of frames, PNG / PFM / stats JSON.
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <memory>
@@ -7,57 +8,50 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
-#include "app/scene.h"
+#include "io/settings_json.h"
+#include "view/scene.h"
 #include "lod/lod_session.h"
 #include "renderer/fast_renderer.h"
 #include "renderer/reference_renderer.h"
 
 namespace tcvol {
 
-nlohmann::json settingsJson(const Settings& s) {
-  return {{"width", s.width},
-          {"height", s.height},
-          {"azimuth", s.camera.azimuth},
-          {"elevation", s.camera.elevation},
-          {"roll", s.camera.roll},
-          {"zoom", s.camera.zoom},
-          {"pan_x", s.camera.panX},
-          {"pan_y", s.camera.panY},
-          {"shading", s.shading},
-          {"mode", renderModeName(s.mode)},
-          {"step", s.effectiveStep()},
-          {"ert", s.mode == RenderMode::Reference ? 1.0 : s.ert},
-          {"threads", resolveThreads(s.threads)},
-          {"optimal_interpolation", s.optimalInterpolation},
-          {"adaptive_depth", s.adaptiveDepth},
-          {"density_threshold", s.densityThreshold},
-          {"image_region", s.imageRegion},
-          {"color_threshold", s.colorThreshold},
-          {"empty_skip", s.emptySkip},
-          {"simd", s.simd},
-          {"schedule", scheduleName(s.schedule)},
-          {"level", s.level},
-          {"budget_ms", s.budgetMs},
-          {"lod_scale", s.lodScale},
-          {"stereo", stereoModeName(s.stereo)},
-          {"eye_separation", s.eyeSeparation}};
-}
-
-nlohmann::json frameJson(const FrameStats& f) {
-  return {{"ms", f.ms},
-          {"classify_ms", f.classifyMs},
-          {"projection_ms", f.projectionMs},
-          {"traversal_ms", f.traversalMs},
-          {"predicted_ms", f.predictedMs},
-          {"samples", f.samples},
-          {"samples_needed", f.samplesNeeded},
-          {"viable_pixels", f.viablePixels},
-          {"cast_pixels", f.castPixels},
-          {"boundary_cells", f.boundaryCells},
-          {"level", f.level}};
-}
-
 namespace {
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+// `tcvol render` with --level L > 0 or --budget MS > 0: `frames` frames, the azimuth advancing
+// by orbitDeg a frame, at the fixed level (no budget) or through the controller (the camera
+// counts as moving every frame). Returns each frame's stats (level and predicted_ms filled
+// in) and leaves the first frame's image in `first`. Throws Error for the reference mode or
+// a level the hierarchy does not have.
+std::vector<FrameStats> renderLodFrames(const Volume& vol, const TransferFunction& tf, const Settings& s, int frames,
+                                        double orbitDeg, Image& first) {
+  if (frames < 1) throw Error("--frames must be at least 1");
+  LodSession session(vol, tf, s);
+  if (s.budgetMs <= 0 && s.level >= session.hierarchy().levelCount())
+    throw Error("--level " + std::to_string(s.level) + ": this volume has levels 0.." +
+                std::to_string(session.hierarchy().levelCount() - 1));
+  std::vector<FrameStats> stats;
+  Image img;
+  const auto t0 = Clock::now();
+  for (int f = 0; f < frames; ++f) {
+    Settings fs = s;
+    fs.camera.azimuth = s.camera.azimuth + f * orbitDeg;
+    FrameStats st;
+    if (s.budgetMs > 0) {
+      st = session.frame(msSince(t0), fs, true, img).stats;
+    } else {
+      LodFrame lf;
+      lf.settings = fs;
+      st = session.renderer().render(lf, img);
+    }
+    stats.push_back(st);
+    if (f == 0) first = img;
+  }
+  return stats;
+}
 
 int runRender(const SceneOptions& opt, Settings s, int frames, double orbitDeg, const std::string& png,
               const std::string& pfm, const std::string& statsPath) {

@@ -2,16 +2,12 @@
 #include <sstream>
 
 #include "app/commands.h"
-#include "app/view_options.h"
+#include "view/view_options.h"
+#ifdef TCVOL_HAVE_UI
+#include "ui/viewer.h"
+#endif
 
 namespace tcvol {
-
-namespace {
-ViewerMain gViewerMain = nullptr;
-}
-
-void setViewerMain(ViewerMain f) { gViewerMain = f; }
-ViewerMain viewerMain() { return gViewerMain; }
 
 Command addViewCommand(CLI::App& app) {
   struct State {
@@ -37,7 +33,7 @@ Command addViewCommand(CLI::App& app) {
   view->add_option("--panel", st->view.panel, "panel shown first")
       ->check(CLI::IsMember({"tracker", "budget", "tf", "data", "view", "help"}));
   view->add_flag("--sync", st->view.sync, "wait for each frame's render (scripted runs)");
-  return {view, [st, view] {
+  return {view, [st, view]() -> int {
             ViewOptions v = st->view;
             if (!st->file.empty()) v.scene.volume = st->file;
             Settings& s = v.settings;
@@ -49,8 +45,11 @@ Command addViewCommand(CLI::App& app) {
             if (v.windowWidth < 64 || v.windowHeight < 64) throw Error("the window must be at least 64x64");
             if (view->get_option("--budget")->count() == 0) s.budgetMs = 33;
             s.stereo = parseStereoMode(st->stereo.c_str());
-            if (!viewerMain()) throw Error("this tcvol was built without the viewer (TCVOL_BUILD_UI=OFF)");
-            return viewerMain()(v);
+#ifdef TCVOL_HAVE_UI
+            return runViewer(v);
+#else
+            throw Error("this tcvol was built without the viewer (TCVOL_BUILD_UI=OFF)");
+#endif
           }};
 }
 

@@ -1,10 +1,18 @@
-# The speed-against-error benchmark (`tcvol bench`) as a library linked into tcvol_app, and the
-# bench-only peers: tcvol-peer-volpack (when Debian's libvolpack1-dev is installed) and
+# The speed-against-error benchmark (`tcvol bench`) and the budget bench's runs
+# (`tcvol bench-budget`) as a library linked into tcvol_app, and the bench-only peers: tcvol-peer-volpack (when Debian's libvolpack1-dev is installed) and
 # bench/vtk_peer.py (run by the bench when python3 with VTK is available).
-file(GLOB TCVOL_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(FILTER TCVOL_BENCH_SOURCES EXCLUDE REGEX "/(volpack_renderer|peer_volpack_main)\\.cpp$")
-add_library(tcvol_bench STATIC ${TCVOL_BENCH_SOURCES})
-target_link_libraries(tcvol_bench PUBLIC tcvol_io tcvol_renderer nlohmann_json::nlohmann_json)
+add_library(tcvol_bench STATIC
+  bench_config.cpp
+  bench_runner.cpp
+  budget_bench.cpp
+  needed_samples.cpp
+  orbit.cpp
+  pareto.cpp
+  peers.cpp
+  reference_cache.cpp
+  report.cpp)
+tcvol_layer_headers(tcvol_bench bench)
+target_link_libraries(tcvol_bench PUBLIC tcvol_lod tcvol_io tcvol_renderer nlohmann_json::nlohmann_json)
 target_compile_definitions(tcvol_bench PRIVATE
   TCVOL_BENCH_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   TCVOL_BENCH_CACHE_DIR="${CMAKE_BINARY_DIR}/bench-cache")
@@ -15,6 +23,7 @@ if(TCVOL_VOLPACK_INCLUDE_DIR AND TCVOL_VOLPACK_LIBRARY)
   message(STATUS "VolPack peer: ${TCVOL_VOLPACK_LIBRARY}")
   # The glue (our scene -> VolPack) as its own library, shared by the peer and the tests.
   add_library(tcvol_volpack STATIC volpack_renderer.cpp)
+  tcvol_layer_headers(tcvol_volpack bench)
   target_include_directories(tcvol_volpack SYSTEM PUBLIC ${TCVOL_VOLPACK_INCLUDE_DIR})
   target_link_libraries(tcvol_volpack PUBLIC tcvol_renderer ${TCVOL_VOLPACK_LIBRARY} m)
   add_executable(tcvol-peer-volpack peer_volpack_main.cpp)

@@ -1,8 +1,10 @@
-file(GLOB TCVOL_LOD_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-if(TCVOL_LOD_SOURCES)
-  add_library(tcvol_lod STATIC ${TCVOL_LOD_SOURCES})
-  target_link_libraries(tcvol_lod PUBLIC tcvol_renderer)
-else()
-  add_library(tcvol_lod INTERFACE)
-  target_link_libraries(tcvol_lod INTERFACE tcvol_renderer)
-endif()
+# Levels of detail and the time-critical controller.
+add_library(tcvol_lod STATIC
+  cost_model.cpp
+  lod_hierarchy.cpp
+  lod_renderer.cpp
+  lod_session.cpp
+  quality_front.cpp
+  time_critical_controller.cpp)
+tcvol_layer_headers(tcvol_lod lod)
+target_link_libraries(tcvol_lod PUBLIC tcvol_io tcvol_renderer)

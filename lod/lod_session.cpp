@@ -44,31 +44,4 @@ LodSession::Frame LodSession::frame(double nowMs, const Settings& s, bool moving
   return f;
 }
 
-std::vector<FrameStats> renderLodFrames(const Volume& vol, const TransferFunction& tf, const Settings& s, int frames,
-                                        double orbitDeg, Image& first) {
-  if (frames < 1) throw Error("--frames must be at least 1");
-  LodSession session(vol, tf, s);
-  if (s.budgetMs <= 0 && s.level >= session.hierarchy().levelCount())
-    throw Error("--level " + std::to_string(s.level) + ": this volume has levels 0.." +
-                std::to_string(session.hierarchy().levelCount() - 1));
-  std::vector<FrameStats> stats;
-  Image img;
-  const auto t0 = Clock::now();
-  for (int f = 0; f < frames; ++f) {
-    Settings fs = s;
-    fs.camera.azimuth = s.camera.azimuth + f * orbitDeg;
-    FrameStats st;
-    if (s.budgetMs > 0) {
-      st = session.frame(msSince(t0), fs, true, img).stats;
-    } else {
-      LodFrame lf;
-      lf.settings = fs;
-      st = session.renderer().render(lf, img);
-    }
-    stats.push_back(st);
-    if (f == 0) first = img;
-  }
-  return stats;
-}
-
 }  // namespace tcvol

@@ -40,12 +40,4 @@ class LodSession {
   double buildMs_ = 0, calibrateMs_ = 0;
 };
 
-// `tcvol render` with --level L > 0 or --budget MS > 0: `frames` frames, the azimuth advancing
-// by orbitDeg a frame, at the fixed level (no budget) or through the controller (the camera
-// counts as moving every frame). Returns each frame's stats (level and predicted_ms filled
-// in) and leaves the first frame's image in `first`. Throws Error for the reference mode or
-// a level the hierarchy does not have.
-std::vector<FrameStats> renderLodFrames(const Volume& vol, const TransferFunction& tf, const Settings& s, int frames,
-                                        double orbitDeg, Image& first);
-
 }  // namespace tcvol

@@ -1,5 +1,18 @@
-# Every .cpp here belongs to the renderer library (no GL, no ImGui).
-file(GLOB TCVOL_RENDERER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(tcvol_renderer STATIC ${TCVOL_RENDERER_SOURCES})
-target_include_directories(tcvol_renderer PUBLIC ${CMAKE_SOURCE_DIR})
+# The renderers and what they share (no GL, no ImGui): boundary cells, projection,
+# traversal, the reference renderer, images and metrics.
+add_library(tcvol_renderer STATIC
+  boundary_cells.cpp
+  camera.cpp
+  empty_distance.cpp
+  fast_renderer.cpp
+  grid.cpp
+  image.cpp
+  metrics.cpp
+  projection.cpp
+  reference_renderer.cpp
+  settings.cpp
+  transfer_function.cpp
+  traversal.cpp
+  volume.cpp)
+tcvol_layer_headers(tcvol_renderer renderer)
 target_link_libraries(tcvol_renderer PUBLIC tcvol_options glm::glm OpenMP::OpenMP_CXX PRIVATE PkgConfig::STB)

@@ -1,9 +1,38 @@
 # One test binary: every tests/test_*.cpp, each concept's test beside its name.
 find_package(GTest REQUIRED)
 find_package(ZLIB REQUIRED)
-file(GLOB TCVOL_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
-add_executable(tcvol_tests ${TCVOL_TEST_SOURCES})
-target_link_libraries(tcvol_tests PRIVATE tcvol_app GTest::gtest_main ZLIB::ZLIB)
+add_executable(tcvol_tests
+  test_accelerations.cpp
+  test_bench_config.cpp
+  test_bench_runner.cpp
+  test_budget_bench.cpp
+  test_camera.cpp
+  test_camera_path.cpp
+  test_cost_model.cpp
+  test_empty_distance.cpp
+  test_histogram.cpp
+  test_lod_hierarchy.cpp
+  test_lod_renderer.cpp
+  test_needed_samples.cpp
+  test_orbit.cpp
+  test_pareto.cpp
+  test_peers.cpp
+  test_projection.cpp
+  test_quality_front.cpp
+  test_readers.cpp
+  test_reference_cache.cpp
+  test_render_accuracy.cpp
+  test_report.cpp
+  test_sanitizer_defaults.cpp
+  test_stability.cpp
+  test_time_critical_controller.cpp
+  test_tracker.cpp
+  test_transfer_function.cpp
+  test_view_events.cpp
+  test_viewer_screenshots.cpp
+  test_volpack_renderer.cpp
+  test_volume.cpp)
+target_link_libraries(tcvol_tests PRIVATE tcvol_view tcvol_bench GTest::gtest_main ZLIB::ZLIB)
 target_include_directories(tcvol_tests PRIVATE ${CMAKE_SOURCE_DIR})
 target_compile_definitions(tcvol_tests PRIVATE
   TCVOL_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output"
@@ -23,9 +52,14 @@ if(TARGET tcvol_ui)
   add_dependencies(tcvol_tests tcvol)
   include(${CMAKE_CURRENT_SOURCE_DIR}/viewer_tests.cmake)
 endif()
-# The budget bench's plot script (standard-library Python).
+# The budget bench's plot script (standard-library Python) and the layering check: no
+# #include crosses a layer upward (docs/architecture.md); the fixture proves it can fail.
 find_program(TCVOL_PYTHON3 python3)
 if(TCVOL_PYTHON3)
+  add_test(NAME Layering COMMAND ${TCVOL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.py ${CMAKE_SOURCE_DIR})
+  add_test(NAME Layering.fails_on_upward_include
+           COMMAND ${CMAKE_COMMAND} -DPYTHON=${TCVOL_PYTHON3} -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/check_layering.py
+                   -DFIXTURE=${CMAKE_CURRENT_SOURCE_DIR}/layering_fixture -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layering_fixture.cmake)
   add_test(NAME bench_plot_budget
            COMMAND ${CMAKE_COMMAND} -DPYTHON=${TCVOL_PYTHON3} -DSCRIPT=${CMAKE_SOURCE_DIR}/bench/plot_budget.py
                    -DWORK=${CMAKE_BINARY_DIR}/test-output/plot-budget -P ${CMAKE_CURRENT_SOURCE_DIR}/check_plot_budget.cmake)

@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "io/builtin_datasets.h"
-#include "lod/budget_bench.h"
+#include "bench/budget_bench.h"
 #include "renderer/error.h"
 
 using namespace tcvol;

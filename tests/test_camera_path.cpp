@@ -1,4 +1,4 @@
-// Camera path files (lod/camera_path.h): parse, round trip, and clear errors.
+// Camera path files (io/camera_path.h): parse, round trip, and clear errors.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <sstream>
 
-#include "lod/camera_path.h"
+#include "io/camera_path.h"
 #include "renderer/error.h"
 #include "tests/test_util.h"
 

@@ -1,7 +1,7 @@
-// The value histogram under the TF editor (app/histogram.h).
+// The value histogram under the TF editor (view/histogram.h).
 #include <gtest/gtest.h>
 
-#include "app/histogram.h"
+#include "view/histogram.h"
 #include "renderer/error.h"
 
 namespace tcvol {

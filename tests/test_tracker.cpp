@@ -1,9 +1,9 @@
-// The tracker pose -> camera mapping (app/tracker.h) against the camera of the contract.
+// The tracker pose -> camera mapping (view/tracker.h) against the camera of the contract.
 #include <gtest/gtest.h>
 
 #include <glm/geometric.hpp>
 
-#include "app/tracker.h"
+#include "view/tracker.h"
 
 namespace tcvol {
 namespace {

@@ -1,10 +1,10 @@
-// The viewer's events files (app/view_events.h): compound actions expand to the frames the
+// The viewer's events files (view/view_events.h): compound actions expand to the frames the
 // documentation promises; mistakes are reported with their line.
 #include <gtest/gtest.h>
 
 #include <sstream>
 
-#include "app/view_events.h"
+#include "view/view_events.h"
 #include "renderer/error.h"
 
 namespace tcvol {

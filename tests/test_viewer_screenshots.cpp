@@ -14,7 +14,7 @@
 #include <glm/vec2.hpp>
 #include <nlohmann/json.hpp>
 
-#include "lod/camera_path.h"
+#include "io/camera_path.h"
 #include "renderer/transfer_function.h"
 #include "renderer/image.h"
 #include "tests/test_util.h"

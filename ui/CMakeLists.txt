@@ -26,7 +26,22 @@ if(TCVOL_SANITIZE)
   target_compile_options(tcvol_imgui_backends PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer)
 endif()
 
-file(GLOB TCVOL_UI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(tcvol_ui STATIC ${TCVOL_UI_SOURCES} $<TARGET_OBJECTS:tcvol_imgui_backends>)
-target_include_directories(tcvol_ui PUBLIC ${CMAKE_SOURCE_DIR} PRIVATE /usr/include/imgui/backends ${TCVOL_OSMESA_INCLUDE})
-target_link_libraries(tcvol_ui PUBLIC tcvol_app PRIVATE glfw PkgConfig::IMGUI Threads::Threads ${CMAKE_DL_LIBS})
+add_library(tcvol_ui STATIC
+  budget_panel.cpp
+  data_panel.cpp
+  gl.cpp
+  help_panel.cpp
+  offscreen_context.cpp
+  script_player.cpp
+  tf_editor.cpp
+  tracker_panel.cpp
+  view_input.cpp
+  view_panel.cpp
+  view_texture.cpp
+  viewer.cpp
+  viewer_app.cpp
+  widget_rects.cpp
+  $<TARGET_OBJECTS:tcvol_imgui_backends>)
+tcvol_layer_headers(tcvol_ui ui)
+target_include_directories(tcvol_ui PRIVATE /usr/include/imgui/backends ${TCVOL_OSMESA_INCLUDE})
+target_link_libraries(tcvol_ui PUBLIC tcvol_view PRIVATE glfw PkgConfig::IMGUI Threads::Threads ${CMAKE_DL_LIBS})

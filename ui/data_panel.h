@@ -4,7 +4,7 @@
 // failed open (the previous volume stays).
 #include <string>
 
-#include "ui/render_worker.h"
+#include "view/render_worker.h"
 
 namespace tcvol::ui {
 

@@ -1,11 +1,11 @@
 #pragma once
-// Plays an events file (app/view_events.h) into ImGui's input state, frame by frame, in
+// Plays an events file (view/view_events.h) into ImGui's input state, frame by frame, in
 // the headless and the window path alike (after the platform backend's NewFrame, so a
 // script wins over the real mouse).
 #include <string>
 #include <vector>
 
-#include "app/view_events.h"
+#include "view/view_events.h"
 #include "ui/widget_rects.h"
 
 struct ImGuiIO;

@@ -1,8 +1,8 @@
 #pragma once
 // The simulated 6-DOF tracker: a pad for x/y (wheel over it: z), a z slider, a trackball
-// for the orientation, a numeric field for each DOF, reset. app/tracker.h maps the pose
+// for the orientation, a numeric field for each DOF, reset. view/tracker.h maps the pose
 // onto the camera.
-#include "app/tracker.h"
+#include "view/tracker.h"
 
 namespace tcvol::ui {
 

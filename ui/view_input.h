@@ -1,8 +1,8 @@
 #pragma once
 // The mouse in the view: left drag rotates (arcball), right drag or the wheel zooms,
 // middle drag pans, double-click resets. Acts on the base camera, which the tracker pose
-// then moves (app/tracker.h).
-#include "app/tracker.h"
+// then moves (view/tracker.h).
+#include "view/tracker.h"
 #include "ui/widget_rects.h"
 
 namespace tcvol::ui {

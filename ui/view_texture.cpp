@@ -6,7 +6,7 @@
 #include <imgui.h>
 
 #include "ui/gl.h"
-#include "ui/render_worker.h"
+#include "view/render_worker.h"
 
 namespace tcvol::ui {
 

@@ -12,7 +12,7 @@
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
 
-#include "app/scene.h"
+#include "view/scene.h"
 #include "renderer/image.h"
 #include "ui/offscreen_context.h"
 #include "ui/script_player.h"

@@ -11,16 +11,16 @@
 #include <imgui.h>
 #include <nlohmann/json.hpp>
 
-#include "app/commands.h"
-#include "app/scene.h"
-#include "app/view_events.h"
+#include "io/settings_json.h"
+#include "view/scene.h"
+#include "view/view_events.h"
 #include "ui/help_panel.h"
 
 namespace tcvol::ui {
 
 namespace {
 
-// app/view_events.cpp spells GLFW's key codes out; keep them honest.
+// view/view_events.cpp spells GLFW's key codes out; keep them honest.
 static_assert(GLFW_KEY_A == 65 && GLFW_KEY_0 == 48 && GLFW_KEY_F1 == 290 && GLFW_KEY_ENTER == 257 &&
               GLFW_KEY_ESCAPE == 256 && GLFW_KEY_BACKSPACE == 259 && GLFW_KEY_UP == 265 && GLFW_KEY_END == 269);
 

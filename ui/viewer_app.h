@@ -8,12 +8,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "lod/camera_path.h"
-#include "app/tracker.h"
-#include "app/view_options.h"
+#include "io/camera_path.h"
+#include "view/tracker.h"
+#include "view/view_options.h"
 #include "ui/budget_panel.h"
 #include "ui/data_panel.h"
-#include "ui/render_worker.h"
+#include "view/render_worker.h"
 #include "ui/tf_editor.h"
 #include "ui/tracker_panel.h"
 #include "ui/view_input.h"

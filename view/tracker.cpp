@@ -1,4 +1,4 @@
-#include "app/tracker.h"
+#include "view/tracker.h"
 
 #include <algorithm>
 #include <cmath>

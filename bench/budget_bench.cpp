@@ -1,4 +1,4 @@
-#include "lod/budget_bench.h"
+#include "bench/budget_bench.h"
 
 #include <algorithm>
 #include <chrono>

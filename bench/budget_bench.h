@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "lod/camera_path.h"
+#include "io/camera_path.h"
 #include "lod/time_critical_controller.h"
 
 namespace tcvol {

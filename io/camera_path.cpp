@@ -1,4 +1,4 @@
-#include "lod/camera_path.h"
+#include "io/camera_path.h"
 
 #include <cmath>
 #include <cstdio>

@@ -1,4 +1,4 @@
-#include "app/histogram.h"
+#include "view/histogram.h"
 
 #include <algorithm>
 

@@ -1,4 +1,4 @@
-#include "app/scene.h"
+#include "view/scene.h"
 
 #include <cstdio>
 #include <filesystem>

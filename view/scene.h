@@ -2,7 +2,7 @@
 // A loaded scene: the volume (with its window applied) and the transfer function.
 #include <string>
 
-#include "app/options.h"
+#include "view/options.h"
 #include "renderer/transfer_function.h"
 #include "renderer/volume.h"
 

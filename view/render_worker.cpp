@@ -1,11 +1,11 @@
-#include "ui/render_worker.h"
+#include "view/render_worker.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 
-#include "app/commands.h"
-#include "app/histogram.h"
+#include "io/settings_json.h"
+#include "view/histogram.h"
 #include "renderer/image.h"
 
 namespace tcvol::ui {

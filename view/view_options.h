@@ -1,10 +1,9 @@
 #pragma once
 // What `tcvol view` was asked for. The viewer itself lives in ui/ (library tcvol_ui), which
-// the tcvol executable links when it is built (TCVOL_BUILD_UI); main() hands its entry
-// point to setViewerMain(), so tcvol_app never depends on GL.
+// app/view_command.cpp calls when it is built (TCVOL_BUILD_UI).
 #include <string>
 
-#include "app/options.h"
+#include "view/options.h"
 #include "renderer/settings.h"
 
 namespace tcvol {
@@ -17,15 +16,11 @@ struct ViewOptions {
   bool headless = false;      // OSMesa offscreen, no display needed
   int frames = 0;             // 0: until the window closes (headless: the events' end + 2)
   std::string screenshot;     // PNG of the whole window after the last frame
-  std::string events;         // scripted input (app/view_events.h)
+  std::string events;         // scripted input (view/view_events.h)
   std::string state;          // JSON of the final UI state (tests read it)
-  std::string play, record;   // camera paths (lod/camera_path.h)
+  std::string play, record;   // camera paths (io/camera_path.h)
   std::string panel = "tracker";  // the panel shown first
   bool sync = false;          // wait for each frame's render (headless always does)
 };
-
-using ViewerMain = int (*)(const ViewOptions&);
-void setViewerMain(ViewerMain f);
-ViewerMain viewerMain();
 
 }  // namespace tcvol

@@ -21,8 +21,8 @@
 #include <thread>
 #include <vector>
 
-#include "app/options.h"
-#include "app/scene.h"
+#include "view/options.h"
+#include "view/scene.h"
 #include "lod/lod_session.h"
 #include "renderer/frame_stats.h"
 #include "renderer/settings.h"

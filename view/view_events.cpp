@@ -1,4 +1,4 @@
-#include "app/view_events.h"
+#include "view/view_events.h"
 
 #include <algorithm>
 #include <cctype>

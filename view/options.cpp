@@ -1,4 +1,4 @@
-#include "app/options.h"
+#include "view/options.h"
 
 #include <cmath>
 #include <filesystem>

@@ -1,0 +1,5 @@
+#pragma once
+// Layering fixture: allowed.
+#include <vector>
+
+#include "renderer/a.h"

@@ -1,0 +1,3 @@
+#pragma once
+// Layering fixture: lod reaching up into view.
+#include "view/scene.h"

@@ -1,0 +1,2 @@
+#pragma once
+// Layering fixture: a renderer header.
