@@ -22,7 +22,7 @@
 #include "bench/bench_config.h"
 #include "bench/reference_cache.h"
 #include "bench/budget_bench.h"
-#include "renderer/reference_renderer.h"
+#include "renderer/frame_renderer.h"
 
 namespace tcvol {
 namespace {
@@ -47,7 +47,7 @@ struct BudgetBenchOptions {
 };
 
 // The reference image of a view, through the bench's reference cache (shared with tcvol bench).
-Image referenceOf(ReferenceRenderer& ref, bench::ReferenceCache& cache, const Scene& scene, std::uint64_t volumeHash,
+Image referenceOf(ReferenceFrames& ref, bench::ReferenceCache& cache, const Scene& scene, std::uint64_t volumeHash,
                   const Settings& s) {
   bench::ReferenceKey key;
   key.dataset = fs::path(scene.volumeSpec).stem().stem().string();
@@ -65,7 +65,7 @@ Image referenceOf(ReferenceRenderer& ref, bench::ReferenceCache& cache, const Sc
     r.mode = RenderMode::Reference;
     r.step = key.step;
     Image img;
-    ref.render(r, Camera::make(r.camera, scene.volume.halfExtent(), r.width, r.height), scene.tf, img);
+    ref.render(r, img);
     return img;
   });
 }
@@ -151,8 +151,8 @@ int runBudgetBench(BudgetBenchOptions o) {
     md << "| path | budget ms | policy | within | median ms | p99 ms | levels (level:frames) | mean ds | mean PSNR | refine to final ms | to 50 dB ms | final PSNR |\n"
        << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
 
-    std::unique_ptr<ReferenceRenderer> ref;
-    if (!o.noReference) ref = std::make_unique<ReferenceRenderer>(scene.volume);
+    std::unique_ptr<ReferenceFrames> ref;
+    if (!o.noReference) ref = std::make_unique<ReferenceFrames>(scene.volume, scene.tf);
     const std::uint64_t volumeHash = bench::hashVolume(scene.volume);
     for (const std::string& pspec : o.paths) {
       CameraPath full = CameraPath::fromSpec(pspec);

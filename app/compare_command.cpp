@@ -1,4 +1,4 @@
-// tcvol compare: error figures of one image against a reference (rendering-model.md, 7).
+// tcvol compare: error figures of one image against a reference (docs/rendering-model.md section 7).
 #include <cstdio>
 
 #include "app/commands.h"

@@ -1,6 +1,5 @@
 // tcvol render: one image or an orbit of frames, PNG / PFM / stats JSON.
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <memory>
@@ -10,77 +9,44 @@
 #include "app/commands.h"
 #include "io/settings_json.h"
 #include "view/scene.h"
-#include "lod/lod_session.h"
-#include "renderer/fast_renderer.h"
-#include "renderer/reference_renderer.h"
+#include "lod/lod_frames.h"
+#include "renderer/frame_renderer.h"
+#include "renderer/quantile.h"
 
 namespace tcvol {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
-
-// `tcvol render` with --level L > 0 or --budget MS > 0: `frames` frames, the azimuth advancing
-// by orbitDeg a frame, at the fixed level (no budget) or through the controller (the camera
-// counts as moving every frame). Returns each frame's stats (level and predicted_ms filled
-// in) and leaves the first frame's image in `first`. Throws Error for the reference mode or
-// a level the hierarchy does not have.
-std::vector<FrameStats> renderLodFrames(const Volume& vol, const TransferFunction& tf, const Settings& s, int frames,
-                                        double orbitDeg, Image& first) {
-  if (frames < 1) throw Error("--frames must be at least 1");
-  LodSession session(vol, tf, s);
-  if (s.budgetMs <= 0 && s.level >= session.hierarchy().levelCount())
-    throw Error("--level " + std::to_string(s.level) + ": this volume has levels 0.." +
-                std::to_string(session.hierarchy().levelCount() - 1));
-  std::vector<FrameStats> stats;
-  Image img;
-  const auto t0 = Clock::now();
-  for (int f = 0; f < frames; ++f) {
-    Settings fs = s;
-    fs.camera.azimuth = s.camera.azimuth + f * orbitDeg;
-    FrameStats st;
-    if (s.budgetMs > 0) {
-      st = session.frame(msSince(t0), fs, true, img).stats;
-    } else {
-      LodFrame lf;
-      lf.settings = fs;
-      st = session.renderer().render(lf, img);
-    }
-    stats.push_back(st);
-    if (f == 0) first = img;
-  }
-  return stats;
-}
-
 int runRender(const SceneOptions& opt, Settings s, int frames, double orbitDeg, const std::string& png,
               const std::string& pfm, const std::string& statsPath) {
   if (frames < 1) throw Error("--frames must be at least 1");
   Scene scene = loadScene(opt);
-  std::unique_ptr<FastRenderer> fast;
-  std::unique_ptr<ReferenceRenderer> ref;
+  // --level L > 0 or --budget MS > 0: through the levels of detail, at the fixed level or
+  // planned by the controller (lod/lod_frames.h); else the fast renderer or the reference.
+  std::unique_ptr<LodSession> session;
+  std::unique_ptr<FrameRenderer> renderer;
+  if (s.level > 0 || s.budgetMs > 0) {
+    session = std::make_unique<LodSession>(scene.volume, scene.tf, s);
+    if (s.budgetMs <= 0 && s.level >= session->hierarchy().levelCount())
+      throw Error("--level " + std::to_string(s.level) + ": this volume has levels 0.." +
+                  std::to_string(session->hierarchy().levelCount() - 1));
+    renderer = std::make_unique<LodFrames>(*session);
+  } else if (s.mode == RenderMode::Reference) {
+    renderer = std::make_unique<ReferenceFrames>(scene.volume, scene.tf);
+  } else {
+    renderer = std::make_unique<FastFrames>(scene.volume, scene.tf);
+  }
   std::vector<FrameStats> stats;
   Image first, img;
-  const bool lod = s.level > 0 || s.budgetMs > 0;  // through the LOD hierarchy (lod/lod_session.h)
-  if (lod) stats = renderLodFrames(scene.volume, scene.tf, s, frames, orbitDeg, first);
-  else if (s.mode == RenderMode::Reference) ref = std::make_unique<ReferenceRenderer>(scene.volume);
-  else {
-    fast = std::make_unique<FastRenderer>(std::make_shared<Grid>(normalisedGrid(scene.volume)));
-    fast->setTransferFunction(scene.tf);
-  }
-  for (int f = 0; f < frames && !lod; ++f) {
+  for (int f = 0; f < frames; ++f) {
     Settings fs = s;
-    fs.camera.azimuth = s.camera.azimuth + f * orbitDeg;
-    Camera cam = Camera::make(fs.camera, scene.volume.halfExtent(), fs.width, fs.height);
-    FrameStats st = ref ? ref->render(fs, cam, scene.tf, img) : fast->render(fs, cam, img);
-    if (fast) st.boundaryCells = fast->boundaryCells().cellCount;
-    stats.push_back(st);
+    fs.camera = orbitView(s.camera, orbitDeg, f, 1);
+    stats.push_back(renderer->render(fs, img));
     if (f == 0) first = img;
   }
   std::vector<double> ms;
   for (auto& st : stats) ms.push_back(st.ms);
-  std::sort(ms.begin(), ms.end());
-  const double median = ms.size() % 2 ? ms[ms.size() / 2] : 0.5 * (ms[ms.size() / 2 - 1] + ms[ms.size() / 2]);
+  const double median = tcvol::median(ms);
 
   if (!png.empty()) writeImageAtomically(first, png, false);
   if (!pfm.empty()) writeImageAtomically(first, pfm, true);

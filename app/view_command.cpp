@@ -43,7 +43,7 @@ Command addViewCommand(CLI::App& app) {
               v.windowHeight = s.height;
             }
             if (v.windowWidth < 64 || v.windowHeight < 64) throw Error("the window must be at least 64x64");
-            if (view->get_option("--budget")->count() == 0) s.budgetMs = 33;
+            if (view->get_option("--budget")->count() == 0) s.budgetMs = kViewerBudgetMs;
             s.stereo = parseStereoMode(st->stereo.c_str());
 #ifdef TCVOL_HAVE_UI
             return runViewer(v);

@@ -27,7 +27,7 @@ struct NamedConfig {
   Settings settings;  // size, camera, shading and (unless group "threads") threads are set per run
 };
 
-// Region side of the "+adaptive image" row (the seed's I = 3; off in the project defaults).
+// Region side of the "+adaptive image" row (Wan et al.'s I = 3; off in the project defaults).
 constexpr int kImageRegion = 3;
 
 // brute -> +boundary cells -> +ERT -> +empty skipping -> +optimal interpolation ->

@@ -3,7 +3,6 @@
 #include <omp.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cstdlib>
 #include <cmath>
 #include <cstdio>
@@ -18,7 +17,9 @@
 #include "bench/peers.h"
 #include "bench/reference_cache.h"
 #include "io/volume_io.h"
+#include "renderer/clock.h"
 #include "renderer/fast_renderer.h"
+#include "renderer/frame_renderer.h"
 #include "renderer/metrics.h"
 #include "renderer/reference_renderer.h"
 
@@ -26,8 +27,6 @@ namespace tcvol::bench {
 namespace {
 
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
 std::string loadAverage() {
   double l[3] = {0, 0, 0};
@@ -54,8 +53,8 @@ struct Dataset {
   Volume vol;
   TransferFunction tf;
   std::shared_ptr<const Grid> grid;
-  std::unique_ptr<FastRenderer> fast;
-  std::unique_ptr<ReferenceRenderer> ref;  // built on the first cache miss
+  std::unique_ptr<FastFrames> fast;
+  std::unique_ptr<ReferenceFrames> ref;  // built on the first cache miss
   std::uint64_t hash = 0;
 };
 
@@ -142,12 +141,12 @@ class Runner {
     d.tfSpec = spec.tf.empty() ? "grey-ramp" : spec.tf;  // `tcvol bench` fills in each dataset's preset
     d.tf = TransferFunction::fromSpec(d.tfSpec);
     d.grid = std::make_shared<Grid>(normalisedGrid(d.vol));
-    d.fast = std::make_unique<FastRenderer>(d.grid);
-    const double classifyMs = d.fast->setTransferFunction(d.tf);
+    d.fast = std::make_unique<FastFrames>(d.grid, d.vol.halfExtent());
+    const double classifyMs = d.fast->renderer().setTransferFunction(d.tf);
     d.hash = hashVolume(d.vol);
     std::printf("== %s: %lldx%lldx%lld, TF %s, boundary cells %llu (classified in %.1f ms)\n", spec.name.c_str(),
                 static_cast<long long>(d.vol.nx()), static_cast<long long>(d.vol.ny()), static_cast<long long>(d.vol.nz()),
-                d.tfSpec.c_str(), static_cast<unsigned long long>(d.fast->boundaryCells().cellCount), classifyMs);
+                d.tfSpec.c_str(), static_cast<unsigned long long>(d.fast->renderer().boundaryCells().cellCount), classifyMs);
     std::fflush(stdout);
 
     const auto orbit = orbitViews(c_.views, c_.elevation);
@@ -196,7 +195,7 @@ class Runner {
     ev.idx = referenceViewIndices(c_.views, c_.refViews);
     for (int i : ev.idx) {
       ev.ref[i] = cache_.getOrRender(keyFor(d, orbit[i], W, H, shading), [&] {
-        if (!d.ref) d.ref = std::make_unique<ReferenceRenderer>(d.vol);
+        if (!d.ref) d.ref = std::make_unique<ReferenceFrames>(d.vol, d.tf);
         Settings s;
         s.mode = RenderMode::Reference;
         s.width = W;
@@ -206,7 +205,7 @@ class Runner {
         s.threads = c_.refThreads;
         Image img;
         auto t0 = Clock::now();
-        d.ref->render(s, Camera::make(orbit[i], d.vol.halfExtent(), W, H), d.tf, img);
+        d.ref->render(s, img);
         std::printf("  reference %s %dx%d %s az %g: %.1f s\n", d.spec.name.c_str(), W, H, shading ? "shaded" : "unshaded",
                     orbit[i].azimuth, msSince(t0) / 1000);
         std::fflush(stdout);
@@ -242,7 +241,7 @@ class Runner {
     Image img;
     for (int w = 0; w < c_.warmup; ++w) {
       s.camera = orbit[0];
-      d.fast->render(s, Camera::make(orbit[0], d.vol.halfExtent(), W, H), img);
+      d.fast->render(s, img);
     }
     std::vector<double> ms;
     double samples = 0;
@@ -250,14 +249,13 @@ class Runner {
     ErrorAccum err;
     for (std::size_t i = 0; i < orbit.size(); ++i) {
       s.camera = orbit[i];
-      const Camera cam = Camera::make(orbit[i], d.vol.halfExtent(), W, H);
       // Each view's time is the fastest of `repeat` renders: preemption on a shared machine
       // only ever adds time.
       double best = std::numeric_limits<double>::infinity();
       FrameStats st;
       for (int rep = 0; rep < std::max(1, c_.repeat); ++rep) {
         auto t0 = Clock::now();
-        st = d.fast->render(s, cam, img);
+        st = d.fast->render(s, img);
         best = std::min(best, msSince(t0));
       }
       ms.push_back(best);

@@ -1,18 +1,17 @@
 #include "bench/budget_bench.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <map>
 #include <sstream>
 
+#include "renderer/clock.h"
 #include "renderer/error.h"
 #include "renderer/metrics.h"
+#include "renderer/quantile.h"
 
 namespace tcvol {
 namespace {
-using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 double cappedPsnr(const Image& a, const Image& b) { return std::min(99.0, compareImages(a, b).psnr); }
 }  // namespace
 
@@ -36,19 +35,10 @@ double BudgetRun::percentileMs(double p) const {
   if (frames.empty()) return 0;
   std::vector<double> ms;
   for (const auto& f : frames) ms.push_back(f.ms);
-  std::sort(ms.begin(), ms.end());
-  const auto rank = static_cast<std::size_t>(std::ceil(p / 100 * static_cast<double>(ms.size())));
-  return ms[std::min(ms.size() - 1, rank > 0 ? rank - 1 : 0)];
+  return quantile(std::move(ms), p / 100);
 }
 
-double BudgetRun::medianMs() const {
-  if (frames.empty()) return 0;
-  std::vector<double> ms;
-  for (const auto& f : frames) ms.push_back(f.ms);
-  std::sort(ms.begin(), ms.end());
-  const std::size_t n = ms.size();
-  return n % 2 ? ms[n / 2] : 0.5 * (ms[n / 2 - 1] + ms[n / 2]);
-}
+double BudgetRun::medianMs() const { return percentileMs(50); }
 
 double BudgetRun::meanLevel() const {
   double s = 0;

@@ -37,7 +37,7 @@ struct BudgetRun {
 
   double withinFraction(double factor = 1.1) const;  // frames with ms <= factor * budget
   double medianMs() const;
-  double percentileMs(double p) const;  // nearest rank, p in [0, 100]
+  double percentileMs(double p) const;  // p in [0, 100], as renderer/quantile.h (linear between order statistics)
   double meanLevel() const;
   double meanDownsample() const;
   double meanPsnr() const;  // over frames with a reference (PSNR capped at 99); -1 if none

@@ -10,10 +10,9 @@ namespace tcvol::bench {
 std::vector<CameraParams> orbitViews(int count, double elevation) {
   if (count < 1) throw Error("an orbit needs at least one view");
   std::vector<CameraParams> views(static_cast<std::size_t>(count));
-  for (int i = 0; i < count; ++i) {
-    views[i].azimuth = 360.0 * i / count;
-    views[i].elevation = elevation;
-  }
+  CameraParams start;
+  start.elevation = elevation;
+  for (int i = 0; i < count; ++i) views[i] = orbitView(start, 360.0, i, count);
   return views;
 }
 
@@ -23,16 +22,6 @@ std::vector<int> referenceViewIndices(int count, int refCount) {
   std::vector<int> idx;
   for (int r = 0; r < refCount; ++r) idx.push_back(static_cast<int>(static_cast<long>(r) * count / refCount));
   return idx;
-}
-
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) throw Error("quantile of an empty sample");
-  std::sort(v.begin(), v.end());
-  q = std::clamp(q, 0.0, 1.0);
-  const double pos = q * static_cast<double>(v.size() - 1);
-  const std::size_t lo = static_cast<std::size_t>(std::floor(pos));
-  const std::size_t hi = std::min(lo + 1, v.size() - 1);
-  return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
 }
 
 }  // namespace tcvol::bench

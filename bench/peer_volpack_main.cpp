@@ -89,7 +89,7 @@ int run(int argc, char** argv) {
       tcvol::writePfm(img, (std::filesystem::path(outDir) / name).string());
     }
   }
-  const double med = tcvol::bench::median(ms), p90 = tcvol::bench::quantile(ms, 0.9);
+  const double med = tcvol::median(ms), p90 = tcvol::quantile(ms, 0.9);
   if (!statsPath.empty()) {
     nlohmann::json j = {{"peer", "volpack"},
                         {"volume", volume},

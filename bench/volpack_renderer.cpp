@@ -3,20 +3,18 @@
 #include <volpack.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <string>
 
 #include <glm/geometric.hpp>
 
+#include "renderer/clock.h"
 #include "renderer/error.h"
 
 namespace tcvol {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
 // Voxel fields: 0 the colour index (see the header), 1 the 8-bit density.
 using Voxel = VolpackRenderer::Voxel;

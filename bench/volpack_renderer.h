@@ -1,7 +1,7 @@
 #pragma once
 // The VolPack peer (Lacroute's shear-warp, Debian libvolpack1-dev) driven with our scene:
 // the volume quantised to 8 bits, the TF's opacity as its classification table, the TF's
-// colour (and for shading a Phong lookup table built to match the contract's head-light
+// colour (and for shading a Phong lookup table built to match the head-light of docs/rendering-model.md section 3
 // model), our camera turned into VolPack's model / view / window matrices. Bench-only: it is
 // linked into tcvol-peer-volpack and the tests, never into tcvol. Every mismatch with the
 // rendering model is listed in bench/README.md.

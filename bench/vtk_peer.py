@@ -4,7 +4,7 @@ vtkFixedPointVolumeRayCastMapper, matched to tcvol's scene as closely as VTK all
 
 Input: a scene.json written by the bench (bench/peers.cpp): the normalised volume as raw
 float32 (x fastest) with its dims, spacing and origin (the grid centred on the origin, as in
-rendering-model.md section 1), the TF control points (v, r, g, b, a), the image size, the
+docs/rendering-model.md section 1), the TF control points (v, r, g, b, a), the image size, the
 sample distance and opacity unit distance (L0), shading on/off, the thread count and, per
 view, our camera frame (u, v, d) and scale (world units per pixel).
 

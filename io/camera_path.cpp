@@ -75,11 +75,7 @@ CameraPath CameraPath::fromSpec(const std::string& spec) {
 
 CameraPath CameraPath::orbit(const CameraParams& start, int frames, double degrees) {
   CameraPath path;
-  for (int f = 0; f < frames; ++f) {
-    CameraParams p = start;
-    p.azimuth = start.azimuth + degrees * f / frames;
-    path.frames.push_back(p);
-  }
+  for (int f = 0; f < frames; ++f) path.frames.push_back(orbitView(start, degrees, f, frames));
   return path;
 }
 

@@ -1,36 +1,34 @@
 #include "io/settings_json.h"
 
+#include <iterator>
+#include <type_traits>
+#include <vector>
+
 #include "renderer/fast_renderer.h"  // resolveThreads
 
 namespace tcvol {
 
+namespace {
+
+template <class T>
+nlohmann::json value(const T& v) {
+  if constexpr (std::is_same_v<T, RenderMode>) return renderModeName(v);
+  else if constexpr (std::is_same_v<T, Schedule>) return scheduleName(v);
+  else if constexpr (std::is_same_v<T, StereoMode>) return stereoModeName(v);
+  else if constexpr (std::is_array_v<T>) return nlohmann::json(std::vector<double>(std::begin(v), std::end(v)));
+  else return v;
+}
+
+}  // namespace
+
 nlohmann::json settingsJson(const Settings& s) {
-  return {{"width", s.width},
-          {"height", s.height},
-          {"azimuth", s.camera.azimuth},
-          {"elevation", s.camera.elevation},
-          {"roll", s.camera.roll},
-          {"zoom", s.camera.zoom},
-          {"pan_x", s.camera.panX},
-          {"pan_y", s.camera.panY},
-          {"shading", s.shading},
-          {"mode", renderModeName(s.mode)},
-          {"step", s.effectiveStep()},
-          {"ert", s.mode == RenderMode::Reference ? 1.0 : s.ert},
-          {"threads", resolveThreads(s.threads)},
-          {"optimal_interpolation", s.optimalInterpolation},
-          {"adaptive_depth", s.adaptiveDepth},
-          {"density_threshold", s.densityThreshold},
-          {"image_region", s.imageRegion},
-          {"color_threshold", s.colorThreshold},
-          {"empty_skip", s.emptySkip},
-          {"simd", s.simd},
-          {"schedule", scheduleName(s.schedule)},
-          {"level", s.level},
-          {"budget_ms", s.budgetMs},
-          {"lod_scale", s.lodScale},
-          {"stereo", stereoModeName(s.stereo)},
-          {"eye_separation", s.eyeSeparation}};
+  nlohmann::json j = nlohmann::json::object();
+  forEachSettingsField(s, [&](const char* name, const auto& v, unsigned) { j[name] = value(v); });
+  // As rendered: the step and thread count actually used; the reference never stops early.
+  j["step"] = s.effectiveStep();
+  j["ert"] = s.mode == RenderMode::Reference ? 1.0 : s.ert;
+  j["threads"] = resolveThreads(s.threads);
+  return j;
 }
 
 nlohmann::json frameJson(const FrameStats& f) {

@@ -8,6 +8,8 @@
 
 namespace tcvol {
 
+// Every field of Settings (renderer/settings.h forEachSettingsField) under its JSON key;
+// step, ert and threads as rendered (the effective step, 1 for the reference, the threads used).
 nlohmann::json settingsJson(const Settings& s);
 nlohmann::json frameJson(const FrameStats& f);
 

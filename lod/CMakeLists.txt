@@ -1,6 +1,7 @@
 # Levels of detail and the time-critical controller.
 add_library(tcvol_lod STATIC
   cost_model.cpp
+  lod_frames.cpp
   lod_hierarchy.cpp
   lod_renderer.cpp
   lod_session.cpp

@@ -1,5 +1,5 @@
 #pragma once
-// The level-of-detail hierarchy (seed 2.4, docs/lod.md). Level 0 is the normalised field of
+// The level-of-detail hierarchy (docs/lod.md). Level 0 is the normalised field of
 // the volume; level L has about scale^L as many voxels per axis (not limited to powers of
 // two) and is made from the ORIGINAL field, never from level L-1, so errors do not add up:
 // a separable Gaussian low-pass whose width follows the level's voxel spacing, evaluated at

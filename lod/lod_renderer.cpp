@@ -1,20 +1,16 @@
 #include "lod/lod_renderer.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <string>
 
 #include <glm/geometric.hpp>
 
+#include "renderer/clock.h"
 #include "renderer/error.h"
 
 namespace tcvol {
-namespace {
-using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
-}  // namespace
 
 Camera downsampledCamera(const Camera& full, double d) {
   Camera c = full;
@@ -123,13 +119,9 @@ FrameStats LodRenderer::render(const LodFrame& f, Image& out, int slot) {
 
 namespace {
 
-// Same frame: everything that changes the image or its depth buffers.
-bool sameFrame(const Settings& a, const Settings& b) {
-  const CameraParams &p = a.camera, &q = b.camera;
-  return a.level == b.level && a.width == b.width && a.height == b.height && a.mode == b.mode &&
-         p.azimuth == q.azimuth && p.elevation == q.elevation && p.roll == q.roll && p.zoom == q.zoom &&
-         p.panX == q.panX && p.panY == q.panY;
-}
+// Same frame: the same rays and depth buffers (size, camera, mode, level), so that the pieces
+// of one frame fit together.
+bool sameFrame(const Settings& a, const Settings& b) { return sameFields(a, b, kRoleGeometry | kRoleLevel); }
 
 }  // namespace
 
@@ -167,7 +159,7 @@ FrameStats LodRenderer::renderPiece(const LodFrame& f, const Camera& full, Piece
         }
       }
       projectBoundaryCells(part, ProjectionTemplate::build(full, r.grid()), p.depth, resolveThreads(s.threads));
-      st.projectionMs = std::chrono::duration<double, std::milli>(Clock::now() - tp).count();
+      st.projectionMs = msSince(tp);
       st.boundaryCells = part.cellCount;
     }
     p.projected = f.projectEnd;

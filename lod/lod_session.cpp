@@ -1,15 +1,11 @@
 #include "lod/lod_session.h"
 
-#include <chrono>
 #include <string>
 
+#include "renderer/clock.h"
 #include "renderer/error.h"
 
 namespace tcvol {
-namespace {
-using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
-}  // namespace
 
 LodSession::LodSession(const Volume& vol, const TransferFunction& tf, const Settings& base,
                        const LodHierarchy::Progress& progress, QualityFront front, ControllerOptions opt) {

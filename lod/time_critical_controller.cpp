@@ -74,15 +74,10 @@ double TimeCriticalController::target(const Settings& base) const {
   return base.budgetMs * opt_.safety / (1 + opt_.errorGain * model_.relativeError());
 }
 
+// The view moved or the image at a given level and sampling changed (not the level, the
+// budget or the thread count, which the controller plans around).
 bool TimeCriticalController::viewChanged(const Settings& a, const Settings& b) const {
-  const CameraParams &p = a.camera, &q = b.camera;
-  return p.azimuth != q.azimuth || p.elevation != q.elevation || p.roll != q.roll || p.zoom != q.zoom ||
-         p.panX != q.panX || p.panY != q.panY || a.width != b.width || a.height != b.height || a.shading != b.shading ||
-         a.background[0] != b.background[0] || a.background[1] != b.background[1] ||
-         a.background[2] != b.background[2] || a.mode != b.mode || a.step != b.step || a.ert != b.ert ||
-         a.imageRegion != b.imageRegion || a.colorThreshold != b.colorThreshold ||
-         a.optimalInterpolation != b.optimalInterpolation || a.adaptiveDepth != b.adaptiveDepth ||
-         a.densityThreshold != b.densityThreshold || a.emptySkip != b.emptySkip || a.simd != b.simd;
+  return !sameFields(a, b, kRoleGeometry | kRoleShading);
 }
 
 double TimeCriticalController::pixelVoxels(const Settings& base) const {

@@ -5,10 +5,12 @@ add_library(tcvol_renderer STATIC
   camera.cpp
   empty_distance.cpp
   fast_renderer.cpp
+  frame_renderer.cpp
   grid.cpp
   image.cpp
   metrics.cpp
   projection.cpp
+  quantile.cpp
   reference_renderer.cpp
   settings.cpp
   transfer_function.cpp

@@ -1,5 +1,5 @@
 #pragma once
-// Boundary cells (seed 2.1): a cell is non-empty when the TF opacity is > 0 somewhere in the
+// Boundary cells (docs/renderer.md, "Boundary cells"): a cell is non-empty when the TF opacity is > 0 somewhere in the
 // value range of its 8 corners; it is a boundary cell when it is non-empty and one of its
 // 26 neighbours is empty or outside the grid. A ray's first and last non-empty cell are
 // always boundary cells, so projecting them alone yields covering [Zn, Zf] intervals.

@@ -53,4 +53,10 @@ bool intersectBox(const glm::dvec3& o, const glm::dvec3& w, const glm::dvec3& h,
   return true;
 }
 
+CameraParams orbitView(const CameraParams& start, double degrees, int i, int count) {
+  CameraParams p = start;
+  p.azimuth = start.azimuth + degrees * i / count;
+  return p;
+}
+
 }  // namespace tcvol

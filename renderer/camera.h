@@ -1,5 +1,5 @@
 #pragma once
-// The parallel-projection camera of rendering-model.md, section 4.
+// The parallel-projection camera of docs/rendering-model.md section 4.
 #include <glm/vec3.hpp>
 
 namespace tcvol {
@@ -10,7 +10,13 @@ struct CameraParams {
   double roll = 0;       // psi, degrees
   double zoom = 1;
   double panX = 0, panY = 0;  // pixels: the image of the volume moves right / down
+  bool operator==(const CameraParams&) const = default;
 };
+
+// View i of an orbit: `start` turned in azimuth by degrees * i / count (count views spread
+// over `degrees`; count 1: `degrees` per view). The one orbit of the CLI, the bench and the
+// camera paths, so that they all compute the same angles to the last bit.
+CameraParams orbitView(const CameraParams& start, double degrees, int i, int count);
 
 struct Camera {
   int width = 0, height = 0;

@@ -1,5 +1,6 @@
 #pragma once
-// Empty-space distances for skipping inside [Zn, Zf] (issue 3): for every cell, the
+// Empty-space distances for skipping inside [Zn, Zf] (docs/renderer.md, "Empty space
+// inside [Zn, Zf]"): for every cell, the
 // Chebyshev distance in cells to the nearest non-empty cell, capped at kMax. A cell with
 // distance D has only empty cells within distance D - 1, so a ray standing in it may step
 // over every sample that cannot leave that cube (see castOptimal in traversal.cpp).

@@ -17,6 +17,39 @@ struct FrameStats {
   std::uint64_t castPixels = 0;     // pixels whose ray was cast (adaptive image sampling casts fewer)
   std::uint64_t boundaryCells = 0;  // boundary cells projected
   int level = 0;
+
+  // Accumulation, for the views of a stereo frame: every time and count summed, the level
+  // of the last frame added.
+  FrameStats& operator+=(const FrameStats& f) {
+    ms += f.ms;
+    classifyMs += f.classifyMs;
+    projectionMs += f.projectionMs;
+    traversalMs += f.traversalMs;
+    predictedMs += f.predictedMs;
+    samples += f.samples;
+    samplesNeeded += f.samplesNeeded;
+    viablePixels += f.viablePixels;
+    castPixels += f.castPixels;
+    boundaryCells += f.boundaryCells;
+    level = f.level;
+    return *this;
+  }
+  // One of n equal shares of a sum: times divided, counts divided and truncated.
+  FrameStats share(int n) const {
+    FrameStats s = *this;
+    const auto u = static_cast<std::uint64_t>(n);
+    s.ms /= n;
+    s.classifyMs /= n;
+    s.projectionMs /= n;
+    s.traversalMs /= n;
+    s.predictedMs /= n;
+    s.samples /= u;
+    s.samplesNeeded /= u;
+    s.viablePixels /= u;
+    s.castPixels /= u;
+    s.boundaryCells /= u;
+    return s;
+  }
 };
 
 }  // namespace tcvol

@@ -1,5 +1,5 @@
 #pragma once
-// The contract's gradient (rendering-model.md, section 3): central differences of v at voxel
+// The contract's gradient (docs/rendering-model.md section 3): central differences of v at voxel
 // centres divided by 2 * spacing, one-sided (divided by the spacing) on the border voxels;
 // xyz interleaved. One definition for the fast path (float) and the reference (double).
 #include <cstddef>

@@ -15,7 +15,7 @@ struct Grid {
   int nx = 0, ny = 0, nz = 0;
   glm::dvec3 spacing{1, 1, 1};
   std::vector<float> v;  // x fastest
-  // The L0 that TF opacities refer to (rendering-model.md 2): an LOD level keeps the original
+  // The L0 that TF opacities refer to (docs/rendering-model.md section 2): an LOD level keeps the original
   // volume's min spacing here, since its own voxels are larger. 0: this grid's min spacing.
   double opacityLength = 0;
 
@@ -38,7 +38,7 @@ struct Grid {
 Grid normalisedGrid(const Volume& vol);
 
 // Gradient of v by central differences at voxel centres (one-sided on the border),
-// divided by the spacing: the contract's section 3. Stored xyz interleaved.
+// divided by the spacing: docs/rendering-model.md section 3. Stored xyz interleaved.
 std::vector<float> gradientField(const Grid& g);
 // The value and its gradient interleaved, (v, gx, gy, gz) per voxel: what a shaded sample
 // interpolates, in one 16-byte load per corner.

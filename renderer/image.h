@@ -1,5 +1,5 @@
 #pragma once
-// A float RGBA image in linear [0, 1] (rendering-model.md, section 7), row 0 at the top.
+// A float RGBA image in linear [0, 1] (docs/rendering-model.md section 7), row 0 at the top.
 #include <string>
 #include <vector>
 

@@ -1,5 +1,5 @@
 #pragma once
-// Error figures of rendering-model.md, section 7: linear RGB, all pixels and channels.
+// Error figures of docs/rendering-model.md section 7: linear RGB, all pixels and channels.
 #include "renderer/image.h"
 
 namespace tcvol {

@@ -1,6 +1,6 @@
 #pragma once
 // Projection of boundary cells into the depth buffers Zn / Zf with a projection template
-// (seed 2.1). In parallel projection every cell has the same footprint: the template lists,
+// (docs/renderer.md, "Projection template"). In parallel projection every cell has the same footprint: the template lists,
 // relative to floor() of the cell origin's projected position, every pixel whose ray can
 // cross the cell for any sub-pixel phase, with the near/far ray parameters of that crossing
 // (minimum / maximum over the phase square), so Zn / Zf always cover the crossing.

@@ -1,5 +1,5 @@
 #pragma once
-// The reference renderer (rendering-model.md, section 6): double precision, trilinear,
+// The reference renderer (docs/rendering-model.md section 6): double precision, trilinear,
 // exact post-classification, step L0 / 16 unless set, no early termination, no skipping, no
 // adaptive sampling, every pixel's ray on its own. Slow on purpose: the ground truth.
 #include <vector>

@@ -2,6 +2,7 @@
 
 #include <cstring>
 #include <string>
+#include <type_traits>
 
 #include "renderer/error.h"
 
@@ -45,6 +46,19 @@ Schedule parseSchedule(const char* name) {
   if (!std::strcmp(name, "balanced")) return Schedule::Balanced;
   if (!std::strcmp(name, "dynamic")) return Schedule::Dynamic;
   throw Error(std::string("unknown schedule '") + name + "' (expected balanced or dynamic)");
+}
+
+bool sameFields(const Settings& a, const Settings& b, unsigned roles) {
+  bool same = true;
+  forEachSettingsField(a, b, [&](const char*, const auto& x, const auto& y, unsigned r) {
+    if (!(r & roles)) return;
+    if constexpr (std::is_array_v<std::remove_cvref_t<decltype(x)>>) {
+      for (std::size_t k = 0; k < std::extent_v<std::remove_cvref_t<decltype(x)>>; ++k) same = same && x[k] == y[k];
+    } else {
+      same = same && x == y;
+    }
+  });
+  return same;
 }
 
 }  // namespace tcvol

@@ -8,7 +8,7 @@ namespace tcvol {
 enum class RenderMode { Fast, Brute, Reference };
 enum class StereoMode { Off, Anaglyph, SideBySide };
 // How traversal rows are shared among threads: contiguous blocks of equal predicted work
-// (the seed's scheme) or OpenMP's dynamic schedule of single rows.
+// (the scheme of Wan et al.) or OpenMP's dynamic schedule of single rows.
 enum class Schedule { Balanced, Dynamic };
 
 const char* renderModeName(RenderMode m);
@@ -36,7 +36,7 @@ struct Settings {
   bool optimalInterpolation = true;
   bool adaptiveDepth = true;
   double densityThreshold = 0.02;
-  int imageRegion = 1;  // adaptive image sampling region side I in pixels (1 = off; the seed used 3)
+  int imageRegion = 1;  // adaptive image sampling region side I in pixels (1 = off; Wan et al. used 3)
   double colorThreshold = 0.03;
   bool emptySkip = true;
   bool simd = true;
@@ -62,6 +62,63 @@ struct Settings {
 
   // The step actually used, in units of L0.
   double effectiveStep() const { return step > 0 ? step : (mode == RenderMode::Reference ? 1.0 / 16 : 0.4); }
+
+  // Every field equal: whether anything changed at all (the viewer's signal to re-render).
+  bool operator==(const Settings&) const = default;
 };
+
+// What a field of Settings changes (a bit set; docs/architecture.md, "The change signal").
+enum SettingsRole : unsigned {
+  kRoleGeometry = 1u << 0,   // the rays and the depth buffers: image size, camera, mode
+  kRoleShading = 1u << 1,    // the colour along a ray: shading, background, sampling, accelerations
+  kRoleSpeed = 1u << 2,      // only how fast: threads, schedule (the images are bitwise equal)
+  kRoleLevel = 1u << 3,      // the fixed level of detail
+  kRoleBudget = 1u << 4,     // the frame budget
+  kRoleHierarchy = 1u << 5,  // the levels themselves
+  kRoleStereo = 1u << 6,     // the eyes
+  kRoleAll = (1u << 7) - 1,
+};
+
+// The one list of Settings' fields: calls f(name, fieldOfA, fieldOfB, roles) for each, in
+// declaration order, the camera's six one by one; `name` is the field's JSON key. The JSON
+// form (io/settings_json.h) and sameFields() go through it, and tests/test_settings.cpp
+// fails when a field is added to Settings but not here.
+template <class S, class F>
+void forEachSettingsField(S& a, S& b, F&& f) {
+  f("width", a.width, b.width, kRoleGeometry);
+  f("height", a.height, b.height, kRoleGeometry);
+  f("azimuth", a.camera.azimuth, b.camera.azimuth, kRoleGeometry);
+  f("elevation", a.camera.elevation, b.camera.elevation, kRoleGeometry);
+  f("roll", a.camera.roll, b.camera.roll, kRoleGeometry);
+  f("zoom", a.camera.zoom, b.camera.zoom, kRoleGeometry);
+  f("pan_x", a.camera.panX, b.camera.panX, kRoleGeometry);
+  f("pan_y", a.camera.panY, b.camera.panY, kRoleGeometry);
+  f("shading", a.shading, b.shading, kRoleShading);
+  f("background", a.background, b.background, kRoleShading);
+  f("mode", a.mode, b.mode, kRoleGeometry | kRoleShading);
+  f("step", a.step, b.step, kRoleShading);
+  f("ert", a.ert, b.ert, kRoleShading);
+  f("threads", a.threads, b.threads, kRoleSpeed);
+  f("optimal_interpolation", a.optimalInterpolation, b.optimalInterpolation, kRoleShading);
+  f("adaptive_depth", a.adaptiveDepth, b.adaptiveDepth, kRoleShading);
+  f("density_threshold", a.densityThreshold, b.densityThreshold, kRoleShading);
+  f("image_region", a.imageRegion, b.imageRegion, kRoleShading);
+  f("color_threshold", a.colorThreshold, b.colorThreshold, kRoleShading);
+  f("empty_skip", a.emptySkip, b.emptySkip, kRoleShading);
+  f("simd", a.simd, b.simd, kRoleShading);
+  f("schedule", a.schedule, b.schedule, kRoleSpeed);
+  f("level", a.level, b.level, kRoleLevel);
+  f("budget_ms", a.budgetMs, b.budgetMs, kRoleBudget);
+  f("lod_scale", a.lodScale, b.lodScale, kRoleHierarchy);
+  f("stereo", a.stereo, b.stereo, kRoleStereo);
+  f("eye_separation", a.eyeSeparation, b.eyeSeparation, kRoleStereo);
+}
+template <class S, class F>
+void forEachSettingsField(S& s, F&& f) {
+  forEachSettingsField(s, s, [&](const char* name, auto& x, auto&, unsigned roles) { f(name, x, roles); });
+}
+
+// Whether every field with one of `roles` is equal in a and b.
+bool sameFields(const Settings& a, const Settings& b, unsigned roles);
 
 }  // namespace tcvol

@@ -1,5 +1,5 @@
 #pragma once
-// Transfer functions (rendering-model.md, section 2): sorted control points (v, r, g, b, a),
+// Transfer functions (docs/rendering-model.md section 2): sorted control points (v, r, g, b, a),
 // linearly interpolated, clamped outside; plus the per-frame tables the fast path uses.
 #include <array>
 #include <istream>

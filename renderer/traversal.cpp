@@ -178,7 +178,7 @@ void castPlain(const Frame& F, const glm::dvec3& o, double tLo, double tHi, doub
   cnt.needed += needed;
 }
 
-// Optimal interpolation (seed 2.2): samples n sit at layer coordinate c0 + sigma n / m along
+// Optimal interpolation (docs/renderer.md, "Optimal interpolation"): samples n sit at layer coordinate c0 + sigma n / m along
 // the reference axis; every m-th is on a layer (bilinear), the others trilinear between the
 // two layers, or (adaptive depth) the lerp of the neighbouring layer samples when those
 // differ by less than the density threshold.

@@ -1,5 +1,5 @@
 #pragma once
-// Traversal (seed 2.1, 2.2, 2.3): cast the ray of each viable pixel from Zn to Zf (clipped
+// Traversal (docs/renderer.md; docs/rendering-model.md sections 2, 3, 5): cast the ray of each viable pixel from Zn to Zf (clipped
 // to the volume's box) on the ray's fixed sample lattice, trilinear (or, with optimal
 // interpolation, bilinear on voxel layers), post-classified, opacity-corrected, composited
 // front to back with early termination; optionally with adaptive depth sampling, skipping of

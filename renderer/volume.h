@@ -1,6 +1,6 @@
 #pragma once
 // A scalar volume as it came from disk (u8, u16, i16 or f32), with its spacing and the
-// value window that normalises it (rendering-model.md, section 1).
+// value window that normalises it (docs/rendering-model.md section 1).
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -63,7 +63,7 @@ class Volume {
   double dataMax() const { return dataMax_; }
   std::size_t nonFiniteCount() const { return nonFinite_; }
 
-  // Normalised value per the contract: clamp((raw - lo) / (hi - lo), 0, 1); 0 for a constant
+  // Normalised value (docs/rendering-model.md section 1): clamp((raw - lo) / (hi - lo), 0, 1); 0 for a constant
   // window or a non-finite voxel.
   double value(std::size_t idx) const {
     double r = raw(idx);

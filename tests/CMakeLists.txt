@@ -8,8 +8,10 @@ add_executable(tcvol_tests
   test_budget_bench.cpp
   test_camera.cpp
   test_camera_path.cpp
+  test_clock.cpp
   test_cost_model.cpp
   test_empty_distance.cpp
+  test_frame_stats.cpp
   test_histogram.cpp
   test_lod_hierarchy.cpp
   test_lod_renderer.cpp
@@ -19,11 +21,14 @@ add_executable(tcvol_tests
   test_peers.cpp
   test_projection.cpp
   test_quality_front.cpp
+  test_quantile.cpp
   test_readers.cpp
   test_reference_cache.cpp
   test_render_accuracy.cpp
+  test_render_worker.cpp
   test_report.cpp
   test_sanitizer_defaults.cpp
+  test_settings.cpp
   test_stability.cpp
   test_time_critical_controller.cpp
   test_tracker.cpp

@@ -25,8 +25,11 @@ TEST(BudgetBench, Summaries) {
   EXPECT_DOUBLE_EQ(run.withinFraction(), 0.5);
   EXPECT_DOUBLE_EQ(run.withinFraction(1.5), 0.75);
   EXPECT_DOUBLE_EQ(run.medianMs(), 12.5);
-  EXPECT_DOUBLE_EQ(run.percentileMs(99), 30);
-  EXPECT_DOUBLE_EQ(run.percentileMs(50), 10);
+  // Linear between order statistics (renderer/quantile.h): position 0.99 * 3 of 5, 10, 15, 30.
+  EXPECT_NEAR(run.percentileMs(99), 15 + 0.97 * 15, 1e-9);
+  EXPECT_DOUBLE_EQ(run.percentileMs(50), 12.5);
+  EXPECT_DOUBLE_EQ(run.percentileMs(0), 5);
+  EXPECT_DOUBLE_EQ(run.percentileMs(100), 30);
   EXPECT_DOUBLE_EQ(run.meanPsnr(), 35);
   EXPECT_EQ(run.psnrFrames(), 2);
   EXPECT_EQ(run.levelHistogram(), "0:1 2:2 3:1");

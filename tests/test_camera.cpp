@@ -1,4 +1,4 @@
-// The camera against the contract's formulas (rendering-model.md, section 4).
+// The camera against the contract's formulas (docs/rendering-model.md section 4).
 #include <cmath>
 
 #include <glm/geometric.hpp>
@@ -66,4 +66,18 @@ TEST(Camera, BoxIntersectionHandlesAxisAlignedRays) {
   EXPECT_DOUBLE_EQ(t1, 11);
   EXPECT_FALSE(intersectBox({0.5, 1.0001, 10}, {0, 0, -1}, {1, 1, 1}, t0, t1));
   ASSERT_TRUE(intersectBox({-5, 0, 0}, glm::normalize(glm::dvec3(1, 1, 0)), {1, 1, 1}, t0, t1) == false);
+}
+
+TEST(Camera, OrbitViewSpreadsTheAzimuthAndKeepsTheRest) {
+  CameraParams start;
+  start.azimuth = 30;
+  start.elevation = 20;
+  start.zoom = 2;
+  const CameraParams v = orbitView(start, 360, 3, 12);
+  EXPECT_EQ(v.azimuth, 30 + 360.0 * 3 / 12);
+  EXPECT_EQ(v.elevation, 20);
+  EXPECT_EQ(v.zoom, 2);
+  // count 1: `degrees` per view, the same double as start + i * degrees.
+  for (int i = 0; i < 50; ++i) EXPECT_EQ(orbitView(start, 0.1, i, 1).azimuth, 30 + i * 0.1);
+  EXPECT_EQ(orbitView(start, 360, 0, 36), start);
 }

@@ -1,4 +1,4 @@
-// The bench orbit, its reference-view subset and the order statistics of frame times.
+// The bench orbit and its reference-view subset.
 #include <gtest/gtest.h>
 
 #include "bench/orbit.h"
@@ -25,15 +25,4 @@ TEST(Orbit, ReferenceViewsAreEvenlySpread) {
   EXPECT_EQ(referenceViewIndices(5, 2), (std::vector<int>{0, 2}));
   EXPECT_EQ(referenceViewIndices(4, 10), (std::vector<int>{0, 1, 2, 3}));  // clamped to the orbit
   EXPECT_EQ(referenceViewIndices(4, 0), (std::vector<int>{0}));
-}
-
-TEST(Orbit, QuantilesInterpolateOrderStatistics) {
-  EXPECT_DOUBLE_EQ(median({3, 1, 2}), 2);
-  EXPECT_DOUBLE_EQ(median({4, 1, 3, 2}), 2.5);
-  EXPECT_DOUBLE_EQ(quantile({1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11}, 0.9), 10);
-  EXPECT_DOUBLE_EQ(quantile({10, 20}, 0.9), 19);
-  EXPECT_DOUBLE_EQ(quantile({5}, 0.9), 5);
-  EXPECT_DOUBLE_EQ(quantile({1, 2, 3}, 0), 1);
-  EXPECT_DOUBLE_EQ(quantile({1, 2, 3}, 1), 3);
-  EXPECT_THROW(median({}), Error);
 }

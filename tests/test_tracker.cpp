@@ -1,4 +1,4 @@
-// The tracker pose -> camera mapping (view/tracker.h) against the camera of the contract.
+// The tracker pose -> camera mapping (view/tracker.h) against the camera of docs/rendering-model.md section 4.
 #include <gtest/gtest.h>
 
 #include <glm/geometric.hpp>

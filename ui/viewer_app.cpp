@@ -39,7 +39,7 @@ ViewerApp::ViewerApp(const ViewOptions& opt) : opt_(opt), settings_(opt.settings
   // Budget 0 on the command line: time-critical rendering off, at --level; the slider keeps
   // the viewer's default budget for when it is switched on.
   budgetPanel_.timeCritical = settings_.budgetMs > 0;
-  if (!budgetPanel_.timeCritical) settings_.budgetMs = 33;
+  if (!budgetPanel_.timeCritical) settings_.budgetMs = kViewerBudgetMs;
   frameLog_ = nlohmann::json::array();
   for (int i = 0; i < kTabCount; ++i)
     if (opt.panel == kTabs[i]) selectTab_ = i;
@@ -207,25 +207,20 @@ void ViewerApp::submit(bool sync, bool interacting) {
   if (isPlaying_ && playFrame_ > 0) snap.camera = playing_.frames[playFrame_ - 1];
   else snap.camera = applyTracker(settings_.camera, pose_, renderW_, renderH_);
   if (recording_) recorded_.frames.push_back(snap.camera);
-  std::string key = settingsJson(snap).dump();
-  if (key == lastSubmitted_ && tfVersion_ == lastTfVersion_ && volumeVersion_ == lastVolumeVersion_ &&
-      interacting == lastInteracting_) {
-    if (sync && !worker_->waitSettled(60)) message_ = "render still running after 60 s";
-    return;
-  }
   RenderJob job;
-  job.id = ++submittedId_;
   job.settings = snap;
-  job.tf = std::make_shared<TransferFunction>(tf_);
   job.tfVersion = tfVersion_;
   job.volumeSpec = openSpec_;
   job.volumeVersion = volumeVersion_;
   job.interacting = interacting;
+  if (lastSent_ && sameRequest(job, *lastSent_)) {
+    if (sync && !worker_->waitSettled(60)) message_ = "render still running after 60 s";
+    return;
+  }
+  job.id = ++submittedId_;
+  job.tf = std::make_shared<TransferFunction>(tf_);
+  lastSent_ = job;
   worker_->submit(std::move(job));
-  lastSubmitted_ = std::move(key);
-  lastTfVersion_ = tfVersion_;
-  lastVolumeVersion_ = volumeVersion_;
-  lastInteracting_ = interacting;
   if (sync && !worker_->waitFor(submittedId_, 60)) message_ = "render still running after 60 s";
 }
 

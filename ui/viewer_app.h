@@ -4,6 +4,7 @@
 // shortcuts, camera paths; then one Settings snapshot a frame for the render worker and
 // the newest finished frame on screen.
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -83,9 +84,7 @@ class ViewerApp {
 
   std::unique_ptr<RenderWorker> worker_;
   std::uint64_t submittedId_ = 0;
-  std::string lastSubmitted_;  // the snapshot last sent, as JSON text
-  std::uint64_t lastTfVersion_ = 0, lastVolumeVersion_ = 0;
-  bool lastInteracting_ = false;
+  std::optional<RenderJob> lastSent_;  // the job last sent (sameRequest: send again when it differs)
   RenderedFrame frame_;
   int frameCount_ = 0;           // UI frames drawn
   nlohmann::json frameLog_;      // the frames shown, newest last (capped): --state writes it

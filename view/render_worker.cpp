@@ -4,8 +4,10 @@
 #include <chrono>
 #include <cmath>
 
-#include "io/settings_json.h"
+#include "view/view_options.h"  // kViewerBudgetMs
 #include "view/histogram.h"
+#include "lod/lod_frames.h"
+#include "renderer/clock.h"
 #include "renderer/image.h"
 
 namespace tcvol::ui {
@@ -34,47 +36,25 @@ void describeScene(SceneInfo& info, const std::string& spec, const Scene& scene,
   info.defaultTfName = scene.tfSpec;
 }
 
-// Everything the image depends on besides the TF and the volume: a change means the camera
-// (or a setting) moved. The budget only changes how the controller gets there, and the
-// fixed level matters only without a budget.
-std::string imageKey(const Settings& s) {
-  nlohmann::json j = settingsJson(s);
-  j.erase("budget_ms");
-  if (s.budgetMs > 0) j.erase("level");
-  return j.dump();
+}  // namespace
+
+bool sameImage(const Settings& a, const Settings& b) {
+  if ((a.budgetMs > 0) != (b.budgetMs > 0)) return false;
+  return sameFields(a, b, kRoleAll & ~(kRoleBudget | kRoleLevel)) && (a.budgetMs > 0 || a.level == b.level);
 }
+
+bool sameRequest(const RenderJob& a, const RenderJob& b) {
+  return a.settings == b.settings && a.tfVersion == b.tfVersion && a.volumeVersion == b.volumeVersion &&
+         a.interacting == b.interacting;
+}
+
+namespace {
 
 bool samePoints(const TransferFunction& a, const TransferFunction& b) {
   const auto &p = a.points(), &q = b.points();
   return std::equal(p.begin(), p.end(), q.begin(), q.end(), [](const TfPoint& x, const TfPoint& y) {
     return x.v == y.v && x.r == y.r && x.g == y.g && x.b == y.b && x.a == y.a;
   });
-}
-
-void add(FrameStats& sum, const FrameStats& st) {
-  sum.ms += st.ms;
-  sum.projectionMs += st.projectionMs;
-  sum.traversalMs += st.traversalMs;
-  sum.samples += st.samples;
-  sum.samplesNeeded += st.samplesNeeded;
-  sum.viablePixels += st.viablePixels;
-  sum.castPixels += st.castPixels;
-  sum.boundaryCells += st.boundaryCells;
-  sum.level = st.level;
-}
-
-// One view's share of the views' sum: what the controller planned each view for.
-FrameStats perView(const FrameStats& sum, int n) {
-  FrameStats v = sum;
-  v.ms /= n;
-  v.projectionMs /= n;
-  v.traversalMs /= n;
-  v.samples /= static_cast<std::uint64_t>(n);
-  v.samplesNeeded /= static_cast<std::uint64_t>(n);
-  v.viablePixels /= static_cast<std::uint64_t>(n);
-  v.castPixels /= static_cast<std::uint64_t>(n);
-  v.boundaryCells /= static_cast<std::uint64_t>(n);
-  return v;
 }
 
 }  // namespace
@@ -140,7 +120,7 @@ bool RenderWorker::waitSettled(double seconds) {
 }
 
 double RenderWorker::nowMs() const {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_).count();
+  return msSince(start_);
 }
 
 void RenderWorker::run() {
@@ -188,13 +168,13 @@ std::unique_ptr<LodSession> RenderWorker::buildSession(const Volume& vol, const 
   // switch time-critical rendering on later.
   Settings cal = eyeViews(base)[0];
   cal.camera = base.camera;
-  if (cal.budgetMs <= 0) cal.budgetMs = 33;
+  if (cal.budgetMs <= 0) cal.budgetMs = kViewerBudgetMs;
   setStage("building levels", 0);
   auto progress = [this](double fraction, int, int) {
     setStage(fraction < 1 ? "building levels" : "boundary cells and calibration", fraction);
   };
   auto session = std::make_unique<LodSession>(vol, tf, cal, progress);
-  lastKey_.clear();
+  lastImage_.reset();
   fixedShown_ = false;
   return session;
 }
@@ -265,9 +245,8 @@ bool RenderWorker::process(const RenderJob& job, bool fresh) {
   try {
     const bool tfOrVolume = fresh && prepare(job, s);
     if (!session_) return false;
-    const std::string key = imageKey(s);
-    const bool changed = tfOrVolume || key != lastKey_;
-    lastKey_ = key;
+    const bool changed = tfOrVolume || !lastImage_ || !sameImage(s, *lastImage_);
+    lastImage_ = s;
     if (s.budgetMs > 0) {
       fixedShown_ = false;
       // A new job that changes the image, or one the user is still interacting with, is a
@@ -287,14 +266,17 @@ FrameStats RenderWorker::renderViews(const LodFrame& f, const std::vector<Settin
   for (std::size_t e = 0; e < views.size(); ++e) {
     LodFrame v = f;
     v.settings.camera = views[e].camera;
-    add(sum, session_->renderer().render(v, eye_[e], static_cast<int>(e)));
+    sum += session_->renderer().render(v, eye_[e], static_cast<int>(e));
   }
-  shown = &eye_[0];
-  if (views.size() == 2) {
-    image_ = views[0].stereo == StereoMode::Anaglyph ? anaglyph(eye_[0], eye_[1]) : sideBySide(eye_[0], eye_[1]);
-    shown = &image_;
-  }
+  shown = composeViews(views);
   return sum;
+}
+
+// The image shown of the views just rendered into eye_: one view, or the stereo pair.
+const Image* RenderWorker::composeViews(const std::vector<Settings>& views) {
+  if (views.size() != 2) return &eye_[0];
+  image_ = views[0].stereo == StereoMode::Anaglyph ? anaglyph(eye_[0], eye_[1]) : sideBySide(eye_[0], eye_[1]);
+  return &image_;
 }
 
 bool RenderWorker::renderTimeCritical(const RenderJob& job, const Settings& s, bool moving) {
@@ -311,13 +293,13 @@ bool RenderWorker::renderTimeCritical(const RenderJob& job, const Settings& s, b
     scene_.idle = true;
     return false;
   }
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = Clock::now();
   const Image* shown = nullptr;
   FrameStats sum = renderViews(r.frame, views, shown);
-  FrameStats one = perView(sum, n);
+  FrameStats one = sum.share(n);  // what the controller planned each view for
   ctl.report(one);
   sum.predictedMs = one.predictedMs * n;
-  sum.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  sum.ms = msSince(t0);
   publish(job, s, sum, r.frame, *shown, r.kind, r.final, r.expectedError);
   return true;
 }
@@ -328,10 +310,18 @@ void RenderWorker::renderFixedLevel(const RenderJob& job, const Settings& s, boo
   LodFrame f;
   f.settings = eyeViews(s)[0];
   f.settings.level = std::clamp(s.level, 0, session_->hierarchy().levelCount() - 1);
-  const auto t0 = std::chrono::steady_clock::now();
-  const Image* shown = nullptr;
-  FrameStats sum = renderViews(f, eyeViews(s), shown);
-  sum.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  const auto t0 = Clock::now();
+  // Whole frames of one level: through the renderer interface, one frame per view.
+  const std::vector<Settings> views = eyeViews(s);
+  LodFrames frames(*session_);
+  FrameStats sum;
+  for (std::size_t e = 0; e < views.size(); ++e) {
+    Settings v = f.settings;
+    v.camera = views[e].camera;
+    sum += frames.render(v, eye_[e]);
+  }
+  const Image* shown = composeViews(views);
+  sum.ms = msSince(t0);
   fixedShown_ = true;
   publish(job, s, sum, f, *shown, FrameKind::Interactive, f.settings.level == 0);
   std::lock_guard lock(m_);

@@ -24,6 +24,7 @@
 #include "view/options.h"
 #include "view/scene.h"
 #include "lod/lod_session.h"
+#include "renderer/clock.h"
 #include "renderer/frame_stats.h"
 #include "renderer/settings.h"
 #include "renderer/transfer_function.h"
@@ -103,6 +104,7 @@ class RenderWorker {
   bool renderTimeCritical(const RenderJob& job, const Settings& s, bool moving);
   void renderFixedLevel(const RenderJob& job, const Settings& s, bool changed);
   FrameStats renderViews(const LodFrame& f, const std::vector<Settings>& views, const Image*& shown);
+  const Image* composeViews(const std::vector<Settings>& views);
   void publish(const RenderJob& job, const Settings& s, FrameStats stats, const LodFrame& f, const Image& img,
                FrameKind kind, bool final, double expectedError = -1);
   void setError(const std::string& e);
@@ -116,11 +118,11 @@ class RenderWorker {
   TransferFunction tf_;     // the session's
   double classifyMs_ = 0;   // of a TF change, reported with the next frame
   std::uint64_t tfVersion_ = 0, volumeVersion_ = 0;
-  std::string lastKey_;     // what the previous job's image depended on
-  bool fixedShown_ = false;  // the fixed-level image of lastKey_ is shown
+  std::optional<Settings> lastImage_;  // the previous job's settings (sameImage)
+  bool fixedShown_ = false;  // the fixed-level image of lastImage_ is shown
   Image image_, eye_[2];
   std::uint64_t seq_ = 0;
-  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+  Clock::time_point start_ = Clock::now();
 
   mutable std::mutex m_;
   std::condition_variable cv_;
@@ -132,6 +134,15 @@ class RenderWorker {
   bool quit_ = false;
   std::thread thread_;
 };
+
+// The change signal (docs/architecture.md): the viewer sends a job whenever it is not the
+// same request as the last one sent, i.e. any field of Settings (Settings::operator==), the
+// TF's or the volume's version or the interaction state differs.
+bool sameRequest(const RenderJob& a, const RenderJob& b);
+// The worker renders anew for a job unless its image is the previous job's: every field
+// but the budget equal, and the fixed level too when there is no budget (with one, the
+// controller picks the level).
+bool sameImage(const Settings& a, const Settings& b);
 
 // The views a frame renders: one, or the two eyes of a stereo mode (azimuth -+ e/2;
 // side-by-side: each half the width), each with budgetMs shared out.

@@ -1,6 +1,6 @@
 #pragma once
 // A simulated 6-DOF tracker held in the hand, and how its pose moves our parallel-projection
-// camera (rendering-model.md, section 4). docs/viewer.md, "Tracker mapping", explains it.
+// camera (docs/rendering-model.md section 4). docs/viewer.md, "Tracker mapping", explains it.
 //
 // Orientation: the camera's basis [u' v' d] is the matrix C = Ry(azimuth) Rx(-elevation)
 // Rz(roll) (columns in world coordinates). The tracker turns the volume by

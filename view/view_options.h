@@ -8,6 +8,10 @@
 
 namespace tcvol {
 
+// The viewer's frame budget when none is given (--budget) and when time-critical rendering
+// is switched on in the budget panel.
+inline constexpr double kViewerBudgetMs = 33;
+
 struct ViewOptions {
   SceneOptions scene;
   Settings settings;          // settings.width/height: ignored, the view's size sets them
