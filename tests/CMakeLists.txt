@@ -11,6 +11,7 @@ add_executable(tcvol_tests
   test_clock.cpp
   test_cost_model.cpp
   test_empty_distance.cpp
+  test_frame_renderer.cpp
   test_frame_stats.cpp
   test_histogram.cpp
   test_lod_hierarchy.cpp
