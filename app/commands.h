@@ -27,6 +27,7 @@ Command addCompareCommand(CLI::App& app);
 Command addBenchCommand(CLI::App& app);
 Command addViewCommand(CLI::App& app);
 Command addBudgetBenchCommand(CLI::App& app);  // app/budget_bench_command.cpp
+Command addConvertCommand(CLI::App& app);      // app/convert_command.cpp
 
 nlohmann::json settingsJson(const Settings& s);
 nlohmann::json frameJson(const FrameStats& f);

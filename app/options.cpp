@@ -5,6 +5,7 @@
 #include <map>
 #include <sstream>
 
+#include "io/format_registry.h"
 #include "renderer/transfer_function.h"
 
 namespace tcvol {
@@ -20,7 +21,7 @@ RawOptions SceneOptions::raw() const {
 }
 
 void addSceneOptions(CLI::App& app, SceneOptions& sc, bool volumeRequired) {
-  auto* v = app.add_option("--volume,-v", sc.volume, "volume file (.nrrd .nhdr .nii .nii.gz .den .raw) or builtin:NAME");
+  auto* v = app.add_option("--volume,-v", sc.volume, "volume file or folder (" + formatListText() + "), PATH#N for series N of a DICOM folder, or builtin:NAME");
   if (volumeRequired) v->required();
   app.add_option("--tf", sc.tf, "transfer function file or preset name (default: the dataset's preset)");
   app.add_option("--dims", sc.dims, "raw files: NXxNYxNZ");
@@ -73,7 +74,7 @@ void applySettingsText(Settings& s, const std::string& sizeText, const std::stri
 }
 
 std::string defaultTransferFunction(const std::string& spec) {
-  std::string name = spec.rfind("builtin:", 0) == 0 ? spec.substr(8) : std::filesystem::path(spec).stem().string();
+  std::string name = spec.rfind("builtin:", 0) == 0 ? spec.substr(8) : stripFormatExtension(std::filesystem::path(spec).filename().string());
   for (auto& p : TransferFunction::presetNames())
     if (p == name) return p;
   // The MRI heads the project ships with (Colin27 and VolPack's brainsmall).

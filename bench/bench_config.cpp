@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "io/format_registry.h"
+
 namespace tcvol::bench {
 
 std::vector<DatasetSpec> standardDatasets() {
@@ -17,9 +19,7 @@ DatasetSpec resolveDataset(const std::string& s) {
   for (auto& d : standardDatasets())
     if (d.name == s) return d;
   std::string name = s.rfind("builtin:", 0) == 0 ? s.substr(8) : std::filesystem::path(s).filename().string();
-  for (const char* ext : {".gz", ".nii", ".nrrd", ".nhdr", ".den", ".raw"})
-    if (name.size() > std::string(ext).size() && name.compare(name.size() - std::string(ext).size(), std::string::npos, ext) == 0)
-      name.resize(name.size() - std::string(ext).size());
+  name = stripFormatExtension(name);
   return {name.empty() ? "volume" : name, s, ""};
 }
 

@@ -9,10 +9,22 @@ find_path(NIFTI_INCLUDE_DIR nifti1_io.h PATH_SUFFIXES nifti REQUIRED)
 find_library(NIFTIIO_LIBRARY niftiio REQUIRED)
 find_library(ZNZ_LIBRARY znz REQUIRED)
 
+# GDCM (DICOM), found by hand: Debian's GDCMConfig.cmake names tools (gdcmpdf, ...) that the
+# -dev package does not install and warns about each. libtiff (TIFF stacks). VTK's IO modules
+# (MetaImage through its MetaIO, .vti, NIfTI-2); docs/file-formats.md has what each costs.
+find_path(GDCM_INCLUDE_DIR gdcmImageReader.h PATH_SUFFIXES gdcm-3.0 REQUIRED)
+find_library(GDCM_MSFF_LIBRARY gdcmMSFF REQUIRED)
+find_library(GDCM_DSED_LIBRARY gdcmDSED REQUIRED)
+find_library(GDCM_COMMON_LIBRARY gdcmCommon REQUIRED)
+find_package(TIFF REQUIRED)
+find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel IOImage IOXML metaio)
+
 file(GLOB TCVOL_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(tcvol_io STATIC ${TCVOL_IO_SOURCES})
-target_include_directories(tcvol_io PRIVATE ${TEEM_INCLUDE_DIR} ${NIFTI_INCLUDE_DIR})
+target_include_directories(tcvol_io PRIVATE ${TEEM_INCLUDE_DIR} ${NIFTI_INCLUDE_DIR} ${GDCM_INCLUDE_DIR})
 # znzlib.h lays out its file struct by HAVE_ZLIB: match the library, which is built with zlib.
 target_compile_definitions(tcvol_io PRIVATE HAVE_ZLIB=1)
 target_link_libraries(tcvol_io PUBLIC tcvol_renderer
-  PRIVATE ${TEEM_LIBRARY} ${NIFTIIO_LIBRARY} ${ZNZ_LIBRARY} ZLIB::ZLIB)
+  PRIVATE ${TEEM_LIBRARY} ${NIFTIIO_LIBRARY} ${ZNZ_LIBRARY} ZLIB::ZLIB
+          ${GDCM_MSFF_LIBRARY} ${GDCM_DSED_LIBRARY} ${GDCM_COMMON_LIBRARY} TIFF::TIFF
+          VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOImage VTK::IOXML VTK::metaio)

@@ -10,6 +10,7 @@
 
 #include "io/file_util.h"
 #include "io/format_readers.h"
+#include "io/placement_io.h"
 
 namespace tcvol {
 namespace {
@@ -34,6 +35,16 @@ VoxelType checkDatatype(int datatype, const std::string& what) {
       throw Error(what + "data type " + nifti_datatype_string(datatype) + " (" +
                   std::to_string(datatype) + ") is not supported (use UINT8, UINT16, INT16 or FLOAT32)");
   }
+}
+
+// The file's placement: sform when given, else qform (niftilib has computed both), RAS.
+Placement niftiPlacement(const nifti_image* nim) {
+  const mat44* m = nim->sform_code > 0 ? &nim->sto_xyz : nim->qform_code > 0 ? &nim->qto_xyz : nullptr;
+  if (!m) return {};
+  double a[4][4];
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) a[i][j] = m->m[i][j];
+  return io_detail::placementFromAffine(a, {1, 1, 1}, PatientSpace::RAS);
 }
 
 }  // namespace
@@ -135,6 +146,7 @@ Volume readNifti(const std::string& path) {
   }
   if (nim->byteorder != nifti_short_order() && nim->swapsize > 1)
     nifti_swap_Nbytes(vol.voxelCount(), nim->swapsize, vol.bytes());
+  vol.setPlacement(niftiPlacement(nim.get()));
   vol.updateStatistics();
   return vol;
 }

@@ -81,6 +81,32 @@ double axisSpacing(const Nrrd* n, unsigned axis) {
   return std::isfinite(spacing) && spacing > 0 ? spacing : 1.0;
 }
 
+// The file's placement: its space (RAS, LAS and LPS kinds; LAS as RAS with x negated;
+// other spaces with directions as "unlabeled"), the unit space directions and the origin.
+Placement nrrdPlacement(const Nrrd* n, unsigned firstAxis) {
+  if (n->spaceDim != 3) return {};
+  Placement p;
+  double flipX = 1;
+  switch (n->space) {
+    case nrrdSpaceRightAnteriorSuperior: case nrrdSpaceRightAnteriorSuperiorTime: p.space = PatientSpace::RAS; break;
+    case nrrdSpaceLeftPosteriorSuperior: case nrrdSpaceLeftPosteriorSuperiorTime: p.space = PatientSpace::LPS; break;
+    case nrrdSpaceLeftAnteriorSuperior: case nrrdSpaceLeftAnteriorSuperiorTime: p.space = PatientSpace::RAS; flipX = -1; break;
+    default: p.space = PatientSpace::Unlabeled; break;
+  }
+  for (unsigned a = 0; a < 3; ++a) {
+    const double* d = n->axis[firstAxis + a].spaceDirection;
+    glm::dvec3 v(d[0] * flipX, d[1], d[2]);
+    const double len = std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
+    if (!std::isfinite(len) || !(len > 0)) return {};
+    p.direction[static_cast<int>(a)] = v / len;
+  }
+  for (int r = 0; r < 3; ++r) {
+    double o = n->spaceOrigin[r];
+    p.origin[r] = std::isfinite(o) ? o * (r == 0 ? flipX : 1.0) : 0.0;
+  }
+  return p;
+}
+
 }  // namespace
 
 Volume readNrrd(const std::string& path) {
@@ -129,6 +155,7 @@ Volume readNrrd(const std::string& path) {
       throw Error(what + "data size does not match its header");
     std::memcpy(vol.bytes(), n->data, vol.byteCount());
   }
+  vol.setPlacement(nrrdPlacement(n.get(), layout.firstAxis));
   vol.updateStatistics();
   return vol;
 }

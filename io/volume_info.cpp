@@ -99,6 +99,18 @@ std::string describeVolume(const Volume& vol, const std::string& source) {
     << "\n";
   o << "extent:      " << num(s.extent.x) << " x " << num(s.extent.y) << " x " << num(s.extent.z)
     << "  (box of the voxel centres, world units, centred on the origin)\n";
+  const Placement& pl = vol.placement();
+  if (pl.space == PatientSpace::None) {
+    o << "placement:   none in the file (axis-aligned grid, origin 0)\n";
+  } else {
+    o << "placement:   " << patientSpaceName(pl.space)
+      << (pl.space == PatientSpace::Unlabeled ? " (the file names no anatomical convention)" : "")
+      << "  (voxel (i,j,k) at origin + directions * spacing * (i,j,k); not used by the renderer)\n";
+    o << "  origin:    " << num(pl.origin.x) << ", " << num(pl.origin.y) << ", " << num(pl.origin.z) << "\n";
+    const char* axis[3] = {"  i axis:    ", "  j axis:    ", "  k axis:    "};
+    for (int c = 0; c < 3; ++c)
+      o << axis[c] << num(pl.direction[c].x) << ", " << num(pl.direction[c].y) << ", " << num(pl.direction[c].z) << "\n";
+  }
   o << "value range: " << num(s.dataMin) << " .. " << num(s.dataMax) << "  (finite data)\n";
   o << "window:      " << num(s.windowLo) << " .. " << num(s.windowHi) << "\n";
   o << "non-finite:  " << s.nonFiniteCount;

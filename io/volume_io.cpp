@@ -4,31 +4,15 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <vector>
 
 #include "io/builtin_datasets.h"
 #include "io/file_util.h"
-#include "io/format_readers.h"
+#include "io/format_registry.h"
 
 namespace tcvol {
 namespace {
-
-enum class Format { Nrrd, Nifti, Den, Raw, Unknown };
-
-bool endsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
-Format formatOf(const std::string& path, const RawOptions& raw) {
-  std::string lower = path;
-  std::transform(lower.begin(), lower.end(), lower.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (endsWith(lower, ".nrrd") || endsWith(lower, ".nhdr")) return Format::Nrrd;
-  if (endsWith(lower, ".nii") || endsWith(lower, ".nii.gz")) return Format::Nifti;
-  if (endsWith(lower, ".den")) return Format::Den;
-  if (endsWith(lower, ".raw") || raw.dims) return Format::Raw;
-  return Format::Unknown;
-}
 
 std::string trim(const std::string& s) {
   auto b = s.find_first_not_of(" \t");
@@ -46,26 +30,38 @@ std::vector<std::string> split(const std::string& s, const std::string& seps) {
   return parts;
 }
 
+// "PATH#N" -> PATH and series N, when PATH#N itself does not exist and N is a number.
+std::string splitSeries(const std::string& spec, int& series) {
+  auto hash = spec.rfind('#');
+  if (hash == std::string::npos || hash + 1 >= spec.size()) return spec;
+  const std::string n = spec.substr(hash + 1);
+  if (!std::all_of(n.begin(), n.end(), [](unsigned char c) { return std::isdigit(c) != 0; }) ||
+      std::filesystem::exists(spec))
+    return spec;
+  int v = 0;
+  auto [end, ec] = std::from_chars(n.data(), n.data() + n.size(), v);
+  if (ec != std::errc() || v < 1) throw Error("invalid series number in '" + spec + "': expected PATH#N with N >= 1");
+  series = v;
+  return spec.substr(0, hash);
+}
+
 }  // namespace
 
-Volume loadVolume(const std::string& spec, const RawOptions& raw) {
-  Volume vol;
+LoadedVolume loadVolumeDetailed(const std::string& spec, const RawOptions& raw) {
+  LoadedVolume out;
   if (isBuiltin(spec)) {
-    vol = makeBuiltin(spec.substr(8));
-    vol.updateStatistics();
+    out.volume = makeBuiltin(spec.substr(8));
+    out.volume.updateStatistics();
+    out.format = "built-in";
   } else {
+    LoadOptions opts;
+    opts.raw = raw;
+    const std::string path = splitSeries(spec, opts.series);
     // Each reader validates the header before allocating and updates the statistics.
-    io_detail::requireReadableFile(spec);  // "cannot open 'PATH': No such file or directory"
-    switch (formatOf(spec, raw)) {
-      case Format::Nrrd: vol = readNrrd(spec); break;
-      case Format::Nifti: vol = readNifti(spec); break;
-      case Format::Den: vol = readDen(spec); break;
-      case Format::Raw: vol = readRaw(spec, raw); break;
-      case Format::Unknown:
-        throw Error("cannot read '" + spec +
-                    "': unknown file format (expected .nrrd, .nhdr, .nii, .nii.gz, .den, .raw, "
-                    "or a raw file with --dims and --type)");
-    }
+    const FormatEntry& f = formatFor(path, opts);  // "cannot open 'PATH': ..." or the format list
+    out = f.read(path, opts);
+    out.format = f.name;
+    const Volume& vol = out.volume;
     // Self-describing formats: --dims / --type, if given, must agree with the file.
     if (raw.dims && *raw.dims != vol.dims())
       throw Error("'" + spec + "' has dimensions " +
@@ -75,8 +71,12 @@ Volume loadVolume(const std::string& spec, const RawOptions& raw) {
       throw Error("'" + spec + "' holds " + voxelTypeName(vol.type()) + " voxels, not the --type " +
                   voxelTypeName(*raw.type) + " given");
   }
-  if (raw.spacing) vol.setSpacing(*raw.spacing);  // spacing does not touch the statistics
-  return vol;
+  if (raw.spacing) out.volume.setSpacing(*raw.spacing);  // spacing does not touch the statistics
+  return out;
+}
+
+Volume loadVolume(const std::string& spec, const RawOptions& raw) {
+  return std::move(loadVolumeDetailed(spec, raw).volume);
 }
 
 Dims parseDims(const std::string& text) {

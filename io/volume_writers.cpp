@@ -11,6 +11,7 @@
 
 #include "io/den_format.h"
 #include "io/file_util.h"
+#include "io/placement_io.h"
 #include "io/teem_util.h"
 
 namespace tcvol {
@@ -65,7 +66,20 @@ void writeNrrd(const Volume& vol, const std::string& path, const NrrdWriteOption
   if (nrrdWrap_nva(n.get(), const_cast<std::uint8_t*>(vol.bytes()), nrrdTypeOf(vol.type()), 3, sizes))
     throw Error(what + io_detail::takeNrrdError());
   const auto& s = vol.spacing();
-  if (opts.spaceDirections) {
+  const Placement& pl = vol.placement();
+  if (pl.space == PatientSpace::RAS || pl.space == PatientSpace::LPS || pl.space == PatientSpace::Unlabeled) {
+    // The placement as NRRD's space, space directions (spacing times direction) and origin.
+    if (nrrdSpaceSet(n.get(), pl.space == PatientSpace::RAS   ? nrrdSpaceRightAnteriorSuperior
+                              : pl.space == PatientSpace::LPS ? nrrdSpaceLeftPosteriorSuperior
+                                                              : nrrdSpace3DRightHanded))
+      throw Error(what + io_detail::takeNrrdError());
+    double dirs[NRRD_DIM_MAX][NRRD_SPACE_DIM_MAX] = {};
+    for (int a = 0; a < 3; ++a)
+      for (int r = 0; r < 3; ++r) dirs[a][r] = pl.direction[a][r] * s[a];
+    nrrdAxisInfoSet_nva(n.get(), nrrdAxisInfoSpaceDirection, dirs);
+    double origin[NRRD_SPACE_DIM_MAX] = {pl.origin.x, pl.origin.y, pl.origin.z};
+    nrrdSpaceOriginSet(n.get(), origin);
+  } else if (opts.spaceDirections) {
     if (nrrdSpaceDimensionSet(n.get(), 3)) throw Error(what + io_detail::takeNrrdError());
     double dirs[NRRD_DIM_MAX][NRRD_SPACE_DIM_MAX] = {};
     for (int a = 0; a < 3; ++a) dirs[a][a] = s[a];
@@ -104,6 +118,19 @@ void writeNifti(const Volume& vol, const std::string& path, bool bigEndian) {
   nim->dy = nim->pixdim[2] = static_cast<float>(s.y);
   nim->dz = nim->pixdim[3] = static_cast<float>(s.z);
   nim->xyz_units = NIFTI_UNITS_MM;
+  const Placement ras = io_detail::convertSpace(vol.placement(), PatientSpace::RAS);
+  if (ras.space == PatientSpace::RAS) {  // sform and, for a rotation, qform (docs/file-formats.md)
+    double a[4][4];
+    io_detail::affineFromPlacement(ras, s, a);
+    nim->sform_code = NIFTI_XFORM_SCANNER_ANAT;
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) nim->sto_xyz.m[i][j] = static_cast<float>(a[i][j]);
+    nim->qform_code = NIFTI_XFORM_SCANNER_ANAT;
+    nim->qto_xyz = nim->sto_xyz;
+    nifti_mat44_to_quatern(nim->qto_xyz, &nim->quatern_b, &nim->quatern_c, &nim->quatern_d, &nim->qoffset_x,
+                           &nim->qoffset_y, &nim->qoffset_z, nullptr, nullptr, nullptr, &nim->qfac);
+    nim->pixdim[0] = nim->qfac;
+  }
   if (nifti_set_filenames(nim, path.c_str(), 0, 1) != 0)
     throw Error(what + "niftilib does not accept this file name (use .nii or .nii.gz)");
   std::remove(path.c_str());

@@ -19,6 +19,16 @@ const char* voxelTypeName(VoxelType t) {
   return "?";
 }
 
+const char* patientSpaceName(PatientSpace s) {
+  switch (s) {
+    case PatientSpace::None: return "none";
+    case PatientSpace::Unlabeled: return "unlabeled";
+    case PatientSpace::RAS: return "RAS";
+    case PatientSpace::LPS: return "LPS";
+  }
+  return "?";
+}
+
 std::size_t voxelTypeSize(VoxelType t) {
   switch (t) {
     case VoxelType::U8: return 1;
@@ -78,6 +88,20 @@ void Volume::setSpacing(const glm::dvec3& s) {
     if (!std::isfinite(s[a]) || !(s[a] > 0))
       throw Error("invalid voxel spacing: each component must be finite and > 0");
   spacing_ = s;
+}
+
+void Volume::setPlacement(const Placement& p) {
+  for (int c = 0; c < 3; ++c) {
+    double len2 = 0;
+    for (int r = 0; r < 3; ++r) {
+      if (!std::isfinite(p.direction[c][r])) throw Error("invalid placement: a direction cosine is not finite");
+      len2 += p.direction[c][r] * p.direction[c][r];
+    }
+    if (std::fabs(std::sqrt(len2) - 1.0) > 1e-3)
+      throw Error("invalid placement: the direction of axis " + std::to_string(c) + " is not a unit vector");
+    if (!std::isfinite(p.origin[c])) throw Error("invalid placement: the origin is not finite");
+  }
+  placement_ = p;
 }
 
 double Volume::raw(std::size_t idx) const {

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include <glm/mat3x3.hpp>
 #include <glm/vec3.hpp>
 
 #include "renderer/error.h"
@@ -27,6 +28,22 @@ std::size_t checkedVolumeBytes(const Dims& dims, std::size_t bytesPerVoxel);
 // Physical memory of this machine in bytes (the ceiling for any one allocation we plan).
 std::size_t physicalMemoryBytes();
 
+// Where the file places the grid in patient (scanner) space, docs/file-formats.md: the
+// centre of voxel (i, j, k) lies at origin + direction * (spacing * (i, j, k)), in the
+// coordinate convention the file uses. The renderer ignores it (it centres the grid on the
+// world origin, axis-aligned); it is carried for `tcvol info`, conversion and the viewer.
+// None: the file gives no placement (identity, origin 0). Unlabeled: it gives origin and
+// directions without an anatomical convention (VTK image data).
+enum class PatientSpace { None, Unlabeled, RAS, LPS };
+const char* patientSpaceName(PatientSpace s);  // "none", "unlabeled", "RAS", "LPS"
+
+struct Placement {
+  PatientSpace space = PatientSpace::None;
+  glm::dmat3 direction{1.0};  // columns: the unit vectors of the i, j and k axes
+  glm::dvec3 origin{0.0};     // centre of voxel (0, 0, 0)
+  bool operator==(const Placement&) const = default;
+};
+
 class Volume {
  public:
   Volume() = default;
@@ -41,6 +58,9 @@ class Volume {
   std::size_t voxelCount() const { return static_cast<std::size_t>(dims_[0] * dims_[1] * dims_[2]); }
   const glm::dvec3& spacing() const { return spacing_; }
   void setSpacing(const glm::dvec3& s);  // each component finite and > 0, else Error
+  const Placement& placement() const { return placement_; }
+  // Direction columns finite and of unit length (within 1e-3), origin finite, else Error.
+  void setPlacement(const Placement& p);
 
   std::uint8_t* bytes() { return data_.data(); }
   const std::uint8_t* bytes() const { return data_.data(); }
@@ -82,6 +102,7 @@ class Volume {
   VoxelType type_ = VoxelType::U8;
   Dims dims_{0, 0, 0};
   glm::dvec3 spacing_{1, 1, 1};
+  Placement placement_;
   std::vector<std::uint8_t> data_;
   double lo_ = 0, hi_ = 1, invRange_ = 1;
   bool windowSet_ = false;

@@ -2,6 +2,7 @@
 
 #include <imgui.h>
 
+#include "io/format_registry.h"
 #include "ui/widget_rects.h"
 
 namespace tcvol::ui {
@@ -9,8 +10,10 @@ namespace tcvol::ui {
 bool DrawDataPanel(DataPanelState& st, const SceneInfo& scene, bool opening, std::string& open) {
   bool request = false;
   ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - 50);
-  if (ImGui::InputTextWithHint("##path", "file or builtin:NAME", st.path, sizeof st.path, ImGuiInputTextFlags_EnterReturnsTrue))
+  if (ImGui::InputTextWithHint("##path", "file, folder, FOLDER#N or builtin:NAME", st.path, sizeof st.path,
+                               ImGuiInputTextFlags_EnterReturnsTrue))
     request = true;
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", formatListText().c_str());  // io/format_registry.h
   noteItem("data.path");
   ImGui::SameLine();
   if (ImGui::Button("open")) request = true;
