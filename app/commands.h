@@ -8,7 +8,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include "app/options.h"
+#include "view/options.h"
 #include "renderer/frame_stats.h"
 #include "renderer/settings.h"
 
@@ -28,8 +28,5 @@ Command addBenchCommand(CLI::App& app);
 Command addViewCommand(CLI::App& app);
 Command addBudgetBenchCommand(CLI::App& app);  // app/budget_bench_command.cpp
 Command addConvertCommand(CLI::App& app);      // app/convert_command.cpp
-
-nlohmann::json settingsJson(const Settings& s);
-nlohmann::json frameJson(const FrameStats& f);
 
 }  // namespace tcvol

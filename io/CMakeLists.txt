@@ -1,4 +1,4 @@
-# File formats and built-in datasets.
+# File formats: volumes, built-in datasets, camera paths, the JSON form of settings and stats.
 find_package(ZLIB REQUIRED)
 
 # teem (NRRD) and niftilib (NIfTI-1). Found by hand: Debian's NIFTI CMake config names a
@@ -19,12 +19,31 @@ find_library(GDCM_COMMON_LIBRARY gdcmCommon REQUIRED)
 find_package(TIFF REQUIRED)
 find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel IOImage IOXML metaio)
 
-file(GLOB TCVOL_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(tcvol_io STATIC ${TCVOL_IO_SOURCES})
+add_library(tcvol_io STATIC
+  builtin_datasets.cpp
+  camera_path.cpp
+  den_format.cpp
+  den_reader.cpp
+  dicom_series.cpp
+  file_util.cpp
+  format_registry.cpp
+  metaimage_format.cpp
+  nifti_reader.cpp
+  nrrd_reader.cpp
+  placement_io.cpp
+  raw_reader.cpp
+  settings_json.cpp
+  teem_util.cpp
+  tiff_format.cpp
+  volume_info.cpp
+  volume_io.cpp
+  volume_writers.cpp
+  vtk_formats.cpp)
+tcvol_layer_headers(tcvol_io io)
 target_include_directories(tcvol_io PRIVATE ${TEEM_INCLUDE_DIR} ${NIFTI_INCLUDE_DIR} ${GDCM_INCLUDE_DIR})
 # znzlib.h lays out its file struct by HAVE_ZLIB: match the library, which is built with zlib.
 target_compile_definitions(tcvol_io PRIVATE HAVE_ZLIB=1)
-target_link_libraries(tcvol_io PUBLIC tcvol_renderer
+target_link_libraries(tcvol_io PUBLIC tcvol_renderer nlohmann_json::nlohmann_json
   PRIVATE ${TEEM_LIBRARY} ${NIFTIIO_LIBRARY} ${ZNZ_LIBRARY} ZLIB::ZLIB
           ${GDCM_MSFF_LIBRARY} ${GDCM_DSED_LIBRARY} ${GDCM_COMMON_LIBRARY} TIFF::TIFF
           VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOImage VTK::IOXML VTK::metaio)
