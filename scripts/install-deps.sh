@@ -8,11 +8,13 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libglm-dev libglfw3-dev libimgui-dev libosmesa6-dev libgl-dev
   libteem-dev libnifti2-dev zlib1g-dev
+  libgdcm-dev libtiff-dev libvtk9-dev
   libstb-dev libcli11-dev nlohmann-json3-dev
   mricron-data libvolpack1-dev
   xvfb xauth python3
 )
-# Optional peer for the benchmark only (large); set TCVOL_WITH_VTK=1 to install it.
+# libvtk9-dev (MetaImage, .vti, NIfTI-2; docs/file-formats.md) brings python3-vtk9 with it;
+# the benchmark's VTK peer needs numpy as well: set TCVOL_WITH_VTK=1 to install it.
 if [ "${TCVOL_WITH_VTK:-0}" = 1 ]; then PACKAGES+=(python3-vtk9 python3-numpy); fi
 
 missing=()

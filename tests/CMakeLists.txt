@@ -10,6 +10,7 @@ add_executable(tcvol_tests
   test_camera_path.cpp
   test_cost_model.cpp
   test_empty_distance.cpp
+  test_formats.cpp
   test_histogram.cpp
   test_lod_hierarchy.cpp
   test_lod_renderer.cpp

@@ -11,3 +11,6 @@ add_test(NAME cli.bench
 add_test(NAME cli.lod_budget
          COMMAND ${CMAKE_COMMAND} -DTCVOL=$<TARGET_FILE:tcvol> -DWORK=${CMAKE_BINARY_DIR}/test-output/cli-lod
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_lod.cmake)
+add_test(NAME cli.formats
+         COMMAND ${CMAKE_COMMAND} -DTCVOL=$<TARGET_FILE:tcvol> -DWORK=${CMAKE_BINARY_DIR}/test-output/cli-formats
+                 -DVIEW=$<TARGET_EXISTS:tcvol_ui> -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_formats.cmake)
