@@ -57,7 +57,13 @@ int runConvert(const ConvertOptions& opt) {
       throw Error("cannot write '" + opt.out + "': " + ec.message());
     }
   } else {
-    writer.write(in.volume, opt.out);
+    try {
+      writer.write(in.volume, opt.out);
+    } catch (...) {  // OUT did not exist before: remove what was begun
+      fs::remove_all(opt.out, ec);
+      for (const auto& side : sideFiles(opt.out)) fs::remove(side, ec);
+      throw;
+    }
   }
   std::printf("wrote %s (%s) from %s (%s): %lldx%lldx%lld %s\n", opt.out.c_str(), writer.name.c_str(),
               opt.scene.volume.c_str(), in.format.c_str(), static_cast<long long>(in.volume.nx()),

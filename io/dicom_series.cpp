@@ -81,8 +81,10 @@ void scanFolder(const std::string& folder, Scan& scan) {
                         kPixelSpacing, kSliceThickness, kFrames})
     scan.scanner.AddTag(t);
   scan.scanner.Scan(all);
+  // Images only: a DICOMDIR or a report in the folder has no Rows.
   for (const auto& f : all)
-    if (scan.scanner.IsKey(f.c_str())) scan.files.push_back(f);
+    if (scan.scanner.IsKey(f.c_str()) && !clean(scan.scanner.GetValue(f.c_str(), kRows)).empty())
+      scan.files.push_back(f);
 }
 
 std::string value(const Scan& s, const std::string& f, const gdcm::Tag& t) {
@@ -111,7 +113,9 @@ Grouped group(const Scan& scan) {
 }
 
 std::string folderOf(const std::string& path) {
-  return fs::is_directory(path) ? path : fs::path(path).parent_path().string();
+  if (fs::is_directory(path)) return path;
+  const std::string parent = fs::path(path).parent_path().string();
+  return parent.empty() ? "." : parent;
 }
 
 std::string seriesLine(std::size_t n, const DicomSeriesInfo& s) {
@@ -149,7 +153,7 @@ LoadedVolume readDicomSeries(const std::string& path, int series) {
   quietGdcm();
   Scan scan;
   scanFolder(folderOf(path), scan);
-  if (scan.files.empty()) throw Error(what + "no DICOM file in the folder");
+  if (scan.files.empty()) throw Error(what + "no DICOM image file in the folder");
   Grouped g = group(scan);
 
   std::size_t pick = 0;
@@ -158,18 +162,16 @@ LoadedVolume readDicomSeries(const std::string& path, int series) {
       throw Error(what + "there is no series #" + std::to_string(series) + "; the folder holds " +
                   std::to_string(g.series.size()));
     pick = static_cast<std::size_t>(series - 1);
-  } else if (!isFolder) {
-    if (!scan.scanner.IsKey(path.c_str()) && !scan.scanner.IsKey(fs::path(path).lexically_normal().c_str())) {
-      bool found = false;  // the folder listing may spell the path differently
-      for (std::size_t s = 0; s < g.files.size() && !found; ++s)
-        for (const auto& f : g.files[s])
-          if (fs::equivalent(f, path)) { pick = s; found = true; break; }
-      if (!found) throw Error(what + "not a DICOM file GDCM can read");
-    } else {
-      const std::string uid = value(scan, path, kSeriesUid);
-      for (std::size_t s = 0; s < g.series.size(); ++s)
-        if (g.series[s].uid == uid || (uid.empty() && g.series[s].uid == "(no SeriesInstanceUID)")) pick = s;
-    }
+  } else if (!isFolder) {  // the series of this file
+    bool found = false;
+    for (std::size_t s = 0; s < g.files.size() && !found; ++s)
+      for (const auto& f : g.files[s])
+        if (std::error_code ec; fs::equivalent(f, path, ec)) {
+          pick = s;
+          found = true;
+          break;
+        }
+    if (!found) throw Error(what + "not a DICOM image file GDCM can read");
   } else if (g.series.size() > 1) {
     std::string list;
     for (std::size_t s = 0; s < g.series.size(); ++s) list += (s ? "; " : "") + seriesLine(s + 1, g.series[s]);
