@@ -5,6 +5,8 @@
 
 #include <gdcmAttribute.h>
 #include <gdcmDataElement.h>
+#include <gdcmExplicitDataElement.h>
+#include <gdcmImplicitDataElement.h>
 #include <gdcmFile.h>
 #include <gdcmImage.h>
 #include <gdcmImageReader.h>
@@ -279,6 +281,24 @@ LoadedVolume readDicomSeries(const std::string& path, int series) {
     gdcm::ImageReader r;
     r.SetFileName(f.c_str());
     if (!r.Read()) throw Error(sw + "GDCM cannot read the image of '" + f + "' (truncated or corrupt)");
+    // GDCM pads a pixel data element cut short by the end of the file: compare the file's
+    // size with what its elements need (preamble and "DICM", meta header, data set).
+    {
+      const gdcm::File& file = r.GetFile();
+      const gdcm::TransferSyntax ts = file.GetHeader().GetDataSetTransferSyntax();
+      if (ts != gdcm::TransferSyntax::DeflatedExplicitVRLittleEndian) {
+        const std::uint64_t need =
+            (file.GetHeader().GetPreamble().IsEmpty() ? 0 : 132) +
+            static_cast<std::uint64_t>(file.GetHeader().GetLength<gdcm::ExplicitDataElement>()) +
+            static_cast<std::uint64_t>(ts.GetNegociatedType() == gdcm::TransferSyntax::Implicit
+                                           ? file.GetDataSet().GetLength<gdcm::ImplicitDataElement>()
+                                           : file.GetDataSet().GetLength<gdcm::ExplicitDataElement>());
+        const std::uint64_t have = fs::file_size(f);
+        if (have < need)
+          throw Error(sw + "'" + f + "' is truncated: " + std::to_string(have) + " bytes, its elements need " +
+                      std::to_string(need));
+      }
+    }
     const gdcm::Image& img = r.GetImage();
     const unsigned int* d = img.GetDimensions();
     if (static_cast<long>(d[0]) != nx || static_cast<long>(d[1]) != ny ||

@@ -8,6 +8,8 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <iostream>
+#include <sstream>
 
 #include "io/file_util.h"
 #include "io/image_formats.h"
@@ -41,6 +43,28 @@ vtkmetaio::MET_ValueEnumType metTypeOf(VoxelType t) {
   return vtkmetaio::MET_NONE;
 }
 
+// MetaIO reports problems on std::cerr, some of them (a short read, a failed uncompress)
+// while still returning success: its messages are captured while it runs and make the read
+// fail with the first of them.
+class CerrCapture {
+ public:
+  CerrCapture() : old_(std::cerr.rdbuf(buf_.rdbuf())) {}
+  ~CerrCapture() { std::cerr.rdbuf(old_); }
+  CerrCapture(const CerrCapture&) = delete;
+  CerrCapture& operator=(const CerrCapture&) = delete;
+  std::string firstLine() const {
+    std::string t = buf_.str();
+    auto b = t.find_first_not_of(" \t\r\n");
+    if (b == std::string::npos) return "";
+    t = t.substr(b);
+    return t.substr(0, t.find('\n'));
+  }
+
+ private:
+  std::ostringstream buf_;
+  std::streambuf* old_;
+};
+
 }  // namespace
 
 Volume readMetaImage(const std::string& path) {
@@ -50,7 +74,10 @@ Volume readMetaImage(const std::string& path) {
   VoxelType type{};
   {
     vtkmetaio::MetaImage hdr;
-    if (!hdr.Read(path.c_str(), false)) throw Error(what + "not a readable MetaImage header");
+    CerrCapture messages;
+    if (!hdr.Read(path.c_str(), false))
+      throw Error(what + "not a readable MetaImage header" +
+                  (messages.firstLine().empty() ? "" : " (" + messages.firstLine() + ")"));
     if (hdr.NDims() != 3 && !(hdr.NDims() == 4 && hdr.DimSize(3) == 1))
       throw Error(what + "it has " + std::to_string(hdr.NDims()) + " dimensions; a 3-D volume is needed");
     if (hdr.ElementNumberOfChannels() != 1)
@@ -75,8 +102,13 @@ Volume readMetaImage(const std::string& path) {
     }
   }
   vtkmetaio::MetaImage img;
-  if (!img.Read(path.c_str(), true))
-    throw Error(what + "MetaIO could not read the voxel data (missing, truncated or corrupt data)");
+  {
+    CerrCapture messages;
+    const bool ok = img.Read(path.c_str(), true);
+    if (!ok || !messages.firstLine().empty())
+      throw Error(what + "MetaIO could not read the voxel data (" +
+                  (messages.firstLine().empty() ? std::string("missing, truncated or corrupt data") : messages.firstLine()) + ")");
+  }
   if (img.ElementType() != metTypeOf(type) || img.DimSize(0) != dims[0] || img.DimSize(1) != dims[1] ||
       img.DimSize(2) != dims[2] || !img.ElementData())
     throw Error(what + "the file changed while it was read");

@@ -167,6 +167,8 @@ Volume readTiff(const std::string& path) {
       ++pages;
       ++inFile;
     } while (TIFFReadDirectory(t.get()));
+    if (!tiffMessage.empty())  // a directory that cannot be read: truncated or corrupt
+      throw Error(fw + "after page " + std::to_string(pages) + ": " + tiffMessage);
     if (folder && inFile != 1)
       throw Error(fw + "has " + std::to_string(inFile) + " pages; a folder of slices needs one page per file");
   }

@@ -3,6 +3,7 @@
 // observer that collects the first message, and its information pass (dims, type) is checked
 // before the data pass allocates.
 #include <nifti1_io.h>  // nifti_quatern_to_mat44 for the NIfTI-2 qform
+#include <zlib.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
 #include <vtkDataArray.h>
@@ -14,6 +15,7 @@
 #include <vtkNIFTIImageReader.h>
 #include <vtkNIFTIImageWriter.h>
 #include <vtkNew.h>
+#include <vtkSmartPointer.h>
 #include <vtkPointData.h>
 #include <vtkStreamingDemandDrivenPipeline.h>
 #include <vtkType.h>
@@ -126,6 +128,54 @@ Volume volumeFrom(vtkImageData* img, const Dims& dims, VoxelType type, const glm
   return vol;
 }
 
+// A VTK image holding a copy of the volume's voxels and its spacing (placement not set).
+vtkSmartPointer<vtkImageData> imageOf(const Volume& vol, const std::string& what) {
+  if (vol.voxelCount() == 0) throw Error(what + "the volume is empty");
+  for (auto n : vol.dims())
+    if (n > 0x7fffffff) throw Error(what + "dimensions too large for VTK");
+  auto img = vtkSmartPointer<vtkImageData>::New();
+  img->SetDimensions(static_cast<int>(vol.nx()), static_cast<int>(vol.ny()), static_cast<int>(vol.nz()));
+  img->SetSpacing(vol.spacing().x, vol.spacing().y, vol.spacing().z);
+  img->AllocateScalars(vtkTypeOf(vol.type()), 1);
+  std::memcpy(img->GetScalarPointer(), vol.bytes(), vol.byteCount());
+  return img;
+}
+
+// The data pass of a reader whose information pass gave `dims`: the output image, checked.
+template <class Reader>
+vtkImageData* runDataPass(Reader* r, const ErrorCatcher& errors, const Dims& dims, const std::string& what) {
+  r->Update();
+  if (!errors.message.empty()) throw Error(what + errors.message);
+  vtkImageData* img = r->GetOutput();
+  int got[3] = {0, 0, 0};
+  if (img) img->GetDimensions(got);
+  if (!img || got[0] != dims[0] || got[1] != dims[1] || got[2] != dims[2])
+    throw Error(what + "the data does not match the header (truncated or corrupt)");
+  return img;
+}
+
+// Bytes of `path` after decompression (a plain file passes through zlib unchanged), counted
+// up to `limit`; throws on a zlib error.
+std::uint64_t dataBytes(const std::string& path, std::uint64_t limit, const std::string& what) {
+  gzFile f = gzopen(path.c_str(), "rb");
+  if (!f) throw Error(what + "cannot open it");
+  std::vector<char> buf(1 << 20);
+  std::uint64_t total = 0;
+  while (total < limit) {
+    const int n = gzread(f, buf.data(), static_cast<unsigned>(buf.size()));
+    if (n < 0) {
+      int err = 0;
+      const std::string m = gzerror(f, &err);
+      gzclose(f);
+      throw Error(what + "the compressed data is corrupt (" + m + ")");
+    }
+    if (n == 0) break;
+    total += static_cast<std::uint64_t>(n);
+  }
+  gzclose(f);
+  return total;
+}
+
 glm::dvec3 usableSpacing(const double* s) {
   glm::dvec3 out(1.0);
   for (int a = 0; a < 3; ++a) {
@@ -158,13 +208,7 @@ Volume readVti(const std::string& path) {
   if (st == VTK_VOID) throw Error(what + "no point scalars");
   const VoxelType type = typeOfVtk(st, what);
   const Dims dims = extentDims(ext, type, what);
-  r->Update();
-  if (!errors.message.empty()) throw Error(what + errors.message);
-  vtkImageData* img = r->GetOutput();
-  int got[3] = {0, 0, 0};
-  if (img) img->GetDimensions(got);
-  if (!img || got[0] != dims[0] || got[1] != dims[1] || got[2] != dims[2])
-    throw Error(what + "the data does not match the WholeExtent (truncated or corrupt)");
+  vtkImageData* img = runDataPass(r.GetPointer(), errors, dims, what);
   Volume vol = volumeFrom(img, dims, type, usableSpacing(img->GetSpacing()), what);
   // Voxel (i, j, k) of the extent lies at Origin + Direction * (Spacing * (i, j, k) + extent start).
   Placement p;
@@ -186,10 +230,7 @@ Volume readVti(const std::string& path) {
 
 void writeVti(const Volume& vol, const std::string& path) {
   const std::string what = "cannot write VTK image data '" + path + "': ";
-  if (vol.voxelCount() == 0) throw Error(what + "the volume is empty");
-  vtkNew<vtkImageData> img;
-  img->SetDimensions(static_cast<int>(vol.nx()), static_cast<int>(vol.ny()), static_cast<int>(vol.nz()));
-  img->SetSpacing(vol.spacing().x, vol.spacing().y, vol.spacing().z);
+  vtkSmartPointer<vtkImageData> img = imageOf(vol, what);
   const Placement& p = vol.placement();
   if (p.space != PatientSpace::None) {
     img->SetOrigin(p.origin.x, p.origin.y, p.origin.z);
@@ -198,8 +239,6 @@ void writeVti(const Volume& vol, const std::string& path) {
       for (int c = 0; c < 3; ++c) m[r * 3 + c] = p.direction[c][r];
     img->SetDirectionMatrix(m);
   }
-  img->AllocateScalars(vtkTypeOf(vol.type()), 1);
-  std::memcpy(img->GetScalarPointer(), vol.bytes(), vol.byteCount());
   vtkNew<vtkXMLImageDataWriter> w;
   ErrorCatcher errors(w);
   w->SetInputData(img);
@@ -237,18 +276,21 @@ Volume readNifti2(const std::string& path) {
                   " is not supported (use UINT8, UINT16, INT16 or FLOAT32)");
   }
   const Dims dims{h->GetDim(1), h->GetDim(2), h->GetDim(3)};
+  std::uint64_t bytes = 0;
   try {
-    checkedVolumeBytes(dims, voxelTypeSize(type));
+    bytes = checkedVolumeBytes(dims, voxelTypeSize(type));
   } catch (const Error& e) {
     throw Error(what + e.what());
   }
-  r->Update();
-  if (!errors.message.empty()) throw Error(what + errors.message);
-  vtkImageData* img = r->GetOutput();
-  int got[3] = {0, 0, 0};
-  if (img) img->GetDimensions(got);
-  if (!img || got[0] != dims[0] || got[1] != dims[1] || got[2] != dims[2])
-    throw Error(what + "the data does not match the header (truncated or corrupt)");
+  // VTK reads a short file without complaint: the data must all be there.
+  if (h->GetVoxOffset() < 0) throw Error(what + "negative vox_offset");
+  const std::uint64_t need = static_cast<std::uint64_t>(h->GetVoxOffset()) + bytes;
+  const std::uint64_t got = dataBytes(path, need, what);
+  if (got < need)
+    throw Error(what + "the header says " + std::to_string(bytes) + " bytes of data at offset " +
+                std::to_string(h->GetVoxOffset()) + " but the " + (path.ends_with(".gz") ? "decompressed " : "") +
+                "file has only " + std::to_string(got) + " bytes");
+  vtkImageData* img = runDataPass(r.GetPointer(), errors, dims, what);
   const glm::dvec3 spacing(std::fabs(h->GetPixDim(1)) > 0 ? std::fabs(h->GetPixDim(1)) : 1.0,
                            std::fabs(h->GetPixDim(2)) > 0 ? std::fabs(h->GetPixDim(2)) : 1.0,
                            std::fabs(h->GetPixDim(3)) > 0 ? std::fabs(h->GetPixDim(3)) : 1.0);
@@ -296,12 +338,7 @@ Volume readNifti2(const std::string& path) {
 
 void writeNifti2(const Volume& vol, const std::string& path) {
   const std::string what = "cannot write NIfTI-2 '" + path + "': ";
-  if (vol.voxelCount() == 0) throw Error(what + "the volume is empty");
-  vtkNew<vtkImageData> img;
-  img->SetDimensions(static_cast<int>(vol.nx()), static_cast<int>(vol.ny()), static_cast<int>(vol.nz()));
-  img->SetSpacing(vol.spacing().x, vol.spacing().y, vol.spacing().z);
-  img->AllocateScalars(vtkTypeOf(vol.type()), 1);
-  std::memcpy(img->GetScalarPointer(), vol.bytes(), vol.byteCount());
+  vtkSmartPointer<vtkImageData> img = imageOf(vol, what);
   vtkNew<vtkNIFTIImageWriter> w;
   ErrorCatcher errors(w);
   w->SetInputData(img);
