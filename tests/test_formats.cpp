@@ -9,7 +9,6 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <unistd.h>
 
 #include "io/dicom_series.h"
 #include "io/format_registry.h"
@@ -24,7 +23,7 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path freshDir(const std::string& name) {
-  fs::path p = fs::path(TCVOL_TEST_OUTPUT_DIR) / "formats" / (name + "-" + std::to_string(::getpid()));
+  fs::path p = fs::path(TCVOL_TEST_OUTPUT_DIR) / "formats" / name;  // one test per name
   fs::remove_all(p);
   fs::create_directories(p);
   return p;
