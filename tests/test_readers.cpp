@@ -342,7 +342,8 @@ TEST_F(Readers, MissingFileAndDirectory) {
     std::string p = path(name);
     expectLoadError(p, "cannot open '" + p + "': No such file or directory");
   }
-  expectLoadError(dir_.string(), "Is a directory");
+  // A folder is read as a DICOM series or TIFF stack (docs/file-formats.md); an empty one is not.
+  expectLoadError(dir_.string(), "holds no DICOM or TIFF slice file");
 }
 
 TEST(Parse, Dims) {
