@@ -4,6 +4,7 @@ add_library(tcvol_app STATIC
   budget_bench_command.cpp
   commands.cpp
   compare_command.cpp
+  convert_command.cpp
   info_command.cpp
   render_command.cpp
   view_command.cpp)
