@@ -136,14 +136,14 @@ int runBudgetBench(BudgetBenchOptions o) {
     const double tfMs = renderer.setTransferFunction(scene.tf);
     rusage ru{};
     getrusage(RUSAGE_SELF, &ru);
-    const double level0 = static_cast<double>(lod->grid(0).v.size() * sizeof(float));
+    const double level0 = static_cast<double>(lod->grid(0).voxelBytes());
     md << "## " << vspec << "\n\n"
        << "Volume " << scene.volume.nx() << "x" << scene.volume.ny() << "x" << scene.volume.nz() << " "
        << voxelTypeName(scene.volume.type()) << " (" << fmt(scene.volume.byteCount() / 1048576.0, 1) << " MiB raw, "
-       << fmt(level0 / 1048576.0, 1) << " MiB as the float level 0), TF " << scene.tfSpec << ". Hierarchy: "
+       << fmt(level0 / 1048576.0, 1) << " MiB of level-0 codes), TF " << scene.tfSpec << ". Hierarchy: "
        << lod->levelCount() << " levels built in " << fmt(lod->buildMs(), 0) << " ms; the levels above 0 add "
-       << fmt(lod->addedGridBytes() / level0, 2) << "x the float level 0; build peak (accounted buffers) "
-       << fmt(lod->buildPeakBytes() / level0, 2) << "x the float level 0 = "
+       << fmt(lod->addedGridBytes() / level0, 2) << "x level 0; build peak (accounted buffers) "
+       << fmt(lod->buildPeakBytes() / level0, 2) << "x level 0 = "
        << fmt(lod->buildPeakBytes() / static_cast<double>(scene.volume.byteCount()), 2)
        << "x the raw volume; all levels with their renderers' cell data " << fmt(renderer.memoryBytes() / 1048576.0, 1)
        << " MiB; boundary cells for the TF " << fmt(tfMs, 0) << " ms; process peak RSS so far "

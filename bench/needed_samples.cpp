@@ -16,7 +16,6 @@ SampleCount countNeededSamples(const Grid& g, const TransferFunction& tf, const 
   const glm::dvec3 h = g.halfExtent(), origin = g.origin(), inv = 1.0 / g.spacing;
   const std::size_t sy = static_cast<std::size_t>(g.nx), sz = sy * static_cast<std::size_t>(g.ny);
   const float* tfr = table.rgba.data();
-  const float* v = g.v.data();
   std::uint64_t needed = 0, lattice = 0;
 #pragma omp parallel for num_threads(std::max(1, threads)) schedule(dynamic, 4) reduction(+ : needed, lattice)
   for (int y = 0; y < cam.height; ++y)
@@ -40,13 +39,14 @@ SampleCount countNeededSamples(const Grid& g, const TransferFunction& tf, const 
           idx[a] = i;
           f[a] = q - i;
         }
-        const float* c = v + idx[0] + sy * idx[1] + sz * idx[2];
-        const double c00 = c[0] + f[0] * (c[1] - c[0]), c10 = c[sy] + f[0] * (c[sy + 1] - c[sy]);
-        const double c01 = c[sz] + f[0] * (c[sz + 1] - c[sz]), c11 = c[sz + sy] + f[0] * (c[sz + sy + 1] - c[sz + sy]);
+        const std::size_t b = idx[0] + sy * idx[1] + sz * idx[2];
+        auto c = [&](std::size_t o) { return static_cast<double>(g.value(b + o)); };
+        const double c00 = c(0) + f[0] * (c(1) - c(0)), c10 = c(sy) + f[0] * (c(sy + 1) - c(sy));
+        const double c01 = c(sz) + f[0] * (c(sz + 1) - c(sz)), c11 = c(sz + sy) + f[0] * (c(sz + sy + 1) - c(sz + sy));
         const double c0 = c00 + f[1] * (c10 - c00), c1 = c01 + f[1] * (c11 - c01);
         const double val = std::clamp(c0 + f[2] * (c1 - c0), 0.0, 1.0) * TfTable::kBins;
-        const int b = std::min(static_cast<int>(val), TfTable::kBins - 1);
-        const double alpha = tfr[b * 4 + 3] + (val - b) * (tfr[b * 4 + 7] - tfr[b * 4 + 3]);
+        const int e = std::min(static_cast<int>(val), TfTable::kBins - 1);
+        const double alpha = tfr[e * 4 + 3] + (val - e) * (tfr[e * 4 + 7] - tfr[e * 4 + 3]);
         if (alpha <= 0) continue;
         ++needed;
         A += (1 - A) * alpha;

@@ -129,7 +129,9 @@ PeerOutput runVtkPeer(const std::string& python, const Grid& grid, const Transfe
   const fs::path raw = fs::path(workDir) / "volume.f32";
   {
     std::ofstream f(raw, std::ios::binary);
-    f.write(reinterpret_cast<const char*>(grid.v.data()), static_cast<std::streamsize>(grid.v.size() * sizeof(float)));
+    std::vector<float> v(grid.voxelCount());
+    for (std::size_t i = 0; i < v.size(); ++i) v[i] = grid.value(i);
+    f.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(v.size() * sizeof(float)));
     if (!f) throw Error("cannot write " + raw.string());
   }
   nlohmann::json scene;

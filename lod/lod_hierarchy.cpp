@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <string>
 
+#include <omp.h>
+
 #include "renderer/error.h"
 
 namespace tcvol {
@@ -58,56 +60,81 @@ AxisTaps makeTaps(int from, int to, double sigmaFactor, double truncation) {
   return t;
 }
 
-// One separable pass along `axis`: in has dims `din`, out has din with din[axis] = to.
-std::vector<float> filterAxis(const std::vector<float>& in, const LevelDims& din, int axis, const AxisTaps& t,
-                              LevelDims& dout) {
-  dout = din;
-  dout[axis] = static_cast<int>(t.count.size());
-  const std::int64_t nx = din[0], ny = din[1], nz = din[2];
-  const std::int64_t ox = dout[0], oy = dout[1], oz = dout[2];
-  std::vector<float> out(static_cast<std::size_t>(ox * oy * oz));
-  if (axis == 0) {
-#pragma omp parallel for schedule(static)
-    for (std::int64_t row = 0; row < ny * nz; ++row) {
-      const float* src = &in[static_cast<std::size_t>(row * nx)];
-      float* dst = &out[static_cast<std::size_t>(row * ox)];
-      for (std::int64_t o = 0; o < ox; ++o) {
-        const int* idx = &t.index[static_cast<std::size_t>(o) * t.stride];
-        const float* w = &t.weight[static_cast<std::size_t>(o) * t.stride];
-        float acc = 0;
-        for (int q = 0; q < t.count[o]; ++q) acc += w[q] * src[idx[q]];
-        dst[o] = acc;
+// One x-then-y filtered source slice: ox x oy floats.
+template <class T>
+void filterSlice(const T* slice, int nx, int ny, const AxisTaps& tx, const AxisTaps& ty, std::vector<float>& rows,
+                 float* out) {
+  const int ox = static_cast<int>(tx.count.size()), oy = static_cast<int>(ty.count.size());
+  rows.resize(static_cast<std::size_t>(ox) * ny);
+  for (int j = 0; j < ny; ++j) {
+    const T* src = slice + static_cast<std::size_t>(j) * nx;
+    float* dst = rows.data() + static_cast<std::size_t>(j) * ox;
+    for (int o = 0; o < ox; ++o) {
+      const int* idx = &tx.index[static_cast<std::size_t>(o) * tx.stride];
+      const float* w = &tx.weight[static_cast<std::size_t>(o) * tx.stride];
+      float acc = 0;
+      for (int q = 0; q < tx.count[o]; ++q) acc += w[q] * static_cast<float>(src[idx[q]]);
+      dst[o] = acc;
+    }
+  }
+  for (int o = 0; o < oy; ++o) {
+    float* dst = out + static_cast<std::size_t>(o) * ox;
+    const int* idx = &ty.index[static_cast<std::size_t>(o) * ty.stride];
+    const float* w = &ty.weight[static_cast<std::size_t>(o) * ty.stride];
+    for (int i = 0; i < ox; ++i) dst[i] = 0;
+    for (int q = 0; q < ty.count[o]; ++q) {
+      const float* src = rows.data() + static_cast<std::size_t>(idx[q]) * ox;
+      for (int i = 0; i < ox; ++i) dst[i] += w[q] * src[i];
+    }
+  }
+}
+
+// Streams the source slab by slab (docs/lod.md, "Building"): each thread owns a contiguous
+// range of output slices and keeps only the x-y filtered source slices its z taps need, so
+// the temporaries are a few slices per thread, never a float copy of the volume.
+template <class T>
+std::size_t filterInto(const T* src, const LevelDims& din, const AxisTaps& tx, const AxisTaps& ty, const AxisTaps& tz,
+                       Grid& out) {
+  const int ox = out.nx, oy = out.ny, oz = out.nz;
+  const std::size_t plane = static_cast<std::size_t>(ox) * oy;
+  const std::size_t srcPlane = static_cast<std::size_t>(din[0]) * din[1];
+  const std::uint32_t maxCode = out.maxCode();
+  std::size_t perThread = 0;
+#pragma omp parallel
+  {
+    const int slots = tz.stride;
+    std::vector<std::vector<float>> cache(static_cast<std::size_t>(slots), std::vector<float>(plane));
+    std::vector<int> cached(static_cast<std::size_t>(slots), -1);
+    std::vector<float> rows, acc(plane);
+    int next = 0;
+    auto sliceOf = [&](int s) -> const float* {
+      for (int c = 0; c < slots; ++c)
+        if (cached[c] == s) return cache[c].data();
+      const int c = next;
+      next = (next + 1) % slots;
+      filterSlice(src + static_cast<std::size_t>(s) * srcPlane, din[0], din[1], tx, ty, rows, cache[c].data());
+      cached[c] = s;
+      return cache[c].data();
+    };
+#pragma omp for schedule(static)
+    for (int o = 0; o < oz; ++o) {
+      const int* idx = &tz.index[static_cast<std::size_t>(o) * tz.stride];
+      const float* w = &tz.weight[static_cast<std::size_t>(o) * tz.stride];
+      std::fill(acc.begin(), acc.end(), 0.f);
+      for (int q = 0; q < tz.count[o]; ++q) {
+        const float* sl = sliceOf(idx[q]);
+        for (std::size_t i = 0; i < plane; ++i) acc[i] += w[q] * sl[i];
+      }
+      const std::size_t base = static_cast<std::size_t>(o) * plane;
+      for (std::size_t i = 0; i < plane; ++i) {
+        const float c = std::min(std::max(acc[i], 0.f), static_cast<float>(maxCode));
+        out.setCode(base + i, static_cast<std::uint32_t>(std::lround(c)));
       }
     }
-  } else if (axis == 1) {
-#pragma omp parallel for collapse(2) schedule(static)
-    for (std::int64_t k = 0; k < nz; ++k)
-      for (std::int64_t o = 0; o < oy; ++o) {
-        float* dst = &out[static_cast<std::size_t>((k * oy + o) * ox)];
-        const int* idx = &t.index[static_cast<std::size_t>(o) * t.stride];
-        const float* w = &t.weight[static_cast<std::size_t>(o) * t.stride];
-        for (std::int64_t i = 0; i < ox; ++i) dst[i] = 0;
-        for (int q = 0; q < t.count[o]; ++q) {
-          const float* src = &in[static_cast<std::size_t>((k * ny + idx[q]) * nx)];
-          for (std::int64_t i = 0; i < ox; ++i) dst[i] += w[q] * src[i];
-        }
-      }
-  } else {
-    const std::int64_t plane = nx * ny;
-#pragma omp parallel for collapse(2) schedule(static)
-    for (std::int64_t o = 0; o < oz; ++o)
-      for (std::int64_t j = 0; j < ny; ++j) {
-        float* dst = &out[static_cast<std::size_t>(o * plane + j * nx)];
-        const int* idx = &t.index[static_cast<std::size_t>(o) * t.stride];
-        const float* w = &t.weight[static_cast<std::size_t>(o) * t.stride];
-        for (std::int64_t i = 0; i < nx; ++i) dst[i] = 0;
-        for (int q = 0; q < t.count[o]; ++q) {
-          const float* src = &in[static_cast<std::size_t>(idx[q] * plane + j * nx)];
-          for (std::int64_t i = 0; i < nx; ++i) dst[i] += w[q] * src[i];
-        }
-      }
+#pragma omp single
+    perThread = (static_cast<std::size_t>(slots) + 1) * plane * sizeof(float) + rows.capacity() * sizeof(float);
   }
-  return out;
+  return perThread;
 }
 
 void checkOptions(const LodOptions& opt) {
@@ -158,44 +185,34 @@ Grid filterResample(const Grid& src, const LevelDims& dims, double sigmaFactor, 
   for (int a = 0; a < 3; ++a)
     if (dims[a] < 1 || dims[a] > din[a] || (din[a] >= 2 && dims[a] < 2))
       throw Error("LOD: cannot resample an axis of " + std::to_string(din[a]) + " voxels to " + std::to_string(dims[a]));
-  Grid g;
-  g.nx = dims[0];
-  g.ny = dims[1];
-  g.nz = dims[2];
+  glm::dvec3 spacing;
   for (int a = 0; a < 3; ++a)
-    g.spacing[a] = dims[a] > 1 ? src.spacing[a] * (din[a] - 1) / (dims[a] - 1) : src.spacing[a];
+    spacing[a] = dims[a] > 1 ? src.spacing[a] * (din[a] - 1) / (dims[a] - 1) : src.spacing[a];
+  // A level keeps its source's code: 8-bit levels of 8-bit data (the quantisation, 1/510 at
+  // most, is far below what the low-pass changes), 16-bit otherwise.
+  Grid g = Grid::zeros(dims[0], dims[1], dims[2], spacing, src.code);
   g.opacityLength = src.opacityLength > 0 ? src.opacityLength : std::min({src.spacing.x, src.spacing.y, src.spacing.z});
-
-  std::size_t peak = 0;
-  std::vector<float> cur;  // empty: still the source
-  LevelDims dcur = din;
-  for (int a = 0; a < 3; ++a) {
-    if (dims[a] == dcur[a]) continue;
-    AxisTaps taps = makeTaps(din[a], dims[a], sigmaFactor, truncation);
-    LevelDims dnext;
-    std::vector<float> next = filterAxis(cur.empty() ? src.v : cur, dcur, a, taps, dnext);
-    peak = std::max(peak, (cur.size() + next.size()) * sizeof(float));
-    cur = std::move(next);
-    dcur = dnext;
-  }
-  if (cur.empty()) cur = src.v;  // nothing to filter (same dims)
-  peak = std::max(peak, cur.size() * sizeof(float));
-  g.v = std::move(cur);
-  if (peakBytes) *peakBytes = peak;
+  const AxisTaps tx = makeTaps(din[0], dims[0], sigmaFactor, truncation);
+  const AxisTaps ty = makeTaps(din[1], dims[1], sigmaFactor, truncation);
+  const AxisTaps tz = makeTaps(din[2], dims[2], sigmaFactor, truncation);
+  std::size_t perThread = src.code == VoxelCode::U8 ? filterInto(src.u8(), din, tx, ty, tz, g)
+                                                    : filterInto(src.u16(), din, tx, ty, tz, g);
+  g.summarise();
+  if (peakBytes) *peakBytes = perThread * static_cast<std::size_t>(std::max(1, omp_get_max_threads()));
   return g;
 }
 
 LodHierarchy::LodHierarchy(std::shared_ptr<const Grid> level0, const LodOptions& opt, const Progress& progress)
     : opt_(opt) {
   checkOptions(opt_);
-  if (!level0 || level0->v.empty()) throw Error("LOD: empty level-0 grid");
+  if (!level0 || level0->empty()) throw Error("LOD: empty level-0 grid");
   const auto t0 = std::chrono::steady_clock::now();
   const std::vector<LevelDims> dims = lodLevelDims({level0->nx, level0->ny, level0->nz}, opt_.scale, opt_.maxLevels);
   const int count = static_cast<int>(dims.size());
   double totalWork = 0, done = 0;
   for (int l = 1; l < count; ++l) totalWork += static_cast<double>(dims[l][0]) * dims[l][1] * dims[l][2];
 
-  std::size_t held = level0->v.size() * sizeof(float);
+  std::size_t held = level0->voxelBytes() + level0->bricks.bytes();
   buildPeakBytes_ = held;
   levels_.push_back(std::move(level0));
   if (progress) progress(count == 1 ? 1.0 : 0.0, 1, count);
@@ -203,7 +220,7 @@ LodHierarchy::LodHierarchy(std::shared_ptr<const Grid> level0, const LodOptions&
     std::size_t temp = 0;
     auto g = std::make_shared<Grid>(filterResample(*levels_[0], dims[l], opt_.sigmaFactor, opt_.truncation, &temp));
     buildPeakBytes_ = std::max(buildPeakBytes_, held + temp);
-    held += g->v.size() * sizeof(float);
+    held += g->voxelBytes() + g->bricks.bytes();
     levels_.push_back(std::move(g));
     done += static_cast<double>(dims[l][0]) * dims[l][1] * dims[l][2];
     if (progress) progress(done / totalWork, l + 1, count);
@@ -223,7 +240,7 @@ double LodHierarchy::spacingRatio(int level) const {
 
 std::size_t LodHierarchy::gridBytes() const {
   std::size_t b = 0;
-  for (auto& g : levels_) b += g->v.size() * sizeof(float);
+  for (auto& g : levels_) b += g->voxelBytes() + g->bricks.bytes();
   return b;
 }
 

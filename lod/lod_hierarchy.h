@@ -61,9 +61,10 @@ class LodHierarchy {
   // The box spanned by the voxel centres: the same for every level.
   glm::dvec3 halfExtent() const { return levels_[0]->halfExtent(); }
 
-  // Bytes of the float fields: all levels, and levels >= 1 only (what the hierarchy adds).
+  // Bytes of the levels' voxel codes and brick ranges: all levels, and levels >= 1 only (what
+  // the hierarchy adds; level 0 may share the volume's own bytes).
   std::size_t gridBytes() const;
-  std::size_t addedGridBytes() const { return gridBytes() - levels_[0]->v.size() * sizeof(float); }
+  std::size_t addedGridBytes() const { return gridBytes() - levels_[0]->voxelBytes() - levels_[0]->bricks.bytes(); }
   // The most bytes held at once during the build: level 0, the levels built so far and the
   // filter's temporary buffers (accounted from buffer sizes, not measured from the OS).
   std::size_t buildPeakBytes() const { return buildPeakBytes_; }

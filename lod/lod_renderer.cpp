@@ -200,9 +200,8 @@ FrameStats LodRenderer::renderPiece(const LodFrame& f, const Camera& full, Piece
 std::size_t LodRenderer::memoryBytes() const {
   std::size_t b = lod_->gridBytes();
   for (auto& r : renderers_) {
-    const BoundaryCells& c = r->boundaryCells();
-    b += r->grid().cellCount() * 5 + c.runs.size() * sizeof(CellRun);
-    b += r->depth().zn.size() * 2 * sizeof(float);
+    const FastRenderer::Memory m = r->memory();
+    b += m.total() - m.voxels - m.bricks;  // the voxels and bricks are in gridBytes()
   }
   b += (small_.rgba.size() + rowDepth_.zn.size() * 2) * sizeof(float);
   for (const PieceState& p : pieces_) b += p.depth.zn.size() * 2 * sizeof(float);

@@ -61,8 +61,8 @@ class LodRenderer {
   static constexpr int kPieceSlots = 2;
   FrameStats render(const LodFrame& f, Image& out, int slot = 0);
 
-  // Estimated bytes: the float fields of every level, each level's cell ranges (4 B a cell)
-  // and flags (1 B a cell), boundary-cell runs, and the scratch images.
+  // Bytes held: every level's voxel codes and brick ranges, each level's per-TF structures
+  // (boundary cells, empty distances, TF table) and depth buffers, and the scratch images.
   std::size_t memoryBytes() const;
 
  private:

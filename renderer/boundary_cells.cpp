@@ -4,85 +4,162 @@
 
 namespace tcvol {
 
-CellRanges CellRanges::build(const Grid& g) {
-  CellRanges r;
-  r.cx = g.cx();
-  r.cy = g.cy();
-  r.cz = g.cz();
-  const std::size_t n = static_cast<std::size_t>(r.cx) * r.cy * r.cz;
-  r.lo.resize(n);
-  r.hi.resize(n);
+namespace {
+
+enum : std::uint8_t { kEmpty = 0, kMixed = 1, kFull = 2 };
+
+template <class T>
+struct Classifier {
+  const Grid& g;
+  const T* v;
+  const OpacityBins& bins;
+  std::vector<std::uint8_t> state;  // per brick
+  std::size_t sy, sz;
+
+  Classifier(const Grid& grid, const T* codes, const OpacityBins& b) : g(grid), v(codes), bins(b) {
+    sy = static_cast<std::size_t>(g.nx);
+    sz = sy * static_cast<std::size_t>(g.ny);
+    const BrickRanges& r = g.bricks;
+    state.resize(r.lo.size());
+    const std::int64_t n = static_cast<std::int64_t>(state.size());
 #pragma omp parallel for schedule(static)
-  for (int k = 0; k < r.cz; ++k)
-    for (int j = 0; j < r.cy; ++j)
-      for (int i = 0; i < r.cx; ++i) {
-        float mn = g.at(i, j, k), mx = mn;
-        for (int c = 1; c < 8; ++c) {
-          float x = g.at(i + (c & 1), j + ((c >> 1) & 1), k + (c >> 2));
-          mn = std::min(mn, x);
-          mx = std::max(mx, x);
+    for (std::int64_t i = 0; i < n; ++i) {
+      const int lo = OpacityBins::entryLo(static_cast<float>(r.lo[i]) * g.scale);
+      const int hi = OpacityBins::entryHi(static_cast<float>(r.hi[i]) * g.scale);
+      const int opaque = bins.prefix[hi + 1] - bins.prefix[lo];
+      state[i] = opaque == 0 ? kEmpty : (opaque == hi - lo + 1 ? kFull : kMixed);
+    }
+  }
+  std::uint8_t brickOf(int i, int j, int k) const {
+    const int B = BrickRanges::kBrickCells;
+    return state[g.bricks.index(i / B, j / B, k / B)];
+  }
+  bool brickFull(int bi, int bj, int bk) const {
+    const BrickRanges& r = g.bricks;
+    if (bi < 0 || bj < 0 || bk < 0 || bi >= r.bx || bj >= r.by || bk >= r.bz) return false;
+    return state[r.index(bi, bj, bk)] == kFull;
+  }
+  // Whether cell (i, j, k) (inside the grid) has opacity in its corners' range.
+  bool cellNonEmpty(int i, int j, int k) const {
+    const std::uint8_t s = brickOf(i, j, k);
+    if (s != kMixed) return s == kFull;
+    const T* c = v + i + sy * j + sz * k;
+    T mn = c[0], mx = c[0];
+    const std::size_t off[7] = {1, sy, sy + 1, sz, sz + 1, sz + sy, sz + sy + 1};
+    for (std::size_t o : off) {
+      mn = std::min(mn, c[o]);
+      mx = std::max(mx, c[o]);
+    }
+    return bins.anyOpaque(OpacityBins::entryLo(static_cast<float>(mn) * g.scale),
+                          OpacityBins::entryHi(static_cast<float>(mx) * g.scale));
+  }
+};
+
+template <class T>
+BoundaryCells buildWith(const Grid& g, const T* codes, const OpacityBins& bins) {
+  BoundaryCells b;
+  const int cx = g.cx(), cy = g.cy(), cz = g.cz();
+  const int BC = BoundaryCells::kBlockCells;
+  b.bx = (std::max(cx, 1) + BC - 1) / BC;
+  b.by = (std::max(cy, 1) + BC - 1) / BC;
+  b.bz = (std::max(cz, 1) + BC - 1) / BC;
+  b.blockNonEmpty.assign(static_cast<std::size_t>(b.bx) * b.by * b.bz, 0);
+  if (g.cellCount() == 0) return b;
+  const Classifier<T> C(g, codes, bins);
+  const BrickRanges& R = g.bricks;
+  const int B = BrickRanges::kBrickCells;
+  const int rows = R.by * R.bz;
+  std::vector<std::vector<CellRun>> rowRuns(static_cast<std::size_t>(rows));
+  std::uint64_t nonEmpty = 0, boundary = 0;
+
+#pragma omp parallel reduction(+ : nonEmpty, boundary)
+  {
+    const int L = B + 2;
+    std::vector<std::uint8_t> local(static_cast<std::size_t>(L) * L * L);
+    std::vector<std::uint8_t> bnd;  // boundary flags of one brick row: (k, j, i) local rows
+#pragma omp for schedule(dynamic, 1)
+    for (int row = 0; row < rows; ++row) {
+      const int bj = row % R.by, bk = row / R.by;
+      const int j0 = bj * B, j1 = std::min(j0 + B, cy), k0 = bk * B, k1 = std::min(k0 + B, cz);
+      const int nj = j1 - j0, nk = k1 - k0;
+      bnd.assign(static_cast<std::size_t>(nj) * nk * cx, 0);
+      bool anyBoundary = false;
+      for (int bi = 0; bi < R.bx; ++bi) {
+        const std::uint8_t s = C.state[R.index(bi, bj, bk)];
+        if (s == kEmpty) continue;
+        const int i0 = bi * B, i1 = std::min(i0 + B, cx);
+        bool surrounded = s == kFull;
+        for (int dk = -1; dk <= 1 && surrounded; ++dk)
+          for (int dj = -1; dj <= 1 && surrounded; ++dj)
+            for (int di = -1; di <= 1 && surrounded; ++di) surrounded = C.brickFull(bi + di, bj + dj, bk + dk);
+        auto markBlock = [&](int i, int j, int k) {
+          b.blockNonEmpty[b.blockIndex(i / BC, j / BC, k / BC)] = 1;
+        };
+        if (surrounded) {  // every cell non-empty with non-empty neighbours: no boundary cell
+          nonEmpty += static_cast<std::uint64_t>(i1 - i0) * nj * nk;
+          for (int k = k0; k < k1; k += BC)
+            for (int j = j0; j < j1; j += BC)
+              for (int i = i0; i < i1; i += BC) markBlock(i, j, k);
+          continue;
         }
-        std::size_t idx = r.index(i, j, k);
-        r.lo[idx] = static_cast<std::uint16_t>(OpacityBins::entryLo(mn));
-        r.hi[idx] = static_cast<std::uint16_t>(OpacityBins::entryHi(mx));
+        // Flags of the brick's cells and a one-cell apron (outside the grid: empty).
+        auto lidx = [&](int i, int j, int k) {
+          return static_cast<std::size_t>(i - i0 + 1) + L * (static_cast<std::size_t>(j - j0 + 1) + static_cast<std::size_t>(L) * (k - k0 + 1));
+        };
+        for (int k = k0 - 1; k <= k1; ++k)
+          for (int j = j0 - 1; j <= j1; ++j)
+            for (int i = i0 - 1; i <= i1; ++i) {
+              const bool inside = i >= 0 && j >= 0 && k >= 0 && i < cx && j < cy && k < cz;
+              local[lidx(i, j, k)] = inside && C.cellNonEmpty(i, j, k);
+            }
+        for (int k = k0; k < k1; ++k)
+          for (int j = j0; j < j1; ++j)
+            for (int i = i0; i < i1; ++i) {
+              if (!local[lidx(i, j, k)]) continue;
+              ++nonEmpty;
+              markBlock(i, j, k);
+              bool nearEmpty = false;
+              for (int dk = -1; dk <= 1 && !nearEmpty; ++dk)
+                for (int dj = -1; dj <= 1 && !nearEmpty; ++dj)
+                  for (int di = -1; di <= 1 && !nearEmpty; ++di) nearEmpty = !local[lidx(i + di, j + dj, k + dk)];
+              if (nearEmpty) {
+                bnd[static_cast<std::size_t>(i) + static_cast<std::size_t>(cx) * ((j - j0) + static_cast<std::size_t>(nj) * (k - k0))] = 1;
+                anyBoundary = true;
+              }
+            }
       }
-  return r;
+      if (!anyBoundary) continue;
+      std::vector<CellRun>& out = rowRuns[static_cast<std::size_t>(row)];
+      for (int k = k0; k < k1; ++k)
+        for (int j = j0; j < j1; ++j) {
+          const std::uint8_t* f = bnd.data() + static_cast<std::size_t>(cx) * ((j - j0) + static_cast<std::size_t>(nj) * (k - k0));
+          int i = 0;
+          while (i < cx) {
+            while (i < cx && !f[i]) ++i;
+            const int start = i;
+            while (i < cx && f[i]) ++i;
+            if (i > start) {
+              out.push_back({start, j, k, i - start});
+              boundary += static_cast<std::uint64_t>(i - start);
+            }
+          }
+        }
+    }
+  }
+  std::size_t total = 0;
+  for (auto& r : rowRuns) total += r.size();
+  b.runs.reserve(total);
+  for (auto& r : rowRuns) b.runs.insert(b.runs.end(), r.begin(), r.end());
+  b.nonEmptyCount = nonEmpty;
+  b.cellCount = boundary;
+  return b;
 }
 
-BoundaryCells BoundaryCells::build(const CellRanges& r, const OpacityBins& bins) {
-  BoundaryCells b;
-  const int cx = r.cx, cy = r.cy, cz = r.cz;
-  const std::size_t n = static_cast<std::size_t>(cx) * cy * cz;
-  b.nonEmpty.assign(n, 0);
-  if (n == 0) return b;
-  // "Has an empty cell within the 3x3x3 block (or the border)", as a separable OR filter.
-  std::vector<std::uint8_t> empty(n), tmp(n);
-  std::uint64_t nonEmptyCount = 0;
-#pragma omp parallel for schedule(static) reduction(+ : nonEmptyCount)
-  for (std::int64_t i = 0; i < static_cast<std::int64_t>(n); ++i) {
-    bool ne = bins.anyOpaque(r.lo[i], r.hi[i]);
-    b.nonEmpty[i] = ne;
-    empty[i] = !ne;
-    nonEmptyCount += ne;
-  }
-  b.nonEmptyCount = nonEmptyCount;
-  const int dims[3] = {cx, cy, cz};
-  const std::size_t strides[3] = {1, static_cast<std::size_t>(cx), static_cast<std::size_t>(cx) * cy};
-  std::vector<std::uint8_t>* src = &empty;
-  std::vector<std::uint8_t>* dst = &tmp;
-  for (int a = 0; a < 3; ++a) {
-#pragma omp parallel for schedule(static)
-    for (int k = 0; k < cz; ++k)
-      for (int j = 0; j < cy; ++j)
-        for (int i = 0; i < cx; ++i) {
-          const int c[3] = {i, j, k};
-          std::size_t idx = r.index(i, j, k);
-          std::uint8_t v = (*src)[idx];
-          if (c[a] == 0 || c[a] == dims[a] - 1) v = 1;  // the border counts as empty
-          else v = v | (*src)[idx - strides[a]] | (*src)[idx + strides[a]];
-          (*dst)[idx] = v;
-        }
-    std::swap(src, dst);
-  }
-  const std::vector<std::uint8_t>& nearEmpty = *src;
-  // Runs along x, collected per (j, k) row in order.
-  std::uint64_t count = 0;
-  for (int k = 0; k < cz; ++k)
-    for (int j = 0; j < cy; ++j) {
-      std::size_t row = r.index(0, j, k);
-      int i = 0;
-      while (i < cx) {
-        while (i < cx && !(b.nonEmpty[row + i] && nearEmpty[row + i])) ++i;
-        int start = i;
-        while (i < cx && b.nonEmpty[row + i] && nearEmpty[row + i]) ++i;
-        if (i > start) {
-          b.runs.push_back({start, j, k, i - start});
-          count += static_cast<std::uint64_t>(i - start);
-        }
-      }
-    }
-  b.cellCount = count;
-  return b;
+}  // namespace
+
+BoundaryCells BoundaryCells::build(const Grid& g, const OpacityBins& bins) {
+  if (g.code == VoxelCode::U8) return buildWith(g, g.u8(), bins);
+  return buildWith(g, g.u16(), bins);
 }
 
 }  // namespace tcvol

@@ -57,30 +57,27 @@ bool dilate(std::vector<std::uint8_t>& in, std::vector<std::uint8_t>& tmp, std::
 
 }  // namespace
 
-EmptyDistance EmptyDistance::build(const BoundaryCells& cells, int nx, int ny, int nz) {
+EmptyDistance EmptyDistance::build(const BoundaryCells& cells) {
   EmptyDistance e;
-  e.nx = nx;
-  e.ny = ny;
-  e.nz = nz;
-  e.d.assign(static_cast<std::size_t>(nx) * ny * nz, 0);
-  const int cx = nx - 1, cy = ny - 1, cz = nz - 1;
-  if (cx < 1 || cy < 1 || cz < 1) return e;
+  e.bx = cells.bx;
+  e.by = cells.by;
+  e.bz = cells.bz;
+  const int cx = e.bx, cy = e.by, cz = e.bz;
   const std::size_t n = static_cast<std::size_t>(cx) * cy * cz;
-  // reached = the non-empty cells dilated r times by the 3x3x3 cube; a cell first reached at
+  if (n == 0 || cells.blockNonEmpty.size() != n) {
+    e.d.assign(n, 0);
+    return e;
+  }
+  // reached = the non-empty blocks dilated r times by the 3x3x3 cube; a block first reached at
   // step r is at Chebyshev distance r.
-  std::vector<std::uint8_t> reached(n), tmp(n), out(n), dist(n);
+  std::vector<std::uint8_t> reached(n), tmp(n), out(n);
+  e.d.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
-    reached[i] = cells.nonEmpty[i] ? 1 : 0;
-    dist[i] = reached[i] ? 0 : static_cast<std::uint8_t>(kMax);
+    reached[i] = cells.blockNonEmpty[i] ? 1 : 0;
+    e.d[i] = reached[i] ? 0 : static_cast<std::uint8_t>(kMax);
   }
   for (int r = 1; r < kMax; ++r)
-    if (!dilate(reached, tmp, out, dist, cx, cy, cz, static_cast<std::uint8_t>(r))) break;  // nothing left to reach
-  // Into voxel strides.
-#pragma omp parallel for schedule(static)
-  for (int k = 0; k < cz; ++k)
-    for (int j = 0; j < cy; ++j)
-      std::copy_n(dist.begin() + (static_cast<std::size_t>(j) + static_cast<std::size_t>(cy) * k) * cx, cx,
-                  e.d.begin() + (static_cast<std::size_t>(j) + static_cast<std::size_t>(ny) * k) * nx);
+    if (!dilate(reached, tmp, out, e.d, cx, cy, cz, static_cast<std::uint8_t>(r))) break;  // nothing left to reach
   return e;
 }
 

@@ -18,7 +18,7 @@ double msSince(Clock::time_point t0) { return std::chrono::duration<double, std:
 int resolveThreads(int requested) { return requested > 0 ? requested : std::max(1, omp_get_num_procs()); }
 
 FastRenderer::FastRenderer(std::shared_ptr<const Grid> grid) : grid_(std::move(grid)) {
-  ranges_ = CellRanges::build(*grid_);
+  if (!grid_->summarised()) throw Error("internal: a grid whose brick ranges are not current (call Grid::summarise)");
   setTransferFunction(tf_);
 }
 
@@ -26,8 +26,8 @@ double FastRenderer::setTransferFunction(const TransferFunction& tf) {
   auto t0 = Clock::now();
   tf_ = tf;
   bins_.build(tf_);
-  cells_ = BoundaryCells::build(ranges_, bins_);
-  empty_ = EmptyDistance::build(cells_, grid_->nx, grid_->ny, grid_->nz);
+  cells_ = BoundaryCells::build(*grid_, bins_);
+  empty_ = EmptyDistance::build(cells_);
   table_.stepRatio = -1;  // force a rebuild at the next frame
   return msSince(t0);
 }
@@ -65,11 +65,9 @@ FrameStats FastRenderer::traverse(const Settings& s, const Camera& cam, const De
   // Opacity correction is relative to the original L0 (an LOD level's L0 is larger).
   const double ratio = lattice.delta / (g.opacityLength > 0 ? g.opacityLength : L0);
   if (table_.stepRatio != ratio) table_.build(tf_, ratio);
-  if (s.shading && valueGradient_.empty()) valueGradient_ = valueGradientField(g);
 
   TraversalParams p;
   p.grid = &g;
-  p.valueGradient = s.shading ? valueGradient_.data() : nullptr;
   p.simd = s.simd;
   p.table = &table_;
   p.camera = cam;
@@ -81,7 +79,7 @@ FrameStats FastRenderer::traverse(const Settings& s, const Camera& cam, const De
   p.imageRegion = s.mode == RenderMode::Fast ? s.imageRegion : 1;
   p.colorThreshold = static_cast<float>(s.colorThreshold);
   p.schedule = s.schedule;
-  p.emptyDistance = s.mode == RenderMode::Fast && s.emptySkip ? empty_.d.data() : nullptr;
+  p.emptyDistance = s.mode == RenderMode::Fast && s.emptySkip ? &empty_ : nullptr;
   std::copy(s.background, s.background + 3, p.background);
 
   auto tt = Clock::now();
@@ -93,6 +91,18 @@ FrameStats FastRenderer::traverse(const Settings& s, const Camera& cam, const De
   st.viablePixels = c.viablePixels;
   st.ms = msSince(t0);
   return st;
+}
+
+FastRenderer::Memory FastRenderer::memory() const {
+  Memory m;
+  m.voxels = grid_->voxelBytes();
+  m.voxelsShared = grid_->sharesVolumeBytes();
+  m.bricks = grid_->bricks.bytes();
+  m.boundaryCells = cells_.bytes();
+  m.emptyDistance = empty_.bytes();
+  m.tfTable = table_.rgba.capacity() * sizeof(float) + bins_.prefix.capacity() * sizeof(int);
+  m.depthBuffers = (depth_.zn.capacity() + depth_.zf.capacity()) * sizeof(depth_.zn[0]);
+  return m;
 }
 
 }  // namespace tcvol

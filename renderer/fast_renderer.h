@@ -1,7 +1,9 @@
 #pragma once
-// The boundary-cell ray caster for one grid (a volume or one LOD level): per-grid data built
-// once (cell value ranges, gradients on demand), boundary cells rebuilt when the TF changes,
-// then per frame: template, projection into Zn / Zf, traversal of the viable pixels.
+// The boundary-cell ray caster for one grid (a volume or one LOD level): the grid's compact
+// codes and brick ranges are all it keeps per voxel; boundary cells and empty-space distances
+// are rebuilt from the brick ranges when the TF changes; then per frame: template, projection
+// into Zn / Zf, traversal of the viable pixels (gradients computed where a shaded sample is
+// visible, never stored).
 // RenderMode::Brute runs the same sampling over every pixel and the whole box.
 #include <memory>
 #include <vector>
@@ -41,14 +43,22 @@ class FastRenderer {
   // The depth buffers of the last fast frame (tests and the bench read them).
   const DepthBuffers& depth() const { return depth_; }
 
+  // Bytes held, by structure (docs/renderer.md, "Memory"): the voxel codes (shared with the
+  // volume where the grid aliases it), brick ranges, boundary cells, empty distances, the TF
+  // table and the depth buffers.
+  struct Memory {
+    std::size_t voxels = 0, bricks = 0, boundaryCells = 0, emptyDistance = 0, tfTable = 0, depthBuffers = 0;
+    bool voxelsShared = false;
+    std::size_t total() const { return voxels + bricks + boundaryCells + emptyDistance + tfTable + depthBuffers; }
+  };
+  Memory memory() const;
+
  private:
   std::shared_ptr<const Grid> grid_;
-  CellRanges ranges_;
   TransferFunction tf_;
   OpacityBins bins_;
   BoundaryCells cells_;
   EmptyDistance empty_;  // for skipping inside [Zn, Zf]
-  std::vector<float> valueGradient_;  // (v, gx, gy, gz) per voxel, built on the first shaded frame
   TfTable table_;
   DepthBuffers depth_;
 };

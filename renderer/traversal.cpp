@@ -32,20 +32,30 @@ SampleLattice chooseLattice(const Camera& cam, const Grid& g, const Settings& s)
 namespace {
 
 struct Frame {
-  const float* v;
-  const float* vg;  // value and gradient, 4 floats a voxel (shading)
-  const std::uint8_t* dist;  // empty distance per cell, voxel strides (null: no skipping)
+  const void* codes;  // voxel codes (T = u8 or u16), x fastest
+  float scale;        // v = code * scale
+  const std::uint8_t* dist;  // empty distance per block (null: no skipping)
   const float* tf;
   int n[3];
   std::size_t vs[3];  // voxel strides
+  std::size_t ds[3];  // block strides of the empty distance
+  float gc[3], g1[3];  // gradient factors: scale / (2 s_a) (central), scale / s_a (one-sided)
   glm::dvec3 origin, invSpacing, halfExtent, w, dw;
   SampleLattice lat;
   float ert;
   glm::vec3 light;
   bool adaptive;
-  float dens;
+  float dens;  // density threshold in code units
   bool simd;
 };
+
+constexpr int kBlockShift = 1;  // BoundaryCells::kBlockCells == 2
+static_assert(BoundaryCells::kBlockCells == 1 << kBlockShift);
+
+inline std::size_t blockOf(const Frame& F, int i, int j, int k) {
+  return static_cast<std::size_t>(i >> kBlockShift) * F.ds[0] + static_cast<std::size_t>(j >> kBlockShift) * F.ds[1] +
+         static_cast<std::size_t>(k >> kBlockShift) * F.ds[2];
+}
 
 struct Accum {
   float C[3] = {0, 0, 0};
@@ -56,10 +66,14 @@ struct Counts {
   std::uint64_t samples = 0, needed = 0, cast = 0, viable = 0;
 };
 
+typedef float v4 __attribute__((vector_size(16)));
+
 // Classify, shade and composite one sample; true once the ray is opaque enough to stop.
-template <bool Shade>
-inline bool composite(const Frame& F, float val, const float* g, Accum& acc) {
-  float tv = std::min(std::max(val, 0.f), 1.f) * static_cast<float>(TfTable::kBins);
+// `val` is in code units; the gradient (world xyz, per unit length of v) is computed by
+// `grad` only when the sample is visible and shading is on.
+template <bool Shade, class Grad>
+inline bool composite(const Frame& F, float val, Grad&& grad, Accum& acc) {
+  float tv = std::min(std::max(val * F.scale, 0.f), 1.f) * static_cast<float>(TfTable::kBins);
   int bi = static_cast<int>(tv);
   if (bi > TfTable::kBins - 1) bi = TfTable::kBins - 1;
   const float bf = tv - static_cast<float>(bi);
@@ -68,6 +82,8 @@ inline bool composite(const Frame& F, float val, const float* g, Accum& acc) {
   if (alpha <= 0.f) return false;
   float r = e[0] + bf * (e[4] - e[0]), gg = e[1] + bf * (e[5] - e[1]), b = e[2] + bf * (e[6] - e[2]);
   if constexpr (Shade) {
+    alignas(16) float g[4];
+    grad(g);
     const float len = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
     if (len >= 1e-6f) {
       const float ndl = std::abs(g[0] * F.light.x + g[1] * F.light.y + g[2] * F.light.z) / len;
@@ -98,54 +114,81 @@ inline void cellOf(float p, int n, int& i0, float& f) {
   f = p - static_cast<float>(i);
 }
 
-// Interpolation of what a sample needs: the value alone (unshaded, F.v) or the value and
-// its gradient (shaded, F.vg: 4 floats a voxel), with GCC vector extensions (Simd) or a
-// scalar loop. Both do the same IEEE operations per component, so their results are equal.
-typedef float v4 __attribute__((vector_size(16)));
-inline v4 load4(const float* p) {
-  v4 r;
-  __builtin_memcpy(&r, p, 16);
-  return r;
+// The value (code units) interpolated on one voxel layer over the in-plane axes with strides
+// su, sv.
+template <class T>
+inline float bilinear(const T* v, std::size_t base, std::size_t su, std::size_t sv, float fu, float fv) {
+  const T* c = v + base;
+  const float c00 = c[0], c10 = c[su], c01 = c[sv], c11 = c[sv + su];
+  const float a = c00 + fu * (c10 - c00);
+  const float b = c01 + fu * (c11 - c01);
+  return a + fv * (b - a);
 }
 
-template <bool Shade, bool Simd>
-inline void bilinear(const Frame& F, std::size_t base, std::size_t su, std::size_t sv, float fu, float fv, float* out) {
-  if constexpr (!Shade) {
-    const float* c = F.v + base;
-    const float a = c[0] + fu * (c[su] - c[0]);
-    const float b = c[sv] + fu * (c[sv + su] - c[sv]);
-    out[0] = a + fv * (b - a);
-  } else if constexpr (Simd) {
-    const float* c = F.vg + base * 4;
-    const v4 c00 = load4(c), c10 = load4(c + su * 4), c01 = load4(c + sv * 4), c11 = load4(c + (su + sv) * 4);
-    const v4 a = c00 + fu * (c10 - c00);
-    const v4 b = c01 + fu * (c11 - c01);
+// The contract's gradient at one voxel (docs/rendering-model.md section 3): central
+// differences, one-sided on the border, per world length of v. c: the voxel's coordinates.
+template <class T>
+inline void voxelGrad(const Frame& F, const T* v, std::size_t idx, const int c[3], float* g) {
+  for (int a = 0; a < 3; ++a) {
+    const std::size_t s = F.vs[a];
+    if (c[a] > 0 && c[a] < F.n[a] - 1) g[a] = (static_cast<float>(v[idx + s]) - static_cast<float>(v[idx - s])) * F.gc[a];
+    else if (c[a] == 0) g[a] = (static_cast<float>(v[idx + s]) - static_cast<float>(v[idx])) * F.g1[a];
+    else g[a] = (static_cast<float>(v[idx]) - static_cast<float>(v[idx - s])) * F.g1[a];
+  }
+  g[3] = 0;
+}
+
+// The gradient interpolated on one voxel layer like bilinear(): corner (base, coordinates c)
+// and its in-plane neighbours along axes U, V with fractions fu, fv. Simd: the same IEEE
+// operations per component with vector extensions, so both give equal results.
+template <class T, bool Simd>
+inline void gradBilinear(const Frame& F, const T* v, std::size_t base, const int c[3], int U, int V, float fu, float fv,
+                         float* out) {
+  alignas(16) float g00[4], g10[4], g01[4], g11[4];
+  int q[3] = {c[0], c[1], c[2]};
+  voxelGrad(F, v, base, q, g00);
+  q[U] += 1;
+  voxelGrad(F, v, base + F.vs[U], q, g10);
+  q[V] += 1;
+  voxelGrad(F, v, base + F.vs[U] + F.vs[V], q, g11);
+  q[U] -= 1;
+  voxelGrad(F, v, base + F.vs[V], q, g01);
+  if constexpr (Simd) {
+    v4 a00, a10, a01, a11;
+    __builtin_memcpy(&a00, g00, 16);
+    __builtin_memcpy(&a10, g10, 16);
+    __builtin_memcpy(&a01, g01, 16);
+    __builtin_memcpy(&a11, g11, 16);
+    const v4 a = a00 + fu * (a10 - a00);
+    const v4 b = a01 + fu * (a11 - a01);
     const v4 r = a + fv * (b - a);
     __builtin_memcpy(out, &r, 16);
   } else {
-    const float* c = F.vg + base * 4;
     for (int k = 0; k < 4; ++k) {
-      const float a = c[k] + fu * (c[su * 4 + k] - c[k]);
-      const float b = c[sv * 4 + k] + fu * (c[(su + sv) * 4 + k] - c[sv * 4 + k]);
+      const float a = g00[k] + fu * (g10[k] - g00[k]);
+      const float b = g01[k] + fu * (g11[k] - g01[k]);
       out[k] = a + fv * (b - a);
     }
   }
 }
 
-template <bool Shade, bool Simd>
-inline void lerpSample(const float* a, const float* b, float f, float* out) {
-  if constexpr (Shade && Simd) {
-    const v4 va = load4(a), vb = load4(b);
+template <bool Simd>
+inline void lerp4(const float* a, const float* b, float f, float* out) {
+  if constexpr (Simd) {
+    v4 va, vb;
+    __builtin_memcpy(&va, a, 16);
+    __builtin_memcpy(&vb, b, 16);
     const v4 r = va + f * (vb - va);
     __builtin_memcpy(out, &r, 16);
   } else {
-    for (int k = 0; k < (Shade ? 4 : 1); ++k) out[k] = a[k] + f * (b[k] - a[k]);
+    for (int k = 0; k < 4; ++k) out[k] = a[k] + f * (b[k] - a[k]);
   }
 }
 
 // Plain lattice: t = tIn + (n + 1/2) delta, trilinear everywhere.
-template <bool Shade, bool Simd>
+template <class T, bool Shade, bool Simd>
 void castPlain(const Frame& F, const glm::dvec3& o, double tLo, double tHi, double tIn, Accum& acc, Counts& cnt) {
+  const T* v = static_cast<const T*>(F.codes);
   const double d = F.lat.delta;
   const double anchor = tIn + 0.5 * d;
   const double nLo = std::ceil((tLo - anchor) / d), nHi = std::floor((tHi - anchor) / d);
@@ -163,32 +206,51 @@ void castPlain(const Frame& F, const glm::dvec3& o, double tLo, double tHi, doub
     cellOf(bx + fn * sx, F.n[0], i, fx);
     cellOf(by + fn * sy, F.n[1], j, fy);
     cellOf(bz + fn * sz, F.n[2], k, fz);
-    // A sample in an empty cell has zero opacity exactly: skip it.
+    // A sample in an empty block has zero opacity exactly: skip it.
+    if (F.dist && F.dist[blockOf(F, i, j, k)]) continue;
     const std::size_t base = i + F.vs[1] * j + F.vs[2] * k;
-    if (F.dist && F.dist[base]) continue;
     ++needed;
     ++taken;
-    alignas(16) float s0[4], s1[4], smp[4];
-    bilinear<Shade, Simd>(F, base, 1, F.vs[1], fx, fy, s0);
-    bilinear<Shade, Simd>(F, base + F.vs[2], 1, F.vs[1], fx, fy, s1);
-    lerpSample<Shade, Simd>(s0, s1, fz, smp);
-    if (composite<Shade>(F, smp[0], smp + 1, acc)) break;
+    const float s0 = bilinear(v, base, 1, F.vs[1], fx, fy);
+    const float s1 = bilinear(v, base + F.vs[2], 1, F.vs[1], fx, fy);
+    const float val = s0 + fz * (s1 - s0);
+    auto grad = [&](float* g) {
+      alignas(16) float g0[4], g1[4];
+      const int c0[3] = {i, j, k}, c1[3] = {i, j, k + 1};
+      gradBilinear<T, Simd>(F, v, base, c0, 0, 1, fx, fy, g0);
+      gradBilinear<T, Simd>(F, v, base + F.vs[2], c1, 0, 1, fx, fy, g1);
+      lerp4<Simd>(g0, g1, fz, g);
+    };
+    if (composite<Shade>(F, val, grad, acc)) break;
   }
   cnt.samples += taken;
   cnt.needed += needed;
 }
 
-// Optimal interpolation (seed 2.2): samples n sit at layer coordinate c0 + sigma n / m along
-// the reference axis; every m-th is on a layer (bilinear), the others trilinear between the
-// two layers, or (adaptive depth) the lerp of the neighbouring layer samples when those
-// differ by less than the density threshold.
+// A sample on a voxel layer: where it is (for its gradient, computed when first needed) and
+// its value.
+struct LayerSample {
+  std::size_t base = 0;
+  int c[3] = {0, 0, 0};
+  float fu = 0, fv = 0;
+  float val = 0;
+  bool hasGrad = false;
+  alignas(16) float g[4] = {0, 0, 0, 0};
+};
+
+// Optimal interpolation: samples n sit at layer coordinate c0 + sigma n / m along the
+// reference axis; every m-th is on a layer (bilinear), the others trilinear between the two
+// layers, or (adaptive depth) the lerp of the neighbouring layer samples when those differ by
+// less than the density threshold (docs/renderer.md, "Optimal interpolation").
 //
-// Empty space: a sample in a cell at empty distance D >= 3 skips the next m (D - 2) samples.
+// Empty space: a sample in a block at empty distance D >= 2 skips the next m ((D - 1) b - 1)
+// samples, b = kBlockCells: every cell within (D - 1) b cells of the sample's cell is empty.
 // Each step moves 1/m of a cell along the reference axis and at most 1/m in the plane (the
-// reference axis is the fastest), so those samples stay within ceil(j / m) <= D - 2 cells,
-// plus one for float rounding of the in-plane position: inside the empty cube.
-template <bool Shade, bool Simd, bool Adaptive, bool Skip>
+// reference axis is the fastest), so those samples stay within ceil(j / m) <= (D - 1) b - 1
+// cells, plus one for float rounding of the in-plane position: inside the empty cube.
+template <class T, bool Shade, bool Simd, bool Adaptive, bool Skip>
 void castOptimal(const Frame& F, const glm::dvec3& o, double tLo, double tHi, Accum& accOut, Counts& cnt) {
+  const T* v = static_cast<const T*>(F.codes);
   const int A = F.lat.axis, U = (A + 1) % 3, V = (A + 2) % 3;
   const long m = F.lat.perLayer;
   const long N = F.n[A];
@@ -204,32 +266,46 @@ void castOptimal(const Frame& F, const glm::dvec3& o, double tLo, double tHi, Ac
   const float bu = static_cast<float>(p0[U] + tA * F.dw[U]), bv = static_cast<float>(p0[V] + tA * F.dw[V]);
   const float su = static_cast<float>(d * F.dw[U]), sv = static_cast<float>(d * F.dw[V]);
   const std::size_t vA = F.vs[A], vU = F.vs[U], vV = F.vs[V];
+  const std::size_t dA = F.ds[A], dU = F.ds[U], dV = F.ds[V];
   const int nU = F.n[U], nV = F.n[V];
   const float invM = 1.f / static_cast<float>(m);
   const std::uint8_t* dist = F.dist;
   const float dens = F.dens;
+  constexpr long kB = BoundaryCells::kBlockCells;
 
-  // The layer samples around the current interval (adaptive depth): value (and gradient) at
-  // layer sample leftN (valid only when it was non-empty) and rightN (the next layer).
-  alignas(16) float leftS[4] = {0, 0, 0, 0}, rightS[4] = {0, 0, 0, 0};
+  // The layer samples around the current interval: at layer sample leftN (valid only when it
+  // was non-empty) and rightN (the next layer), for adaptive depth and for gradients.
+  LayerSample left, right;
   long leftN = -1, rightN = -1;
 
   Accum acc = accOut;
   std::uint64_t taken = 0, needed = 0;
-  alignas(16) float smp[4] = {0, 0, 0, 0};
   // Layer interval k, sample r within it (n = k m + r).
   long k = 0, r = 0;
-  std::size_t layerV = 0, lowerV = 0, layerCell = 0;
+  long layer = 0, lower = 0, layerCell = 0;  // voxel layer of interval k, its lower layer, the cell layer at r == 0
   auto offsets = [&] {  // of interval k
-    const long L = up ? k : N - 1 - k;
-    layerV = static_cast<std::size_t>(L) * vA;
-    lowerV = static_cast<std::size_t>(up ? k : N - 2 - k) * vA;  // unused on the last layer
-    layerCell = static_cast<std::size_t>(std::min(L, N - 2)) * vA;
+    layer = up ? k : N - 1 - k;
+    lower = up ? k : N - 2 - k;  // unused on the last layer
+    layerCell = std::min(layer, N - 2);
   };
   auto enter = [&](long n) {  // at sample n: a division, only at the start and after a jump
     k = n / m;
     r = n - k * m;
     offsets();
+  };
+  auto layerSample = [&](LayerSample& ls, long L, int iu, int iv, float fu, float fv) {
+    ls.base = static_cast<std::size_t>(L) * vA + iu * vU + iv * vV;
+    ls.c[A] = static_cast<int>(L);
+    ls.c[U] = iu;
+    ls.c[V] = iv;
+    ls.fu = fu;
+    ls.fv = fv;
+    ls.val = bilinear(v, ls.base, vU, vV, fu, fv);
+    ls.hasGrad = false;
+  };
+  auto layerGrad = [&](LayerSample& ls) {
+    if (!ls.hasGrad) gradBilinear<T, Simd>(F, v, ls.base, ls.c, U, V, ls.fu, ls.fv, ls.g);
+    ls.hasGrad = true;
   };
   enter(n0);
   for (long n = n0; n <= n1; ++n, ++r) {
@@ -243,12 +319,13 @@ void castOptimal(const Frame& F, const glm::dvec3& o, double tLo, double tHi, Ac
     float fu, fv;
     cellOf(bu + fn * su, nU, iu, fu);
     cellOf(bv + fn * sv, nV, iv, fv);
-    const std::size_t inPlane = iu * vU + iv * vV;
     if constexpr (Skip) {
-      const int D = dist[(r == 0 ? layerCell : lowerV) + inPlane];
+      const long cellA = r == 0 ? layerCell : lower;
+      const int D = dist[static_cast<std::size_t>(cellA >> kBlockShift) * dA + static_cast<std::size_t>(iu >> kBlockShift) * dU +
+                         static_cast<std::size_t>(iv >> kBlockShift) * dV];
       if (D) {
-        if (D >= 3) {
-          n += m * (D - 2);  // the loop's ++n lands on the first sample not known to be empty
+        if (D >= 2) {
+          n += m * ((D - 1) * kB - 1);  // the loop's ++n lands on the first sample not known to be empty
           enter(n + 1);
           --r;
         }
@@ -257,47 +334,70 @@ void castOptimal(const Frame& F, const glm::dvec3& o, double tLo, double tHi, Ac
     }
     ++needed;
     if (r == 0) {
-      if (Adaptive && rightN == n) {
-        std::copy(rightS, rightS + 4, smp);  // computed ahead for the samples before it
+      if (rightN == n) {
+        left = right;  // computed ahead for the samples before it
       } else {
         ++taken;
-        bilinear<Shade, Simd>(F, layerV + inPlane, vU, vV, fu, fv, smp);
+        layerSample(left, layer, iu, iv, fu, fv);
       }
-      if constexpr (Adaptive) {
-        leftN = n;
-        std::copy(smp, smp + 4, leftS);
-      }
-    } else {
-      const float fr = static_cast<float>(r) * invM;
-      bool done = false;
-      const long nextLayer = n - r + m;
-      if (Adaptive && leftN == n - r && nextLayer <= n1) {
-        if (rightN != nextLayer) {
-          // The next layer sample, at its own in-plane position.
-          const float fnl = static_cast<float>(nextLayer);
-          int ju, jv;
-          float gu, gv;
-          cellOf(bu + fnl * su, nU, ju, gu);
-          cellOf(bv + fnl * sv, nV, jv, gv);
-          const std::size_t L = up ? static_cast<std::size_t>(k + 1) : static_cast<std::size_t>(N - 2 - k);
-          bilinear<Shade, Simd>(F, L * vA + ju * vU + jv * vV, vU, vV, gu, gv, rightS);
-          rightN = nextLayer;
-          ++taken;
-        }
-        if (std::abs(rightS[0] - leftS[0]) < dens) {
-          lerpSample<Shade, Simd>(leftS, rightS, fr, smp);
-          done = true;
-        }
-      }
-      if (!done) {
-        ++taken;
-        alignas(16) float s0[4], s1[4];
-        bilinear<Shade, Simd>(F, lowerV + inPlane, vU, vV, fu, fv, s0);
-        bilinear<Shade, Simd>(F, lowerV + vA + inPlane, vU, vV, fu, fv, s1);
-        lerpSample<Shade, Simd>(s0, s1, up ? fr : 1.f - fr, smp);
+      leftN = n;
+      if (composite<Shade>(F, left.val, [&](float* g) { layerGrad(left); std::copy(left.g, left.g + 4, g); }, acc)) break;
+      continue;
+    }
+    const float fr = static_cast<float>(r) * invM;
+    const long nextLayer = n - r + m;
+    // Whether this interval's two layer samples are at hand: the one it starts from (taken,
+    // not skipped) and the next one, inside the ray.
+    const bool bracketed = leftN == n - r && nextLayer <= n1;
+    auto ensureRight = [&] {
+      if (rightN == nextLayer) return;
+      // The next layer sample, at its own in-plane position.
+      const float fnl = static_cast<float>(nextLayer);
+      int ju, jv;
+      float gu, gv;
+      cellOf(bu + fnl * su, nU, ju, gu);
+      cellOf(bv + fnl * sv, nV, jv, gv);
+      layerSample(right, up ? k + 1 : N - 2 - k, ju, jv, gu, gv);
+      rightN = nextLayer;
+      ++taken;
+    };
+    // The gradient between two layers: the lerp of the gradients at the ray's two layer
+    // crossings (docs/renderer.md, "Gradients"); the trilinear gradient where the interval
+    // is not bracketed.
+    auto layerLerpGrad = [&](float* g) {
+      ensureRight();
+      layerGrad(left);
+      layerGrad(right);
+      lerp4<Simd>(left.g, right.g, fr, g);
+    };
+    if (Adaptive && bracketed) {
+      ensureRight();
+      if (std::abs(right.val - left.val) < dens) {
+        const float val = left.val + fr * (right.val - left.val);
+        if (composite<Shade>(F, val, layerLerpGrad, acc)) break;
+        continue;
       }
     }
-    if (composite<Shade>(F, smp[0], smp + 1, acc)) break;
+    ++taken;
+    const std::size_t inPlane = iu * vU + iv * vV;
+    const std::size_t b0 = static_cast<std::size_t>(lower) * vA + inPlane;
+    const float s0 = bilinear(v, b0, vU, vV, fu, fv);
+    const float s1 = bilinear(v, b0 + vA, vU, vV, fu, fv);
+    const float f = up ? fr : 1.f - fr;
+    const float val = s0 + f * (s1 - s0);
+    auto grad = [&](float* g) {
+      if (bracketed) return layerLerpGrad(g);
+      alignas(16) float g0[4], g1[4];
+      int c[3];
+      c[A] = static_cast<int>(lower);
+      c[U] = iu;
+      c[V] = iv;
+      gradBilinear<T, Simd>(F, v, b0, c, U, V, fu, fv, g0);
+      c[A] += 1;
+      gradBilinear<T, Simd>(F, v, b0 + vA, c, U, V, fu, fv, g1);
+      lerp4<Simd>(g0, g1, f, g);
+    };
+    if (composite<Shade>(F, val, grad, acc)) break;
   }
   accOut = acc;
   cnt.samples += taken;
@@ -305,22 +405,31 @@ void castOptimal(const Frame& F, const glm::dvec3& o, double tLo, double tHi, Ac
 }
 
 // The castOptimal instance for this frame's switches.
-template <bool Adaptive, bool Skip>
+template <class T, bool Adaptive, bool Skip>
 void castOptimalWith(const Frame& F, bool shading, const glm::dvec3& o, double tLo, double tHi, Accum& acc, Counts& cnt) {
-  if (!shading) castOptimal<false, false, Adaptive, Skip>(F, o, tLo, tHi, acc, cnt);
-  else if (F.simd) castOptimal<true, true, Adaptive, Skip>(F, o, tLo, tHi, acc, cnt);
-  else castOptimal<true, false, Adaptive, Skip>(F, o, tLo, tHi, acc, cnt);
+  if (!shading) castOptimal<T, false, false, Adaptive, Skip>(F, o, tLo, tHi, acc, cnt);
+  else if (F.simd) castOptimal<T, true, true, Adaptive, Skip>(F, o, tLo, tHi, acc, cnt);
+  else castOptimal<T, true, false, Adaptive, Skip>(F, o, tLo, tHi, acc, cnt);
 }
 
+template <class T>
 void castOptimalFor(const Frame& F, bool shading, const glm::dvec3& o, double tLo, double tHi, Accum& acc, Counts& cnt) {
   const bool skip = F.dist != nullptr;
   if (F.adaptive) {
-    if (skip) castOptimalWith<true, true>(F, shading, o, tLo, tHi, acc, cnt);
-    else castOptimalWith<true, false>(F, shading, o, tLo, tHi, acc, cnt);
+    if (skip) castOptimalWith<T, true, true>(F, shading, o, tLo, tHi, acc, cnt);
+    else castOptimalWith<T, true, false>(F, shading, o, tLo, tHi, acc, cnt);
   } else {
-    if (skip) castOptimalWith<false, true>(F, shading, o, tLo, tHi, acc, cnt);
-    else castOptimalWith<false, false>(F, shading, o, tLo, tHi, acc, cnt);
+    if (skip) castOptimalWith<T, false, true>(F, shading, o, tLo, tHi, acc, cnt);
+    else castOptimalWith<T, false, false>(F, shading, o, tLo, tHi, acc, cnt);
   }
+}
+
+template <class T>
+void castRay(const Frame& F, bool shading, const glm::dvec3& o, double tLo, double tHi, double tIn, Accum& acc, Counts& cnt) {
+  if (F.lat.optimal) castOptimalFor<T>(F, shading, o, tLo, tHi, acc, cnt);
+  else if (!shading) castPlain<T, false, false>(F, o, tLo, tHi, tIn, acc, cnt);
+  else if (F.simd) castPlain<T, true, true>(F, o, tLo, tHi, tIn, acc, cnt);
+  else castPlain<T, true, false>(F, o, tLo, tHi, tIn, acc, cnt);
 }
 
 // One pixel: its ray, clipped to the box and to [Zn, Zf]. A pixel is viable when its
@@ -343,13 +452,8 @@ void castPixel(const Frame& F, const TraversalParams& p, const DepthBuffers* dep
     tLo = std::max(tLo, tIn);
     tHi = std::min(tHi, tOut);
     ++cnt.cast;
-    if (F.lat.optimal) {
-      castOptimalFor(F, p.shading, o, tLo, tHi, acc, cnt);
-    } else {
-      if (!p.shading) castPlain<false, false>(F, o, tLo, tHi, tIn, acc, cnt);
-      else if (F.simd) castPlain<true, true>(F, o, tLo, tHi, tIn, acc, cnt);
-      else castPlain<true, false>(F, o, tLo, tHi, tIn, acc, cnt);
-    }
+    if (p.grid->code == VoxelCode::U8) castRay<std::uint8_t>(F, p.shading, o, tLo, tHi, tIn, acc, cnt);
+    else castRay<std::uint16_t>(F, p.shading, o, tLo, tHi, tIn, acc, cnt);
   }
   for (int c = 0; c < 3; ++c) out[c] = acc.C[c] + (1.f - acc.A) * p.background[c];
   out[3] = acc.A;
@@ -443,10 +547,21 @@ TraversalCounts traverseImage(const TraversalParams& p, const DepthBuffers* dept
   if (out.width != W || out.height != H) out = Image(W, H);
   threads = std::max(1, threads);
   Frame F;
-  F.v = g.v.data();
-  F.vg = p.valueGradient;
+  F.codes = g.code == VoxelCode::U8 ? static_cast<const void*>(g.u8()) : static_cast<const void*>(g.u16());
+  F.scale = g.scale;
   F.simd = p.simd;
-  F.dist = p.emptyDistance;
+  F.dist = p.emptyDistance ? p.emptyDistance->d.data() : nullptr;
+  if (p.emptyDistance) {
+    F.ds[0] = 1;
+    F.ds[1] = static_cast<std::size_t>(p.emptyDistance->bx);
+    F.ds[2] = static_cast<std::size_t>(p.emptyDistance->bx) * p.emptyDistance->by;
+  } else {
+    F.ds[0] = F.ds[1] = F.ds[2] = 0;
+  }
+  for (int a = 0; a < 3; ++a) {
+    F.gc[a] = static_cast<float>(g.scale / (2 * g.spacing[a]));
+    F.g1[a] = static_cast<float>(g.scale / g.spacing[a]);
+  }
   F.tf = p.table->rgba.data();
   F.n[0] = g.nx;
   F.n[1] = g.ny;
@@ -463,7 +578,7 @@ TraversalCounts traverseImage(const TraversalParams& p, const DepthBuffers* dept
   F.ert = p.ert;
   F.light = glm::vec3(-p.camera.w);
   F.adaptive = p.adaptiveDepth && p.lattice.optimal;
-  F.dens = p.densityThreshold;
+  F.dens = p.densityThreshold / g.scale;  // in code units, like the interpolated values
 
   const int step = p.imageRegion > 1 ? p.imageRegion - 1 : 1;
   // Full regions cover x, y in [0, lastX], [0, lastY]; pixels beyond are cast directly.

@@ -7,6 +7,7 @@
 #include <cstdint>
 
 #include "renderer/camera.h"
+#include "renderer/empty_distance.h"
 #include "renderer/grid.h"
 #include "renderer/image.h"
 #include "renderer/projection.h"
@@ -31,14 +32,13 @@ SampleLattice chooseLattice(const Camera& cam, const Grid& g, const Settings& s)
 
 struct TraversalParams {
   const Grid* grid = nullptr;
-  const float* valueGradient = nullptr;   // (v, gx, gy, gz) per voxel; required when shading
-  const std::uint8_t* emptyDistance = nullptr;  // EmptyDistance::d; enables empty-space skipping
+  const EmptyDistance* emptyDistance = nullptr;  // enables empty-space skipping
   const TfTable* table = nullptr;         // opacity-corrected for lattice.delta
   Camera camera;
   SampleLattice lattice;
   float ert = 0.99f;
   bool shading = false;
-  bool simd = false;  // vector-extension interpolation of (v, g); same results as scalar
+  bool simd = false;  // vector-extension interpolation of the gradient; same results as scalar
   bool adaptiveDepth = false;
   float densityThreshold = 0;
   int imageRegion = 1;  // adaptive image sampling: region side I (1 = off)

@@ -70,7 +70,11 @@ std::size_t checkedVolumeBytes(const Dims& dims, std::size_t bytesPerVoxel) {
 Volume::Volume(VoxelType type, const Dims& dims, const glm::dvec3& spacing) : type_(type), dims_(dims) {
   std::size_t n = checkedVolumeBytes(dims, voxelTypeSize(type));
   setSpacing(spacing);
-  data_.assign(n, 0);
+  data_ = std::make_shared<std::vector<std::uint8_t>>(n, 0);
+}
+
+void Volume::detach() {
+  if (data_.use_count() > 1) data_ = std::make_shared<std::vector<std::uint8_t>>(*data_);
 }
 
 void Volume::setSpacing(const glm::dvec3& s) {
@@ -81,7 +85,7 @@ void Volume::setSpacing(const glm::dvec3& s) {
 }
 
 double Volume::raw(std::size_t idx) const {
-  const std::uint8_t* p = data_.data() + idx * voxelTypeSize(type_);
+  const std::uint8_t* p = data_->data() + idx * voxelTypeSize(type_);
   switch (type_) {
     case VoxelType::U8: return *p;
     case VoxelType::U16: { std::uint16_t x; std::memcpy(&x, p, 2); return x; }
@@ -92,7 +96,8 @@ double Volume::raw(std::size_t idx) const {
 }
 
 void Volume::setRaw(std::size_t idx, double value) {
-  std::uint8_t* p = data_.data() + idx * voxelTypeSize(type_);
+  detach();
+  std::uint8_t* p = data_->data() + idx * voxelTypeSize(type_);
   switch (type_) {
     case VoxelType::U8: *p = static_cast<std::uint8_t>(value); break;
     case VoxelType::U16: { auto x = static_cast<std::uint16_t>(value); std::memcpy(p, &x, 2); break; }

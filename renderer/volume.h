@@ -4,6 +4,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -42,9 +43,14 @@ class Volume {
   const glm::dvec3& spacing() const { return spacing_; }
   void setSpacing(const glm::dvec3& s);  // each component finite and > 0, else Error
 
-  std::uint8_t* bytes() { return data_.data(); }
-  const std::uint8_t* bytes() const { return data_.data(); }
-  std::size_t byteCount() const { return data_.size(); }
+  // The voxels as stored. Copies of a Volume share them until one is written to (the
+  // non-const bytes() and setRaw() detach first), so a level-0 grid can alias the bytes of
+  // the volume it came from instead of holding a second copy (docs/renderer.md, "Storage").
+  std::uint8_t* bytes() { detach(); return data_->data(); }
+  const std::uint8_t* bytes() const { return data_->data(); }
+  std::size_t byteCount() const { return data_ ? data_->size() : 0; }
+  // The shared storage itself, for aliasing without a copy.
+  std::shared_ptr<const std::vector<std::uint8_t>> sharedBytes() const { return data_; }
 
   std::size_t index(std::int64_t i, std::int64_t j, std::int64_t k) const {
     return static_cast<std::size_t>(i + dims_[0] * (j + dims_[1] * k));
@@ -82,7 +88,8 @@ class Volume {
   VoxelType type_ = VoxelType::U8;
   Dims dims_{0, 0, 0};
   glm::dvec3 spacing_{1, 1, 1};
-  std::vector<std::uint8_t> data_;
+  void detach();
+  std::shared_ptr<std::vector<std::uint8_t>> data_ = std::make_shared<std::vector<std::uint8_t>>();
   double lo_ = 0, hi_ = 1, invRange_ = 1;
   bool windowSet_ = false;
   double dataMin_ = 0, dataMax_ = 0;

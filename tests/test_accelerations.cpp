@@ -184,12 +184,13 @@ TEST(EmptySpace, DistanceJumpsChangeNoBitAcrossLargeGaps) {
       for (int j = 0; j < g.ny; ++j)
         for (int i = 0; i < g.nx; ++i) {
           const double d2 = (i - cx) * (i - cx) + (j - cy) * (j - cy) + (k - cz) * (k - cz);
-          g.v[g.index(i, j, k)] = std::max(g.v[g.index(i, j, k)], static_cast<float>(std::exp(-d2 / (r * r))));
+          g.set(i, j, k, std::max(g.at(i, j, k), static_cast<float>(std::exp(-d2 / (r * r)))));
         }
   };
   blob(8, 7, 9, 3);
   blob(54, 40, 45, 4);
   blob(30, 10, 40, 2);
+  g.summarise();
   FastRenderer fr(std::make_shared<Grid>(g));
   fr.setTransferFunction(TransferFunction({{0, 1, 1, 1, 0}, {0.3, 1, 0.8, 0.6, 0}, {0.6, 1, 0.6, 0.3, 0.6}, {1, 1, 1, 1, 1}}));
   const glm::dvec3 half = 0.5 * glm::dvec3(g.nx - 1, g.ny - 1, g.nz - 1) * g.spacing;

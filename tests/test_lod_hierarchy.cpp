@@ -18,13 +18,13 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 std::shared_ptr<Grid> makeGrid(int nx, int ny, int nz, glm::dvec3 spacing = {1, 1, 1}) {
-  auto g = std::make_shared<Grid>();
-  g->nx = nx;
-  g->ny = ny;
-  g->nz = nz;
-  g->spacing = spacing;
-  g->v.assign(static_cast<std::size_t>(nx) * ny * nz, 0.f);
-  return g;
+  return std::make_shared<Grid>(Grid::zeros(nx, ny, nz, spacing));
+}
+
+std::vector<float> values(const Grid& g) {
+  std::vector<float> v(g.voxelCount());
+  for (std::size_t i = 0; i < v.size(); ++i) v[i] = g.value(i);
+  return v;
 }
 
 TEST(LodLevelDims, ShrinkByTheScaleUntilTwoVoxels) {
@@ -68,13 +68,15 @@ TEST(LodLevelDims, BadOptionsAreErrors) {
 
 TEST(LodFilter, ConstantStaysConstant) {
   auto g = makeGrid(37, 22, 9, {1, 2, 0.5});
-  std::fill(g->v.begin(), g->v.end(), 0.37f);
+  for (std::size_t i = 0; i < g->voxelCount(); ++i) g->set(i, 0.37f);
+  g->summarise();
+  const float c = g->value(0);  // 0.37 as a 16-bit code
   LodHierarchy h(g);
   ASSERT_GT(h.levelCount(), 3);
   for (int l = 1; l < h.levelCount(); ++l) {
     const Grid& q = h.grid(l);
     float worst = 0;
-    for (float v : q.v) worst = std::max(worst, std::abs(v - 0.37f));
+    for (float v : values(q)) worst = std::max(worst, std::abs(v - c));
     EXPECT_LT(worst, 2e-6f) << "level " << l;
   }
 }
@@ -99,10 +101,11 @@ TEST(LodFilter, ValuesStayInTheInputRange) {
   auto g = makeGrid(23, 17, 11);
   std::mt19937 rng(7);
   std::uniform_real_distribution<float> u(0.2f, 0.7f);
-  for (auto& v : g->v) v = u(rng);
+  for (std::size_t i = 0; i < g->voxelCount(); ++i) g->set(i, u(rng));
+  g->summarise();
   LodHierarchy h(g);
   for (int l = 1; l < h.levelCount(); ++l)
-    for (float v : h.grid(l).v) {
+    for (float v : values(h.grid(l))) {
       EXPECT_GE(v, 0.2f - 1e-6f);
       EXPECT_LE(v, 0.7f + 1e-6f);
     }
@@ -117,7 +120,8 @@ TEST(LodFilter, HighFrequenciesAreDampedLowOnesPass) {
   const int n = 161;
   auto make = [&](double f) {  // one row along x: only x is resampled
     auto g = makeGrid(n, 1, 1);
-    for (int i = 0; i < n; ++i) g->v[static_cast<std::size_t>(i)] = static_cast<float>(0.5 + 0.4 * std::sin(2 * kPi * f * i));
+    for (int i = 0; i < n; ++i) g->set(static_cast<std::size_t>(i), static_cast<float>(0.5 + 0.4 * std::sin(2 * kPi * f * i)));
+    g->summarise();
     return g;
   };
   // Away from the ends, where clamp-to-edge repeats the end voxel (not an aliasing effect).
@@ -125,7 +129,7 @@ TEST(LodFilter, HighFrequenciesAreDampedLowOnesPass) {
     const double r = (n - 1.0) / (q.nx - 1), margin = 3 * lodSigma(n, q.nx, 0.5) + 1;
     double a = 0;
     for (int i = 0; i < q.nx; ++i)
-      if (i * r >= margin && i * r <= n - 1 - margin) a = std::max(a, std::abs(q.v[static_cast<std::size_t>(i)] - 0.5));
+      if (i * r >= margin && i * r <= n - 1 - margin) a = std::max(a, std::abs(q.value(static_cast<std::size_t>(i)) - 0.5));
     return a / 0.4;
   };
   int checked = 0;
@@ -154,13 +158,14 @@ TEST(LodHierarchy, TinyAndThinVolumesBuild) {
   LodHierarchy two(makeGrid(2, 2, 2));
   EXPECT_EQ(two.levelCount(), 1);
   auto thin = makeGrid(40, 30, 1);
-  for (std::size_t i = 0; i < thin->v.size(); ++i) thin->v[i] = static_cast<float>(i % 7) / 7;
+  for (std::size_t i = 0; i < thin->voxelCount(); ++i) thin->set(i, static_cast<float>(i % 7) / 7);
+  thin->summarise();
   LodHierarchy t(thin);
   ASSERT_GT(t.levelCount(), 5);
   for (int l = 0; l < t.levelCount(); ++l) {
     EXPECT_EQ(t.grid(l).nz, 1);
-    EXPECT_EQ(t.grid(l).v.size(), static_cast<std::size_t>(t.grid(l).nx) * t.grid(l).ny);
-    for (float v : t.grid(l).v) EXPECT_TRUE(std::isfinite(v));
+    EXPECT_EQ(t.grid(l).voxelCount(), static_cast<std::size_t>(t.grid(l).nx) * t.grid(l).ny);
+    for (float v : values(t.grid(l))) EXPECT_TRUE(std::isfinite(v));
   }
   LodHierarchy odd(makeGrid(5, 3, 2));
   EXPECT_GE(odd.levelCount(), 1);
@@ -183,10 +188,10 @@ TEST(LodHierarchy, ProgressIsMonotoneAndEndsAtOne) {
   EXPECT_DOUBLE_EQ(fractions.back(), 1.0);
 }
 
-TEST(LodHierarchy, MemoryWithinThreeTimesTheFloatGrid) {
+TEST(LodHierarchy, MemoryWithinThreeTimesLevelZero) {
   auto g = makeGrid(60, 50, 40);
   LodHierarchy h(g);
-  const std::size_t level0 = g->v.size() * sizeof(float);
+  const std::size_t level0 = g->voxelBytes() + g->bricks.bytes();
   // Levels shrink by 0.8^3 = 0.512 in voxels: all of them add about 1.05 level 0s.
   EXPECT_LT(h.addedGridBytes(), level0 * 11 / 10);
   EXPECT_EQ(h.gridBytes(), level0 + h.addedGridBytes());
@@ -198,7 +203,8 @@ TEST(LodHierarchy, ThreadCountDoesNotChangeTheLevels) {
   auto g = makeGrid(33, 29, 21);
   std::mt19937 rng(3);
   std::uniform_real_distribution<float> u(0, 1);
-  for (auto& v : g->v) v = u(rng);
+  for (std::size_t i = 0; i < g->voxelCount(); ++i) g->set(i, u(rng));
+  g->summarise();
   const int saved = omp_get_max_threads();
   omp_set_num_threads(1);
   LodHierarchy a(g);
@@ -206,7 +212,7 @@ TEST(LodHierarchy, ThreadCountDoesNotChangeTheLevels) {
   LodHierarchy b(g);
   omp_set_num_threads(saved);
   ASSERT_EQ(a.levelCount(), b.levelCount());
-  for (int l = 0; l < a.levelCount(); ++l) EXPECT_EQ(a.grid(l).v, b.grid(l).v) << "level " << l;
+  for (int l = 0; l < a.levelCount(); ++l) EXPECT_EQ(values(a.grid(l)), values(b.grid(l))) << "level " << l;
 }
 
 }  // namespace

@@ -25,9 +25,9 @@ std::shared_ptr<LodHierarchy> hierarchyOf(const Volume& vol) {
 // A slab of constant value: every level holds the same constant, so a ray through it must
 // accumulate the same opacity 1 - (1 - a)^(length / L0) whatever the level's voxel size.
 TEST(LodRenderer, OpacityRefersToTheOriginalL0AtEveryLevel) {
-  auto g = std::make_shared<Grid>();
-  g->nx = g->ny = g->nz = 40;
-  g->v.assign(40 * 40 * 40, 0.5f);
+  auto g = std::make_shared<Grid>(Grid::zeros(40, 40, 40, {1, 1, 1}));
+  for (std::size_t i = 0; i < g->voxelCount(); ++i) g->set(i, 0.5f);
+  g->summarise();
   auto lod = std::make_shared<LodHierarchy>(g);
   ASSERT_GT(lod->levelCount(), 4);
   LodRenderer r(lod);

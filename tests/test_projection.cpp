@@ -39,7 +39,8 @@ bool crossesCell(const Camera& cam, const Grid& g, int i, int j, int k, int x, i
 TEST(Projection, DepthBuffersCoverEveryCrossingRay) {
   Grid g = test::zeroGrid(7, 6, 5, {1.0, 0.7, 1.6});
   // One bright voxel: its 8 cells are non-empty (and boundary cells).
-  g.v[g.index(3, 2, 2)] = 1.f;
+  g.set(3, 2, 2, 1.f);
+  g.summarise();
   auto grid = std::make_shared<Grid>(g);
   FastRenderer fr(grid);
   fr.setTransferFunction(TransferFunction({{0, 1, 1, 1, 0}, {1, 1, 1, 1, 1}}));

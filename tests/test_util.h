@@ -31,14 +31,14 @@ inline ::testing::AssertionResult psnrAtLeast(const Image& img, const Image& ref
 }
 
 // An nx x ny x nz grid of zeros with the given voxel spacing.
-inline Grid zeroGrid(int nx, int ny, int nz, glm::dvec3 spacing) {
-  Grid g;
-  g.nx = nx;
-  g.ny = ny;
-  g.nz = nz;
-  g.spacing = spacing;
-  g.v.assign(static_cast<std::size_t>(nx) * ny * nz, 0.f);
-  return g;
+// 16-bit codes; set() voxels, then summarise() before rendering.
+inline Grid zeroGrid(int nx, int ny, int nz, glm::dvec3 spacing) { return Grid::zeros(nx, ny, nz, spacing); }
+
+// Every voxel's value, x fastest.
+inline std::vector<float> gridValues(const Grid& g) {
+  std::vector<float> v(g.voxelCount());
+  for (std::size_t i = 0; i < v.size(); ++i) v[i] = g.value(i);
+  return v;
 }
 
 inline bool identical(const Image& a, const Image& b) { return a.width == b.width && a.height == b.height && a.rgba == b.rgba; }

@@ -29,7 +29,7 @@ void describeScene(SceneInfo& info, const std::string& spec, const Scene& scene,
   info.nx = static_cast<int>(scene.volume.nx());
   info.ny = static_cast<int>(scene.volume.ny());
   info.nz = static_cast<int>(scene.volume.nz());
-  info.histogram = valueHistogram(grid.v, kHistogramBins);
+  info.histogram = valueHistogram(grid, kHistogramBins);
   info.defaultTf = scene.tf;
   info.defaultTfName = scene.tfSpec;
 }
