@@ -11,7 +11,9 @@
 #include "io/settings_json.h"
 #include "view/scene.h"
 #include "lod/lod_session.h"
+#include "lod/memory_report.h"
 #include "renderer/fast_renderer.h"
+#include "renderer/process_memory.h"
 #include "renderer/reference_renderer.h"
 
 namespace tcvol {
@@ -27,8 +29,9 @@ double msSince(Clock::time_point t0) { return std::chrono::duration<double, std:
 // in) and leaves the first frame's image in `first`. Throws Error for the reference mode or
 // a level the hierarchy does not have.
 std::vector<FrameStats> renderLodFrames(const Volume& vol, const TransferFunction& tf, const Settings& s, int frames,
-                                        double orbitDeg, Image& first) {
+                                        double orbitDeg, Image& first, MemoryReport& memory, double& firstImageMs) {
   if (frames < 1) throw Error("--frames must be at least 1");
+  const auto tStart = Clock::now();
   LodSession session(vol, tf, s);
   if (s.budgetMs <= 0 && s.level >= session.hierarchy().levelCount())
     throw Error("--level " + std::to_string(s.level) + ": this volume has levels 0.." +
@@ -48,21 +51,44 @@ std::vector<FrameStats> renderLodFrames(const Volume& vol, const TransferFunctio
       st = session.renderer().render(lf, img);
     }
     stats.push_back(st);
-    if (f == 0) first = img;
+    if (f == 0) {
+      first = img;
+      firstImageMs = msSince(tStart);
+    }
   }
+  memory = memoryReport(vol, session.renderer());
   return stats;
+}
+
+nlohmann::json memoryJson(const MemoryReport& m) {
+  nlohmann::json j;
+  for (const auto& e : m.entries) j["structures"][e.name] = e.bytes;
+  j["total_bytes"] = m.total();
+  j["bytes_per_voxel"] = m.perVoxel();
+  j["level0_shares_volume"] = m.level0Shared;
+  j["rss_bytes"] = residentBytes();
+  j["peak_rss_bytes"] = peakResidentBytes();
+  return j;
 }
 
 int runRender(const SceneOptions& opt, Settings s, int frames, double orbitDeg, const std::string& png,
               const std::string& pfm, const std::string& statsPath) {
   if (frames < 1) throw Error("--frames must be at least 1");
+  const auto tStart = Clock::now();
   Scene scene = loadScene(opt);
+  const double readMs = msSince(tStart);
+  MemoryReport memory;
+  double firstImageMs = 0;
   std::unique_ptr<FastRenderer> fast;
   std::unique_ptr<ReferenceRenderer> ref;
   std::vector<FrameStats> stats;
   Image first, img;
   const bool lod = s.level > 0 || s.budgetMs > 0;  // through the LOD hierarchy (lod/lod_session.h)
-  if (lod) stats = renderLodFrames(scene.volume, scene.tf, s, frames, orbitDeg, first);
+  if (lod) {
+    const auto t = Clock::now();
+    stats = renderLodFrames(scene.volume, scene.tf, s, frames, orbitDeg, first, memory, firstImageMs);
+    firstImageMs += msSince(tStart) - msSince(t);  // from the command's start
+  }
   else if (s.mode == RenderMode::Reference) ref = std::make_unique<ReferenceRenderer>(scene.volume);
   else {
     fast = std::make_unique<FastRenderer>(std::make_shared<Grid>(normalisedGrid(scene.volume)));
@@ -75,7 +101,22 @@ int runRender(const SceneOptions& opt, Settings s, int frames, double orbitDeg, 
     FrameStats st = ref ? ref->render(fs, cam, scene.tf, img) : fast->render(fs, cam, img);
     if (fast) st.boundaryCells = fast->boundaryCells().cellCount;
     stats.push_back(st);
-    if (f == 0) first = img;
+    if (f == 0) {
+      first = img;
+      firstImageMs = msSince(tStart);
+    }
+  }
+  if (fast) {
+    const FastRenderer::Memory fm = fast->memory();
+    memory.voxelCount = scene.volume.voxelCount();
+    memory.level0Shared = fm.voxelsShared;
+    memory.entries = {{"volume (as read)", scene.volume.byteCount()},
+                      {"level 0 codes", fm.voxelsShared ? 0 : fm.voxels},
+                      {"brick ranges", fm.bricks},
+                      {"boundary cells", fm.boundaryCells},
+                      {"empty distances", fm.emptyDistance},
+                      {"TF tables", fm.tfTable},
+                      {"depth buffers and scratch", fm.depthBuffers}};
   }
   std::vector<double> ms;
   for (auto& st : stats) ms.push_back(st.ms);
@@ -93,6 +134,9 @@ int runRender(const SceneOptions& opt, Settings s, int frames, double orbitDeg, 
     j["settings"]["frames"] = frames;
     j["settings"]["orbit_deg"] = orbitDeg;
     j["median_ms"] = median;
+    j["read_ms"] = readMs;
+    j["first_image_ms"] = firstImageMs;
+    if (!ref) j["memory"] = memoryJson(memory);
     j["frames"] = nlohmann::json::array();
     for (auto& st : stats) j["frames"].push_back(frameJson(st));
     std::string tmp = statsPath + ".tcvol-tmp";

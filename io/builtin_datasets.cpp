@@ -1,6 +1,9 @@
 #include "io/builtin_datasets.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 namespace tcvol {
 namespace {
@@ -66,9 +69,65 @@ Volume makeSpheres() {
   return vol;
 }
 
+// A small deterministic hash of a voxel's coordinates: noise in [-1, 1].
+inline double hashNoise(std::uint32_t i, std::uint32_t j, std::uint32_t k) {
+  std::uint32_t h = i * 73856093u ^ j * 19349663u ^ k * 83492791u;
+  h ^= h >> 13;
+  h *= 0x5bd1e995u;
+  h ^= h >> 15;
+  return (h & 0xffff) / 32767.5 - 1.0;
+}
+
 }  // namespace
 
-std::vector<std::string> builtinNames() { return {"efield", "marschner-lobb", "spheres"}; }
+Volume makePhantom(int n) {
+  if (n < 16 || n > 2048) throw Error("builtin:phantom:N needs N in 16..2048, got " + std::to_string(n));
+  Volume vol(VoxelType::U8, {n, n, n});
+  std::uint8_t* out = vol.bytes();
+  const double h = (n - 1) * 0.5;
+  // Head: an ellipsoid (semi-axes in units of h), scalp, skull, tissue with a folded
+  // pattern, two ventricles; thin vessels of 1.5 voxels radius along the axes at any n.
+  const double ax = 0.80, ay = 0.92, az = 0.85;
+  const double vesselR = 1.5 / h;  // in units of h
+  struct Tube { int axis; double a, b; };  // the two other coordinates, in units of h
+  const Tube tubes[] = {{0, 0.10, 0.05}, {0, -0.30, 0.20}, {1, 0.25, -0.15}, {1, -0.20, 0.30}, {2, 0.05, -0.35}, {2, 0.35, 0.10}};
+#pragma omp parallel for schedule(dynamic, 4) collapse(2)
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j) {
+      std::uint8_t* row = out + (static_cast<std::size_t>(k) * n + j) * n;
+      const double y = (j - h) / h, z = (k - h) / h;
+      const double yz = (y / ay) * (y / ay) + (z / az) * (z / az);
+      if (yz >= 1) {
+        std::memset(row, 0, static_cast<std::size_t>(n));
+        continue;
+      }
+      for (int i = 0; i < n; ++i) {
+        const double x = (i - h) / h;
+        const double r = std::sqrt((x / ax) * (x / ax) + yz);  // 1 on the head's surface
+        double v = 0;
+        if (r < 1) {
+          if (r > 0.97) v = 70;         // scalp
+          else if (r > 0.90) v = 230;   // skull
+          else {
+            v = 95 + 22 * std::sin(9 * x) * std::sin(11 * y) * std::sin(10 * z);  // tissue folds
+            const double vl = ((x - 0.15) / 0.10) * ((x - 0.15) / 0.10) + (y / 0.25) * (y / 0.25) + (z / 0.15) * (z / 0.15);
+            const double vr = ((x + 0.15) / 0.10) * ((x + 0.15) / 0.10) + (y / 0.25) * (y / 0.25) + (z / 0.15) * (z / 0.15);
+            if (vl < 1 || vr < 1) v = 20;  // ventricles
+            for (const Tube& t : tubes) {
+              const double p = t.axis == 0 ? y : x, q = t.axis == 2 ? y : z;
+              const double d = std::sqrt((p - t.a) * (p - t.a) + (q - t.b) * (q - t.b));
+              if (d < vesselR) v = 200;  // vessels
+            }
+          }
+          v += 3 * hashNoise(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j), static_cast<std::uint32_t>(k));
+        }
+        row[i] = static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0, 255.0)));
+      }
+    }
+  return vol;
+}
+
+std::vector<std::string> builtinNames() { return {"efield", "marschner-lobb", "spheres", "phantom"}; }
 
 bool isBuiltin(const std::string& spec) { return spec.rfind("builtin:", 0) == 0; }
 
@@ -77,7 +136,13 @@ Volume makeBuiltin(const std::string& name) {
   if (name == "efield") v = makeEfield();
   else if (name == "marschner-lobb") v = makeMarschnerLobb();
   else if (name == "spheres") v = makeSpheres();
-  else throw Error("unknown built-in dataset '" + name + "' (known: efield, marschner-lobb, spheres)");
+  else if (name == "phantom") v = makePhantom(128);
+  else if (name.rfind("phantom:", 0) == 0) {
+    const std::string num = name.substr(8);
+    if (num.empty() || num.size() > 5 || num.find_first_not_of("0123456789") != std::string::npos)
+      throw Error("builtin:phantom:N needs a whole number N in 16..2048, got '" + num + "'");
+    v = makePhantom(std::stoi(num));
+  } else throw Error("unknown built-in dataset '" + name + "' (known: efield, marschner-lobb, spheres, phantom, phantom:N)");
   v.updateStatistics();
   return v;
 }

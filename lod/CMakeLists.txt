@@ -4,6 +4,7 @@ add_library(tcvol_lod STATIC
   lod_hierarchy.cpp
   lod_renderer.cpp
   lod_session.cpp
+  memory_report.cpp
   quality_front.cpp
   time_critical_controller.cpp)
 tcvol_layer_headers(tcvol_lod lod)

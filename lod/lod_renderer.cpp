@@ -197,15 +197,26 @@ FrameStats LodRenderer::renderPiece(const LodFrame& f, const Camera& full, Piece
   return st;
 }
 
-std::size_t LodRenderer::memoryBytes() const {
-  std::size_t b = lod_->gridBytes();
+FastRenderer::Memory LodRenderer::levelMemory() const {
+  FastRenderer::Memory sum;
   for (auto& r : renderers_) {
     const FastRenderer::Memory m = r->memory();
-    b += m.total() - m.voxels - m.bricks;  // the voxels and bricks are in gridBytes()
+    sum.voxels += m.voxels;
+    sum.bricks += m.bricks;
+    sum.boundaryCells += m.boundaryCells;
+    sum.emptyDistance += m.emptyDistance;
+    sum.tfTable += m.tfTable;
+    sum.depthBuffers += m.depthBuffers;
   }
-  b += (small_.rgba.size() + rowDepth_.zn.size() * 2) * sizeof(float);
-  for (const PieceState& p : pieces_) b += p.depth.zn.size() * 2 * sizeof(float);
+  return sum;
+}
+
+std::size_t LodRenderer::scratchBytes() const {
+  std::size_t b = (small_.rgba.capacity() + rowDepth_.zn.capacity() + rowDepth_.zf.capacity()) * sizeof(float);
+  for (const PieceState& p : pieces_) b += (p.depth.zn.capacity() + p.depth.zf.capacity()) * sizeof(float);
   return b;
 }
+
+std::size_t LodRenderer::memoryBytes() const { return levelMemory().total() + scratchBytes(); }
 
 }  // namespace tcvol

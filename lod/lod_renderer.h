@@ -64,6 +64,10 @@ class LodRenderer {
   // Bytes held: every level's voxel codes and brick ranges, each level's per-TF structures
   // (boundary cells, empty distances, TF table) and depth buffers, and the scratch images.
   std::size_t memoryBytes() const;
+  // The same by structure: every level's renderer's bytes summed field by field, and the
+  // scratch images and depth buffers of downsampled frames and pieces.
+  FastRenderer::Memory levelMemory() const;
+  std::size_t scratchBytes() const;
 
  private:
   // A frame being rendered in pieces: its settings, how much of its projection is done, and

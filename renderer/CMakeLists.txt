@@ -8,6 +8,7 @@ add_library(tcvol_renderer STATIC
   grid.cpp
   image.cpp
   metrics.cpp
+  process_memory.cpp
   projection.cpp
   reference_renderer.cpp
   settings.cpp

@@ -139,7 +139,8 @@ BoundaryCells buildWith(const Grid& g, const T* codes, const OpacityBins& bins) 
             const int start = i;
             while (i < cx && f[i]) ++i;
             if (i > start) {
-              out.push_back({start, j, k, i - start});
+              out.push_back({static_cast<std::uint16_t>(start), static_cast<std::uint16_t>(j), static_cast<std::uint16_t>(k),
+                             static_cast<std::uint16_t>(i - start)});
               boundary += static_cast<std::uint64_t>(i - start);
             }
           }

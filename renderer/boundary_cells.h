@@ -15,10 +15,12 @@
 
 namespace tcvol {
 
-// A run of `count` boundary cells (i0 .. i0 + count - 1, j, k) along x.
+// A run of `count` boundary cells (i0 .. i0 + count - 1, j, k) along x: 8 bytes (grids have
+// at most kMaxCells cells per axis; the fast renderer refuses larger ones).
 struct CellRun {
-  std::int32_t i0, j, k, count;
+  std::uint16_t i0, j, k, count;
 };
+constexpr int kMaxCells = 65535;
 
 struct BoundaryCells {
   // Empty-space skipping works on blocks of kBlockCells^3 cells: a block is non-empty when

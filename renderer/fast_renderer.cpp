@@ -19,6 +19,8 @@ int resolveThreads(int requested) { return requested > 0 ? requested : std::max(
 
 FastRenderer::FastRenderer(std::shared_ptr<const Grid> grid) : grid_(std::move(grid)) {
   if (!grid_->summarised()) throw Error("internal: a grid whose brick ranges are not current (call Grid::summarise)");
+  if (grid_->cx() > kMaxCells || grid_->cy() > kMaxCells || grid_->cz() > kMaxCells)
+    throw Error("volumes of more than " + std::to_string(kMaxCells + 1) + " voxels along an axis are not supported");
   setTransferFunction(tf_);
 }
 

@@ -145,14 +145,33 @@ template <class T, bool Simd>
 inline void gradBilinear(const Frame& F, const T* v, std::size_t base, const int c[3], int U, int V, float fu, float fv,
                          float* out) {
   alignas(16) float g00[4], g10[4], g01[4], g11[4];
-  int q[3] = {c[0], c[1], c[2]};
-  voxelGrad(F, v, base, q, g00);
-  q[U] += 1;
-  voxelGrad(F, v, base + F.vs[U], q, g10);
-  q[V] += 1;
-  voxelGrad(F, v, base + F.vs[U] + F.vs[V], q, g11);
-  q[U] -= 1;
-  voxelGrad(F, v, base + F.vs[V], q, g01);
+  const std::size_t sU = F.vs[U], sV = F.vs[V];
+  const int A = 3 - U - V;
+  if (c[U] >= 1 && c[U] + 2 <= F.n[U] - 1 && c[V] >= 1 && c[V] + 2 <= F.n[V] - 1 && c[A] >= 1 && c[A] + 1 <= F.n[A] - 1) {
+    // Every corner is interior on every axis: central differences, no border cases. The
+    // differences of integer codes are exact, so this equals voxelGrad() bit for bit.
+    const std::size_t s0 = F.vs[0], s1 = F.vs[1], s2 = F.vs[2];
+    auto corner = [&](std::size_t idx, float* g) {
+      const T* q = v + idx;
+      g[0] = static_cast<float>(static_cast<int>(q[s0]) - static_cast<int>(q[-static_cast<std::ptrdiff_t>(s0)])) * F.gc[0];
+      g[1] = static_cast<float>(static_cast<int>(q[s1]) - static_cast<int>(q[-static_cast<std::ptrdiff_t>(s1)])) * F.gc[1];
+      g[2] = static_cast<float>(static_cast<int>(q[s2]) - static_cast<int>(q[-static_cast<std::ptrdiff_t>(s2)])) * F.gc[2];
+      g[3] = 0;
+    };
+    corner(base, g00);
+    corner(base + sU, g10);
+    corner(base + sV, g01);
+    corner(base + sU + sV, g11);
+  } else {
+    int q[3] = {c[0], c[1], c[2]};
+    voxelGrad(F, v, base, q, g00);
+    q[U] += 1;
+    voxelGrad(F, v, base + sU, q, g10);
+    q[V] += 1;
+    voxelGrad(F, v, base + sU + sV, q, g11);
+    q[U] -= 1;
+    voxelGrad(F, v, base + sV, q, g01);
+  }
   if constexpr (Simd) {
     v4 a00, a10, a01, a11;
     __builtin_memcpy(&a00, g00, 16);

@@ -8,6 +8,7 @@ add_executable(tcvol_tests
   test_budget_bench.cpp
   test_camera.cpp
   test_camera_path.cpp
+  test_compact_storage.cpp
   test_cost_model.cpp
   test_empty_distance.cpp
   test_histogram.cpp

@@ -76,6 +76,7 @@ std::string defaultTransferFunction(const std::string& spec) {
   std::string name = spec.rfind("builtin:", 0) == 0 ? spec.substr(8) : std::filesystem::path(spec).stem().string();
   for (auto& p : TransferFunction::presetNames())
     if (p == name) return p;
+  if (name.rfind("phantom", 0) == 0) return "ct-bone";
   // The MRI heads the project ships with (Colin27 and VolPack's brainsmall).
   for (const char* mri : {"ch2", "brainsmall"})
     if (name.rfind(mri, 0) == 0) return "mri-brain";
