@@ -125,68 +125,75 @@ inline float bilinear(const T* v, std::size_t base, std::size_t su, std::size_t 
   return a + fv * (b - a);
 }
 
-// The contract's gradient at one voxel (docs/rendering-model.md section 3): central
-// differences, one-sided on the border, per world length of v. c: the voxel's coordinates.
+// The contract's gradient at one voxel (docs/rendering-model.md section 3) in difference
+// units: the central difference of the codes, or twice the one-sided difference on the border
+// voxels, so that gradient = units * scale / (2 s_a) everywhere. c: the voxel's coordinates.
 template <class T>
-inline void voxelGrad(const Frame& F, const T* v, std::size_t idx, const int c[3], float* g) {
+inline void voxelGradUnits(const Frame& F, const T* v, std::size_t idx, const int c[3], int* d) {
   for (int a = 0; a < 3; ++a) {
     const std::size_t s = F.vs[a];
-    if (c[a] > 0 && c[a] < F.n[a] - 1) g[a] = (static_cast<float>(v[idx + s]) - static_cast<float>(v[idx - s])) * F.gc[a];
-    else if (c[a] == 0) g[a] = (static_cast<float>(v[idx + s]) - static_cast<float>(v[idx])) * F.g1[a];
-    else g[a] = (static_cast<float>(v[idx]) - static_cast<float>(v[idx - s])) * F.g1[a];
+    const int here = v[idx];
+    if (c[a] > 0 && c[a] < F.n[a] - 1) d[a] = static_cast<int>(v[idx + s]) - static_cast<int>(v[idx - s]);
+    else if (c[a] == 0) d[a] = 2 * (static_cast<int>(v[idx + s]) - here);
+    else d[a] = 2 * (here - static_cast<int>(v[idx - s]));
   }
-  g[3] = 0;
 }
 
 // The gradient interpolated on one voxel layer like bilinear(): corner (base, coordinates c)
-// and its in-plane neighbours along axes U, V with fractions fu, fv. Simd: the same IEEE
-// operations per component with vector extensions, so both give equal results.
+// and its in-plane neighbours along axes U, V with fractions fu, fv; world units. The corner
+// differences are exact integers; they are interpolated as floats and scaled once. Simd: the
+// same IEEE operations per component with vector extensions, so both give equal results.
 template <class T, bool Simd>
 inline void gradBilinear(const Frame& F, const T* v, std::size_t base, const int c[3], int U, int V, float fu, float fv,
                          float* out) {
-  alignas(16) float g00[4], g10[4], g01[4], g11[4];
+  alignas(16) int d00[4] = {0, 0, 0, 0}, d10[4] = {0, 0, 0, 0}, d01[4] = {0, 0, 0, 0}, d11[4] = {0, 0, 0, 0};
   const std::size_t sU = F.vs[U], sV = F.vs[V];
   const int A = 3 - U - V;
   if (c[U] >= 1 && c[U] + 2 <= F.n[U] - 1 && c[V] >= 1 && c[V] + 2 <= F.n[V] - 1 && c[A] >= 1 && c[A] + 1 <= F.n[A] - 1) {
-    // Every corner is interior on every axis: central differences, no border cases. The
-    // differences of integer codes are exact, so this equals voxelGrad() bit for bit.
-    const std::size_t s0 = F.vs[0], s1 = F.vs[1], s2 = F.vs[2];
-    auto corner = [&](std::size_t idx, float* g) {
+    // Every corner is interior on every axis: central differences only.
+    const std::ptrdiff_t s0 = static_cast<std::ptrdiff_t>(F.vs[0]), s1 = static_cast<std::ptrdiff_t>(F.vs[1]),
+                         s2 = static_cast<std::ptrdiff_t>(F.vs[2]);
+    auto corner = [&](std::size_t idx, int* d) {
       const T* q = v + idx;
-      g[0] = static_cast<float>(static_cast<int>(q[s0]) - static_cast<int>(q[-static_cast<std::ptrdiff_t>(s0)])) * F.gc[0];
-      g[1] = static_cast<float>(static_cast<int>(q[s1]) - static_cast<int>(q[-static_cast<std::ptrdiff_t>(s1)])) * F.gc[1];
-      g[2] = static_cast<float>(static_cast<int>(q[s2]) - static_cast<int>(q[-static_cast<std::ptrdiff_t>(s2)])) * F.gc[2];
-      g[3] = 0;
+      d[0] = static_cast<int>(q[s0]) - static_cast<int>(q[-s0]);
+      d[1] = static_cast<int>(q[s1]) - static_cast<int>(q[-s1]);
+      d[2] = static_cast<int>(q[s2]) - static_cast<int>(q[-s2]);
     };
-    corner(base, g00);
-    corner(base + sU, g10);
-    corner(base + sV, g01);
-    corner(base + sU + sV, g11);
+    corner(base, d00);
+    corner(base + sU, d10);
+    corner(base + sV, d01);
+    corner(base + sU + sV, d11);
   } else {
     int q[3] = {c[0], c[1], c[2]};
-    voxelGrad(F, v, base, q, g00);
+    voxelGradUnits(F, v, base, q, d00);
     q[U] += 1;
-    voxelGrad(F, v, base + sU, q, g10);
+    voxelGradUnits(F, v, base + sU, q, d10);
     q[V] += 1;
-    voxelGrad(F, v, base + sU + sV, q, g11);
+    voxelGradUnits(F, v, base + sU + sV, q, d11);
     q[U] -= 1;
-    voxelGrad(F, v, base + sV, q, g01);
+    voxelGradUnits(F, v, base + sV, q, d01);
   }
   if constexpr (Simd) {
-    v4 a00, a10, a01, a11;
-    __builtin_memcpy(&a00, g00, 16);
-    __builtin_memcpy(&a10, g10, 16);
-    __builtin_memcpy(&a01, g01, 16);
-    __builtin_memcpy(&a11, g11, 16);
+    typedef int i4 __attribute__((vector_size(16)));
+    i4 i00, i10, i01, i11;
+    __builtin_memcpy(&i00, d00, 16);
+    __builtin_memcpy(&i10, d10, 16);
+    __builtin_memcpy(&i01, d01, 16);
+    __builtin_memcpy(&i11, d11, 16);
+    const v4 a00 = __builtin_convertvector(i00, v4), a10 = __builtin_convertvector(i10, v4);
+    const v4 a01 = __builtin_convertvector(i01, v4), a11 = __builtin_convertvector(i11, v4);
     const v4 a = a00 + fu * (a10 - a00);
     const v4 b = a01 + fu * (a11 - a01);
-    const v4 r = a + fv * (b - a);
+    const v4 k = {F.gc[0], F.gc[1], F.gc[2], 0.f};
+    const v4 r = (a + fv * (b - a)) * k;
     __builtin_memcpy(out, &r, 16);
   } else {
     for (int k = 0; k < 4; ++k) {
-      const float a = g00[k] + fu * (g10[k] - g00[k]);
-      const float b = g01[k] + fu * (g11[k] - g01[k]);
-      out[k] = a + fv * (b - a);
+      const float g00 = static_cast<float>(d00[k]), g10 = static_cast<float>(d10[k]);
+      const float g01 = static_cast<float>(d01[k]), g11 = static_cast<float>(d11[k]);
+      const float a = g00 + fu * (g10 - g00);
+      const float b = g01 + fu * (g11 - g01);
+      out[k] = (a + fv * (b - a)) * (k < 3 ? F.gc[k] : 0.f);
     }
   }
 }
@@ -365,9 +372,6 @@ void castOptimal(const Frame& F, const glm::dvec3& o, double tLo, double tHi, Ac
     }
     const float fr = static_cast<float>(r) * invM;
     const long nextLayer = n - r + m;
-    // Whether this interval's two layer samples are at hand: the one it starts from (taken,
-    // not skipped) and the next one, inside the ray.
-    const bool bracketed = leftN == n - r && nextLayer <= n1;
     auto ensureRight = [&] {
       if (rightN == nextLayer) return;
       // The next layer sample, at its own in-plane position.
@@ -380,20 +384,17 @@ void castOptimal(const Frame& F, const glm::dvec3& o, double tLo, double tHi, Ac
       rightN = nextLayer;
       ++taken;
     };
-    // The gradient between two layers: the lerp of the gradients at the ray's two layer
-    // crossings (docs/renderer.md, "Gradients"); the trilinear gradient where the interval
-    // is not bracketed.
-    auto layerLerpGrad = [&](float* g) {
-      ensureRight();
-      layerGrad(left);
-      layerGrad(right);
-      lerp4<Simd>(left.g, right.g, fr, g);
-    };
-    if (Adaptive && bracketed) {
+    if (Adaptive && leftN == n - r && nextLayer <= n1) {
       ensureRight();
       if (std::abs(right.val - left.val) < dens) {
+        // Adaptive depth: value and gradient are the lerp of the two layer samples.
         const float val = left.val + fr * (right.val - left.val);
-        if (composite<Shade>(F, val, layerLerpGrad, acc)) break;
+        auto grad = [&](float* g) {
+          layerGrad(left);
+          layerGrad(right);
+          lerp4<Simd>(left.g, right.g, fr, g);
+        };
+        if (composite<Shade>(F, val, grad, acc)) break;
         continue;
       }
     }
@@ -404,8 +405,7 @@ void castOptimal(const Frame& F, const glm::dvec3& o, double tLo, double tHi, Ac
     const float s1 = bilinear(v, b0 + vA, vU, vV, fu, fv);
     const float f = up ? fr : 1.f - fr;
     const float val = s0 + f * (s1 - s0);
-    auto grad = [&](float* g) {
-      if (bracketed) return layerLerpGrad(g);
+    auto grad = [&](float* g) {  // trilinear: the two layers' bilinear gradients, lerped
       alignas(16) float g0[4], g1[4];
       int c[3];
       c[A] = static_cast<int>(lower);
