@@ -10,17 +10,33 @@
 #include "io/settings_json.h"
 #include "view/scene.h"
 #include "lod/lod_frames.h"
+#include "renderer/clock.h"
 #include "renderer/frame_renderer.h"
+#include "renderer/process_memory.h"
 #include "renderer/quantile.h"
 
 namespace tcvol {
 
 namespace {
 
+nlohmann::json memoryJson(const MemoryReport& m) {
+  nlohmann::json j;
+  for (const auto& e : m.entries) j["structures"][e.name] = e.bytes;
+  j["total_bytes"] = m.total();
+  j["bytes_per_voxel"] = m.perVoxel();
+  j["level0_shares_volume"] = m.level0Shared;
+  j["rss_bytes"] = residentBytes();
+  j["peak_rss_bytes"] = peakResidentBytes();
+  return j;
+}
+
 int runRender(const SceneOptions& opt, Settings s, int frames, double orbitDeg, const std::string& png,
               const std::string& pfm, const std::string& statsPath) {
   if (frames < 1) throw Error("--frames must be at least 1");
+  const auto tStart = Clock::now();
   Scene scene = loadScene(opt);
+  const double readMs = msSince(tStart);
+  double firstImageMs = 0;
   // --level L > 0 or --budget MS > 0: through the levels of detail, at the fixed level or
   // planned by the controller (lod/lod_frames.h); else the fast renderer or the reference.
   std::unique_ptr<LodSession> session;
@@ -42,7 +58,10 @@ int runRender(const SceneOptions& opt, Settings s, int frames, double orbitDeg, 
     Settings fs = s;
     fs.camera = orbitView(s.camera, orbitDeg, f, 1);
     stats.push_back(renderer->render(fs, img));
-    if (f == 0) first = img;
+    if (f == 0) {
+      first = img;
+      firstImageMs = msSince(tStart);
+    }
   }
   std::vector<double> ms;
   for (auto& st : stats) ms.push_back(st.ms);
@@ -59,6 +78,9 @@ int runRender(const SceneOptions& opt, Settings s, int frames, double orbitDeg, 
     j["settings"]["frames"] = frames;
     j["settings"]["orbit_deg"] = orbitDeg;
     j["median_ms"] = median;
+    j["read_ms"] = readMs;
+    j["first_image_ms"] = firstImageMs;
+    j["memory"] = memoryJson(renderer->memory());
     j["frames"] = nlohmann::json::array();
     for (auto& st : stats) j["frames"].push_back(frameJson(st));
     std::string tmp = statsPath + ".tcvol-tmp";

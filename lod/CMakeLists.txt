@@ -5,6 +5,7 @@ add_library(tcvol_lod STATIC
   lod_hierarchy.cpp
   lod_renderer.cpp
   lod_session.cpp
+  lod_memory_report.cpp
   quality_front.cpp
   time_critical_controller.cpp)
 tcvol_layer_headers(tcvol_lod lod)

@@ -2,6 +2,7 @@
 // Level-of-detail frames through the renderer interface (renderer/frame_renderer.h): with a
 // budget (Settings.budgetMs > 0) the session's controller plans each frame, the camera
 // counting as moving; without one, Settings.level is rendered whole.
+#include "lod/lod_memory_report.h"
 #include "lod/lod_session.h"
 #include "renderer/clock.h"
 #include "renderer/frame_renderer.h"
@@ -13,6 +14,7 @@ class LodFrames final : public FrameRenderer {
   explicit LodFrames(LodSession& session) : session_(session) {}
   // Throws Error for a level the hierarchy does not have or the reference mode.
   FrameStats render(const Settings& s, Image& out) override;
+  MemoryReport memory() const override { return memoryReport(session_.volume(), session_.renderer()); }
 
  private:
   LodSession& session_;

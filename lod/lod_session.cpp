@@ -8,7 +8,8 @@
 namespace tcvol {
 
 LodSession::LodSession(const Volume& vol, const TransferFunction& tf, const Settings& base,
-                       const LodHierarchy::Progress& progress, QualityFront front, ControllerOptions opt) {
+                       const LodHierarchy::Progress& progress, QualityFront front, ControllerOptions opt)
+    : volume_(vol) {
   if (base.mode == RenderMode::Reference) throw Error("level-of-detail rendering runs the fast or brute path, not the reference");
   LodOptions lo;
   lo.scale = base.lodScale;

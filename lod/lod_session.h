@@ -18,6 +18,9 @@ class LodSession {
              QualityFront front = {}, ControllerOptions opt = {});
 
   LodRenderer& renderer() { return *renderer_; }
+  const LodRenderer& renderer() const { return *renderer_; }
+  // The volume the levels came from (a copy that shares its bytes).
+  const Volume& volume() const { return volume_; }
   TimeCriticalController& controller() { return *controller_; }
   const LodHierarchy& hierarchy() const { return *lod_; }
   double buildMs() const { return buildMs_; }
@@ -34,6 +37,7 @@ class LodSession {
   Frame frame(double nowMs, const Settings& s, bool moving, Image& image);
 
  private:
+  Volume volume_;
   std::shared_ptr<LodHierarchy> lod_;
   std::unique_ptr<LodRenderer> renderer_;
   std::unique_ptr<TimeCriticalController> controller_;

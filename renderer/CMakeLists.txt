@@ -9,6 +9,8 @@ add_library(tcvol_renderer STATIC
   grid.cpp
   image.cpp
   metrics.cpp
+  memory_report.cpp
+  process_memory.cpp
   projection.cpp
   quantile.cpp
   reference_renderer.cpp

@@ -6,7 +6,7 @@
 namespace tcvol {
 
 FastFrames::FastFrames(const Volume& vol, const TransferFunction& tf)
-    : fast_(std::make_shared<Grid>(normalisedGrid(vol))), halfExtent_(vol.halfExtent()) {
+    : fast_(std::make_shared<Grid>(normalisedGrid(vol))), halfExtent_(vol.halfExtent()), vol_(&vol) {
   fast_.setTransferFunction(tf);
 }
 
@@ -19,8 +19,23 @@ FrameStats FastFrames::render(const Settings& s, Image& out) {
   return st;
 }
 
+MemoryReport FastFrames::memory() const {
+  if (vol_) return memoryReport(*vol_, fast_);
+  Volume none;
+  MemoryReport m = memoryReport(none, fast_);
+  m.voxelCount = fast_.grid().voxelCount();
+  return m;
+}
+
 ReferenceFrames::ReferenceFrames(const Volume& vol, const TransferFunction& tf)
-    : ref_(vol), tf_(tf), halfExtent_(vol.halfExtent()) {}
+    : vol_(vol), ref_(vol), tf_(tf), halfExtent_(vol.halfExtent()) {}
+
+MemoryReport ReferenceFrames::memory() const {
+  MemoryReport m;
+  m.voxelCount = vol_.voxelCount();
+  m.entries = {{"volume (as read)", vol_.byteCount()}, {"reference values (double)", vol_.voxelCount() * sizeof(double)}};
+  return m;
+}
 
 FrameStats ReferenceFrames::render(const Settings& s, Image& out) {
   return ref_.render(s, Camera::make(s.camera, halfExtent_, s.width, s.height), tf_, out);
