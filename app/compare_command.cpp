@@ -11,6 +11,9 @@ namespace {
 int runCompare(const std::string& test, const std::string& ref, const std::string& diffPng) {
   Image a = readPfm(test), b = readPfm(ref);
   ImageError e = compareImages(a, b);
+  if (e.nonFinite > 0)
+    throw Error(std::to_string(e.nonFinite) + " NaN or Inf channel value(s) in '" + test + "' or '" + ref +
+                "': the images cannot be compared");
   std::printf("rmse %.6g psnr %.3f dB max %.6g\n", e.rmse, e.psnr, e.maxAbs);
   if (!diffPng.empty()) writeImageAtomically(diffImage(a, b), diffPng, false);
   return 0;

@@ -5,6 +5,7 @@
 #include <map>
 #include <sstream>
 
+#include "renderer/input_file.h"
 #include "renderer/transfer_function.h"
 
 namespace tcvol {
@@ -35,14 +36,14 @@ void addSettingsOptions(CLI::App& app, Settings& s, std::string& sizeText, std::
   app.add_option("--azimuth", s.camera.azimuth, "azimuth (degrees)");
   app.add_option("--elevation", s.camera.elevation, "elevation (degrees)");
   app.add_option("--roll", s.camera.roll, "roll (degrees)");
-  app.add_option("--zoom", s.camera.zoom, "zoom (1: the whole box fits)")->check(CLI::PositiveNumber);
+  app.add_option("--zoom", s.camera.zoom, "zoom (1: the whole box fits), [0.001, 1000]");
   app.add_option("--pan-x", s.camera.panX, "pan right (pixels)");
   app.add_option("--pan-y", s.camera.panY, "pan down (pixels)");
   app.add_flag("--shading", s.shading, "Phong head-light shading (the contract, section 3)");
   app.add_option("--mode", modeText, "fast | brute | reference")->default_str("fast");
-  app.add_option("--step", s.step, "sample step in units of L0 (fast: 0.4, reference: 1/16)")->check(CLI::NonNegativeNumber);
-  app.add_option("--ert", s.ert, "early ray termination opacity, (0, 1]")->check(CLI::Range(1e-6, 1.0));
-  app.add_option("--threads", s.threads, "threads (0: every core)")->check(CLI::Range(0, 1024));
+  app.add_option("--step", s.step, "sample step in units of L0 (fast: 0.4, reference: 1/16)");
+  app.add_option("--ert", s.ert, "early ray termination opacity, (0, 1]");
+  app.add_option("--threads", s.threads, "threads (0: every core)")->check(CLI::Range(0, kMaxThreads));
   app.add_option("--optimal-interpolation", s.optimalInterpolation, "samples on voxel layers (bilinear there), true|false");
   app.add_option("--adaptive-depth", s.adaptiveDepth, "lerp between layer samples that differ little, true|false");
   app.add_option("--density-threshold", s.densityThreshold, "adaptive depth sampling threshold")->check(CLI::Range(0.0, 1.0));
@@ -52,8 +53,8 @@ void addSettingsOptions(CLI::App& app, Settings& s, std::string& sizeText, std::
   app.add_option("--simd", s.simd, "vector-extension interpolation of value and gradient, true|false");
   app.add_option("--schedule", s.schedule, "traversal schedule: balanced|dynamic")
       ->transform(CLI::CheckedTransformer(std::map<std::string, Schedule>{{"balanced", Schedule::Balanced}, {"dynamic", Schedule::Dynamic}}));
-  app.add_option("--level", s.level, "level of detail (0: full resolution)")->check(CLI::NonNegativeNumber);
-  app.add_option("--budget", s.budgetMs, "frame budget in ms (0: none)")->check(CLI::NonNegativeNumber);
+  app.add_option("--level", s.level, "level of detail (0: full resolution)")->check(CLI::Range(0, 64));
+  app.add_option("--budget", s.budgetMs, "frame budget in ms (0: none)");
   app.add_option("--lod-scale", s.lodScale, "per-axis resolution ratio between LOD levels")->check(CLI::Range(0.05, 0.95));
 }
 
@@ -68,8 +69,25 @@ void applySettingsText(Settings& s, const std::string& sizeText, const std::stri
     s.height = h;
   }
   if (!modeText.empty()) s.mode = parseRenderMode(modeText.c_str());
+  // CLI11's range checks let NaN through (every comparison with it is false): each number
+  // is checked here, and numbers in messages are short (renderer/input_file.h).
   for (double a : {s.camera.azimuth, s.camera.elevation, s.camera.roll, s.camera.panX, s.camera.panY})
-    if (!std::isfinite(a)) throw Error("camera angles and pan must be finite");
+    if (!std::isfinite(a) || std::abs(a) > kMaxCameraValue)
+      throw Error("camera angles and pan must be finite and within +-" + shortNumber(kMaxCameraValue));
+  if (!(s.camera.zoom >= kMinZoom && s.camera.zoom <= kMaxZoom))
+    throw Error("--zoom must lie in [" + shortNumber(kMinZoom) + ", " + shortNumber(kMaxZoom) + "], got " + shortNumber(s.camera.zoom));
+  auto inRange = [](const char* flag, double v, double lo, double hi) {
+    if (!(v >= lo && v <= hi))
+      throw Error(std::string(flag) + " must lie in [" + shortNumber(lo) + ", " + shortNumber(hi) + "], got " + shortNumber(v));
+  };
+  inRange("--step", s.step, 0, 100);
+  inRange("--ert", s.ert, 1e-6, 1);
+  inRange("--density-threshold", s.densityThreshold, 0, 1);
+  inRange("--color-threshold", s.colorThreshold, 0, 1);
+  inRange("--budget", s.budgetMs, 0, 1e6);
+  inRange("--lod-scale", s.lodScale, 0.05, 0.95);
+  inRange("--eye-separation", s.eyeSeparation, -90, 90);
+  inRange("--threads", s.threads, 0, kMaxThreads);
 }
 
 std::string defaultTransferFunction(const std::string& spec) {

@@ -19,8 +19,9 @@ struct SceneOptions {
 };
 
 void addSceneOptions(CLI::App& app, SceneOptions& scene, bool volumeRequired);
+constexpr int kMaxThreads = 256;  // --threads: more only costs memory (per-thread buffers)
 // Registers --size, --azimuth ... --threads and the acceleration flags. `sizeText` receives
-// --size WxH, applied by applySettingsText().
+// --size WxH, applied by applySettingsText(), which also checks every number (finite, in range).
 void addSettingsOptions(CLI::App& app, Settings& s, std::string& sizeText, std::string& modeText);
 void applySettingsText(Settings& s, const std::string& sizeText, const std::string& modeText);
 

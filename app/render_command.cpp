@@ -1,5 +1,6 @@
 // tcvol render: one image or an orbit of frames, PNG / PFM / stats JSON.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <memory>
@@ -9,6 +10,8 @@
 #include "app/commands.h"
 #include "app/scene.h"
 #include "lod/lod_session.h"
+#include "renderer/atomic_file.h"
+#include "renderer/memory_budget.h"
 #include "renderer/fast_renderer.h"
 #include "renderer/reference_renderer.h"
 
@@ -62,6 +65,12 @@ namespace {
 int runRender(const SceneOptions& opt, Settings s, int frames, double orbitDeg, const std::string& png,
               const std::string& pfm, const std::string& statsPath) {
   if (frames < 1) throw Error("--frames must be at least 1");
+  if (!std::isfinite(orbitDeg) || std::abs(orbitDeg) > 360) throw Error("--orbit must be a finite number of degrees within +-360");
+  for (const std::string* p : {&png, &pfm, &statsPath})  // before the work, not after it
+    if (!p->empty()) checkWritable(*p);
+  const int threads = resolveThreads(s.threads);
+  requireMemory(plannedFrameBytes(s.width, s.height, threads),
+                "a " + std::to_string(s.width) + "x" + std::to_string(s.height) + " frame on " + std::to_string(threads) + " threads");
   Scene scene = loadScene(opt);
   std::unique_ptr<FastRenderer> fast;
   std::unique_ptr<ReferenceRenderer> ref;
@@ -88,8 +97,11 @@ int runRender(const SceneOptions& opt, Settings s, int frames, double orbitDeg, 
   std::sort(ms.begin(), ms.end());
   const double median = ms.size() % 2 ? ms[ms.size() / 2] : 0.5 * (ms[ms.size() / 2 - 1] + ms[ms.size() / 2]);
 
-  if (!png.empty()) writeImageAtomically(first, png, false);
-  if (!pfm.empty()) writeImageAtomically(first, pfm, true);
+  // All outputs or none (renderer/atomic_file.h): each is written to its temporary, then
+  // they are renamed together.
+  OutputSet out;
+  if (!png.empty()) out.add(png, encodePng(first));
+  if (!pfm.empty()) out.add(pfm, encodePfm(first));
   if (!statsPath.empty()) {
     nlohmann::json j;
     j["volume"] = scene.volumeSpec;
@@ -101,14 +113,10 @@ int runRender(const SceneOptions& opt, Settings s, int frames, double orbitDeg, 
     j["median_ms"] = median;
     j["frames"] = nlohmann::json::array();
     for (auto& st : stats) j["frames"].push_back(frameJson(st));
-    std::string tmp = statsPath + ".tcvol-tmp";
-    {
-      std::ofstream out(tmp);
-      out << j.dump(2) << '\n';
-      if (!out) throw Error("cannot write stats '" + statsPath + "'");
-    }
-    std::rename(tmp.c_str(), statsPath.c_str());
+    // A file name that is not UTF-8 is written with U+FFFD in its place.
+    out.add(statsPath, j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + '\n');
   }
+  out.commit();
   std::printf("rendered %d frame(s) of %s at %dx%d (%s): median %.2f ms\n", frames, scene.volumeSpec.c_str(), s.width,
               s.height, renderModeName(s.mode), median);
   if (!png.empty()) std::printf("image: %s\n", png.c_str());

@@ -28,19 +28,8 @@ Scene loadScene(const SceneOptions& opt) {
 }
 
 void writeImageAtomically(const Image& img, const std::string& path, bool pfm) {
-  namespace fs = std::filesystem;
-  fs::path target(path);
-  fs::path tmp = target;
-  tmp += ".tcvol-tmp";
-  try {
-    if (pfm) writePfm(img, tmp.string());
-    else writePng(img, tmp.string());
-    fs::rename(tmp, target);
-  } catch (const std::exception&) {
-    std::error_code ec;
-    fs::remove(tmp, ec);
-    throw Error("cannot write '" + path + "'");
-  }
+  if (pfm) writePfm(img, path);  // both all-or-nothing (renderer/atomic_file.h)
+  else writePng(img, path);
 }
 
 }  // namespace tcvol

@@ -7,6 +7,12 @@
 
 namespace tcvol {
 
+TrackerPose sanitized(const TrackerPose& p) {
+  auto bound = [](double v, double lim) { return std::isfinite(v) ? std::clamp(v, -lim, lim) : 0.0; };
+  return {bound(p.x, 1), bound(p.y, 1), bound(p.z, 1), bound(p.yaw, kMaxCameraValue), bound(p.pitch, kMaxCameraValue),
+          bound(p.roll, kMaxCameraValue)};
+}
+
 namespace {
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 // Element (row, col) of a column-major glm matrix.

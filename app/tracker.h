@@ -21,6 +21,10 @@ struct TrackerPose {
   double yaw = 0, pitch = 0, roll = 0;   // degrees
 };
 
+// The pose with x, y, z clamped to [-1, 1] and angles to +-kMaxCameraValue; a non-finite
+// value becomes 0 (whatever the input did, the pose stays drawable and renderable).
+TrackerPose sanitized(const TrackerPose& pose);
+
 // Rotation Ry(a) Rx(b) Rz(c), angles in degrees, and back (b in [-90, 90]; at b = +-90
 // only a + c or a - c is defined: c is set to `cHint` and a absorbs the rest).
 glm::dmat3 rotationYXZ(double a, double b, double c);

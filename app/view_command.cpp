@@ -3,6 +3,7 @@
 
 #include "app/commands.h"
 #include "app/view_options.h"
+#include "renderer/atomic_file.h"
 
 namespace tcvol {
 
@@ -28,7 +29,7 @@ Command addViewCommand(CLI::App& app) {
   view->add_option("--stereo", st->stereo, "off | anaglyph | side-by-side")->check(CLI::IsMember({"off", "anaglyph", "side-by-side"}));
   view->add_option("--eye-separation", st->view.settings.eyeSeparation, "stereo eye separation (degrees of azimuth)");
   view->add_flag("--headless", st->view.headless, "render offscreen with OSMesa (no display)");
-  view->add_option("--frames", st->view.frames, "run N frames then exit (0: until closed)")->check(CLI::Range(0, 10000000));
+  view->add_option("--frames", st->view.frames, "run N frames then exit (0: until closed)")->check(CLI::Range(0, 1000000));
   view->add_option("--screenshot", st->view.screenshot, "write a PNG of the window after the last frame");
   view->add_option("--events", st->view.events, "scripted input file (docs/viewer.md)");
   view->add_option("--state", st->view.state, "write the final UI state as JSON");
@@ -50,6 +51,8 @@ Command addViewCommand(CLI::App& app) {
             if (view->get_option("--budget")->count() == 0) s.budgetMs = 33;
             s.stereo = parseStereoMode(st->stereo.c_str());
             if (!viewerMain()) throw Error("this tcvol was built without the viewer (TCVOL_BUILD_UI=OFF)");
+            for (const std::string* p : {&v.screenshot, &v.state, &v.record})  // before the session
+              if (!p->empty()) checkWritable(*p);
             return viewerMain()(v);
           }};
 }

@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
 
 #include "renderer/error.h"
+#include "renderer/input_file.h"
 
 namespace tcvol {
 
@@ -16,7 +18,7 @@ int keyCode(const std::string& nameIn) {
   // GLFW 3 key codes (glfw3.h); ui/ static_asserts a few against the header.
   if (n.size() == 1 && n[0] >= 'a' && n[0] <= 'z') return 65 + (n[0] - 'a');
   if (n.size() == 1 && n[0] >= '0' && n[0] <= '9') return 48 + (n[0] - '0');
-  if (n.size() >= 2 && n[0] == 'f' && std::all_of(n.begin() + 1, n.end(), ::isdigit)) {
+  if (n.size() >= 2 && n.size() <= 3 && n[0] == 'f' && std::all_of(n.begin() + 1, n.end(), ::isdigit)) {
     int k = std::stoi(n.substr(1));
     if (k >= 1 && k <= 12) return 289 + k;
   }
@@ -31,6 +33,9 @@ int keyCode(const std::string& nameIn) {
 }
 
 namespace {
+
+constexpr double kMaxValue = 1e6;  // positions, fractions, sizes
+constexpr double kMaxWheel = 100;  // wheel notches in one event
 
 struct LineReader {
   std::istringstream in;
@@ -53,15 +58,19 @@ struct LineReader {
     return w;
   }
   double number(const char* what) { return toNumber(word(what), what); }
+  // A finite number within +-kMaxValue (NaN, Inf and absurd values stop at the boundary).
   double toNumber(const std::string& w, const char* what) const {
+    double v = 0;
     try {
       std::size_t used = 0;
-      double v = std::stod(w, &used);
+      v = std::stod(w, &used);
       if (used != w.size()) throw std::invalid_argument(w);
-      return v;
     } catch (const std::exception&) {
-      fail(std::string("expected ") + what + ", got '" + w + "'");
+      fail(std::string("expected ") + what + ", got '" + escapeForMessage(w) + "'");
     }
+    if (!std::isfinite(v) || std::abs(v) > kMaxValue)
+      fail(std::string(what) + " must be a finite number within +-" + shortNumber(kMaxValue) + ", got '" + escapeForMessage(w) + "'");
+    return v;
   }
   int button() {
     std::string w;
@@ -88,7 +97,7 @@ struct LineReader {
   }
   void end() {
     std::string extra;
-    if (in >> extra) fail("unexpected '" + extra + "'");
+    if (in >> extra) fail("unexpected '" + escapeForMessage(extra) + "'");
   }
 };
 
@@ -97,7 +106,7 @@ struct LineReader {
 ViewScript ViewScript::parse(std::istream& input, const std::string& source) {
   ViewScript script;
   std::string text;
-  for (int lineNo = 1; std::getline(input, text); ++lineNo) {
+  for (int lineNo = 1; getLineLimited(input, text, source, lineNo); ++lineNo) {
     // '#' starts a comment unless inside a quoted string.
     bool quoted = false;
     for (std::size_t i = 0; i < text.size(); ++i) {
@@ -111,7 +120,8 @@ ViewScript ViewScript::parse(std::istream& input, const std::string& source) {
     std::string first;
     if (!r.peekWord(first)) continue;
     const double f = r.number("a frame number");
-    if (f < 0 || f > 1e7 || f != static_cast<int>(f)) r.fail("the frame must be an integer >= 0");
+    if (!(f >= 0 && f <= kMaxFrame) || f != std::floor(f))
+      r.fail("the frame must be an integer in [0, " + std::to_string(kMaxFrame) + "], got " + shortNumber(f));
     const int frame = static_cast<int>(f);
     const std::string action = r.word("an action");
     auto add = [&](int at, ViewEvent::Kind kind) -> ViewEvent& {
@@ -164,6 +174,8 @@ ViewScript ViewScript::parse(std::istream& input, const std::string& source) {
       e.wheelY = r.number("DY");
       std::string w;
       if (r.peekWord(w)) e.wheelX = r.number("DX");
+      if (std::abs(e.wheelY) > kMaxWheel || std::abs(e.wheelX) > kMaxWheel)
+        r.fail("wheel DY DX must lie within +-" + shortNumber(kMaxWheel));
     } else if (action == "key") {
       std::string name = r.word("a key name");
       int mods = 0;
@@ -173,11 +185,11 @@ ViewScript ViewScript::parse(std::istream& input, const std::string& source) {
         if (mod == "shift") mods |= 1;
         else if (mod == "ctrl") mods |= 2;
         else if (mod == "alt") mods |= 4;
-        else r.fail("unknown modifier '" + mod + "' (shift, ctrl, alt)");
+        else r.fail("unknown modifier '" + escapeForMessage(mod) + "' (shift, ctrl, alt)");
         name = name.substr(plus + 1);
       }
       const int k = keyCode(name);
-      if (k < 0) r.fail("unknown key '" + name + "'");
+      if (k < 0) r.fail("unknown key '" + escapeForMessage(name) + "'");
       ViewEvent& down = add(frame, ViewEvent::Kind::KeyDown);
       down.key = k;
       down.mods = mods;
@@ -199,7 +211,7 @@ ViewScript ViewScript::parse(std::istream& input, const std::string& source) {
     } else if (action == "quit") {
       add(frame, ViewEvent::Kind::Quit);
     } else {
-      r.fail("unknown action '" + action + "' (move down up click dclick drag wheel key type screenshot quit resize)");
+      r.fail("unknown action '" + escapeForMessage(action) + "' (move down up click dclick drag wheel key type screenshot quit resize)");
     }
     r.end();
   }
@@ -209,6 +221,7 @@ ViewScript ViewScript::parse(std::istream& input, const std::string& source) {
 }
 
 ViewScript ViewScript::load(const std::string& path) {
+  requireRegularFile(path, "events file");
   std::ifstream in(path);
   if (!in) throw Error("cannot open events file '" + path + "'");
   return parse(in, path);

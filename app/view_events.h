@@ -39,6 +39,9 @@ struct ViewEvent {
   int line = 0;                 // in the events file, for messages
 };
 
+// The last frame an events file may name (a script of 10^6 frames runs for hours).
+constexpr int kMaxFrame = 1000000;
+
 struct ViewScript {
   std::vector<ViewEvent> events;  // sorted by frame, file order within a frame
 

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "renderer/atomic_file.h"
 #include "renderer/error.h"
 
 namespace tcvol::bench {
@@ -83,11 +84,8 @@ std::optional<Image> ReferenceCache::load(const ReferenceKey& k) const {
 void ReferenceCache::store(const ReferenceKey& k, const Image& img) const {
   fs::create_directories(dir_);
   const std::string p = path(k);
-  const std::string tmp = p + ".tcvol-tmp";
-  writePfm(img, tmp);
-  fs::rename(tmp, p);
-  std::ofstream txt(fs::path(p).replace_extension(".txt"));
-  txt << keyText(k);
+  writePfm(img, p);  // all or nothing (renderer/atomic_file.h)
+  writeFileAtomically(fs::path(p).replace_extension(".txt").string(), keyText(k));
 }
 
 Image ReferenceCache::getOrRender(const ReferenceKey& k, const std::function<Image()>& render) {

@@ -11,6 +11,7 @@
 
 #include "bench/orbit.h"
 #include "bench/pareto.h"
+#include "renderer/atomic_file.h"
 #include "renderer/error.h"
 #include "renderer/settings.h"
 
@@ -35,13 +36,7 @@ std::string sizeName(int w, int h) { return std::to_string(w) + "x" + std::to_st
 
 void writeAtomically(const std::string& path, const std::string& text) {
   fs::create_directories(fs::path(path).parent_path());
-  const std::string tmp = path + ".tcvol-tmp";
-  {
-    std::ofstream out(tmp);
-    out << text;
-    if (!out) throw Error("cannot write '" + path + "'");
-  }
-  fs::rename(tmp, path);
+  writeFileAtomically(path, text);
 }
 
 // Groups in first-appearance order.

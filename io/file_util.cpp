@@ -1,11 +1,16 @@
 #include "io/file_util.h"
 
+#include <fcntl.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <bit>
 #include <cerrno>
 #include <cstring>
+#include <vector>
+
+#include <zlib.h>
 
 #include "renderer/error.h"
 
@@ -21,6 +26,10 @@ void requireReadableFile(const std::string& path) {
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0) throwCannotOpen(path, errno);
   if (S_ISDIR(st.st_mode)) throwCannotOpen(path, EISDIR);
+  // A FIFO blocks in open(), a device such as /dev/zero never ends: only regular files.
+  if (S_ISFIFO(st.st_mode)) throw Error("cannot open '" + path + "': it is a FIFO, not a regular file");
+  if (!S_ISREG(st.st_mode)) throw Error("cannot open '" + path + "': it is a device or socket, not a regular file");
+  if (::access(path.c_str(), R_OK) != 0) throwCannotOpen(path, errno);  // "Permission denied", not "corrupt"
 }
 
 FilePtr openForReading(const std::string& path) {
@@ -41,6 +50,46 @@ std::uint64_t fileSize(const std::string& path) {
   if (::stat(path.c_str(), &st) != 0) throwCannotOpen(path, errno);
   if (S_ISDIR(st.st_mode)) throwCannotOpen(path, EISDIR);
   return static_cast<std::uint64_t>(st.st_size);
+}
+
+std::uint64_t gzipLength(const std::string& path, std::uint64_t offset, std::uint64_t limit, const std::string& what) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throwCannotOpen(path, errno);
+  if (::lseek(fd, static_cast<off_t>(offset), SEEK_SET) < 0) {
+    ::close(fd);
+    throw Error(what + "cannot seek to the data at byte " + std::to_string(offset));
+  }
+  gzFile gz = ::gzdopen(fd, "rb");
+  if (!gz) {
+    ::close(fd);
+    throw Error(what + "out of memory");
+  }
+  std::vector<char> buf(1 << 16);
+  std::uint64_t total = 0;
+  std::string problem;
+  for (;;) {
+    const int n = ::gzread(gz, buf.data(), static_cast<unsigned>(buf.size()));
+    if (n == 0 && total == 0 && ::gzdirect(gz)) break;
+    if (::gzdirect(gz)) {
+      problem = "the data is not gzip-compressed (its encoding says gzip)";
+      break;
+    }
+    if (n < 0) {
+      int err = 0;
+      const char* msg = ::gzerror(gz, &err);
+      problem = std::string("corrupt gzip data (zlib: ") + (msg ? msg : "error") + ")";
+      break;
+    }
+    if (n == 0) break;
+    total += static_cast<std::uint64_t>(n);
+    if (total > limit) {
+      problem = "the gzip data decompresses to more than " + std::to_string(limit) + " bytes";
+      break;
+    }
+  }
+  ::gzclose(gz);  // closes fd
+  if (!problem.empty()) throw Error(what + problem);
+  return total;
 }
 
 void swapBytes(void* data, std::size_t count, std::size_t elementSize) {

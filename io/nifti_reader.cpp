@@ -10,6 +10,8 @@
 
 #include "io/file_util.h"
 #include "io/format_readers.h"
+#include "renderer/input_file.h"
+#include "renderer/memory_budget.h"
 
 namespace tcvol {
 namespace {
@@ -43,6 +45,7 @@ VoxelType checkDatatype(int datatype, const std::string& what) {
 // short read or a zlib error is visible.
 Volume readNifti(const std::string& path) {
   io_detail::requireReadableFile(path);
+  nifti_set_debug_level(0);  // niftilib's "** ERROR" prints: the one-line message says it
   const std::string what = "cannot read NIfTI '" + path + "': ";
   {
     std::string lower = path;
@@ -64,6 +67,11 @@ Volume readNifti(const std::string& path) {
     if (!hdr) throw Error(what + "not a readable NIfTI-1 header (truncated, corrupt or not NIfTI)");
     if (hdr->sizeof_hdr != 348 || std::memcmp(hdr->magic, "n+1", 4) != 0)
       throw Error(what + "not a single-file NIfTI-1 image (header size 348 and magic 'n+1' expected)");
+    // A single file keeps its data after the 348-byte header and the 4-byte extension flag;
+    // niftilib would read a smaller vox_offset from byte 348 and shift every voxel.
+    if (!(hdr->vox_offset >= 352) || !(hdr->vox_offset <= 1e15) || hdr->vox_offset != std::floor(hdr->vox_offset))
+      throw Error(what + "vox_offset " + shortNumber(hdr->vox_offset) +
+                  " is not a whole number >= 352 (a single-file NIfTI-1 image keeps its data after byte 352)");
     checkDatatype(hdr->datatype, what);
     const int ndim = hdr->dim[0];
     if (ndim < 3 || ndim > 7)
@@ -106,6 +114,17 @@ Volume readNifti(const std::string& path) {
     throw Error(what + "inconsistent voxel count in the header");
 
   const bool compressed = nim->iname && nifti_is_gzfile(nim->iname);
+  if (compressed) {  // the size is known only after decompressing: bounded before allocating
+    const std::uint64_t most = io_detail::gzipMaxLength(io_detail::fileSize(nim->iname));
+    if (static_cast<std::uint64_t>(nim->iname_offset) + bytes > most)
+      throw Error(what + "the header says " + std::to_string(bytes) + " bytes of data, more than a " +
+                  std::to_string(io_detail::fileSize(nim->iname)) + "-byte gzip file can hold");
+    try {
+      requireMemory(bytes, "the NIfTI data");
+    } catch (const Error& e) {
+      throw Error(what + e.what());
+    }
+  }
   if (nim->iname && !compressed) {  // uncompressed: the data must lie inside the file
     std::uint64_t have = io_detail::fileSize(nim->iname);
     if (nim->iname_offset < 0 || have < static_cast<std::uint64_t>(nim->iname_offset) + bytes)

@@ -2,15 +2,21 @@
 // encoding teem reads (raw, gzip, ...), either endianness (teem swaps to native).
 #include <teem/nrrd.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cfloat>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <memory>
+#include <sstream>
 
 #include "io/file_util.h"
 #include "io/format_readers.h"
 #include "io/teem_util.h"
+#include "renderer/input_file.h"
+#include "renderer/memory_budget.h"
 
 namespace tcvol {
 namespace {
@@ -81,10 +87,102 @@ double axisSpacing(const Nrrd* n, unsigned axis) {
   return std::isfinite(spacing) && spacing > 0 ? spacing : 1.0;
 }
 
+// What teem is not asked about: read before teem parses the header, so that a line without
+// end, an absurd size or the start of the data are known first.
+struct HeaderScan {
+  std::uint64_t dataOffset = 0;  // attached data: the byte after the blank line
+  bool attached = false;
+};
+
+constexpr std::size_t kMaxHeaderLine = 4096, kMaxHeaderBytes = 1 << 20;
+
+HeaderScan scanHeader(const std::string& path, const std::string& what) {
+  io_detail::FilePtr f = io_detail::openForReading(path);
+  HeaderScan scan;
+  std::string line;
+  std::uint64_t pos = 0;
+  for (int lineNo = 1;; ++lineNo) {
+    line.clear();
+    int c = 0;
+    while ((c = std::fgetc(f.get())) != EOF && c != '\n') {
+      if (line.size() >= kMaxHeaderLine)
+        throw Error(what + "header line " + std::to_string(lineNo) + " is longer than " + std::to_string(kMaxHeaderLine) + " bytes");
+      line.push_back(static_cast<char>(c));
+    }
+    pos += line.size() + (c == '\n' ? 1 : 0);
+    if (pos > kMaxHeaderBytes) throw Error(what + "the header is longer than 1 MiB");
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (lineNo == 1 && line.rfind("NRRD", 0) != 0) throw Error(what + "not a NRRD file (no 'NRRD000X' magic)");
+    if (line.empty()) {
+      if (c == '\n') {
+        scan.attached = true;
+        scan.dataOffset = pos;
+      }
+      break;
+    }
+    if (line.rfind("sizes:", 0) == 0) {
+      std::istringstream in(line.substr(6));
+      for (std::string w; in >> w;) {
+        const bool digits = w.size() <= 18 && std::all_of(w.begin(), w.end(), [](unsigned char ch) { return std::isdigit(ch); });
+        if (!digits || std::stoll(w) < 1)
+          throw Error(what + "sizes: '" + escapeForMessage(w) + "' is not a whole number from 1 to 10^18");
+      }
+    }
+    if (c == EOF) break;
+  }
+  return scan;
+}
+
+// The data's promise checked against the files before teem allocates anything for it: raw
+// data must be in the file; gzip data must be gzip and decompress to enough bytes.
+void checkDataSize(const Nrrd* hdr, const NrrdIoState* nio, const HeaderScan& scan, const std::string& path,
+                   const std::string& what) {
+  const std::uint64_t need = static_cast<std::uint64_t>(nrrdElementNumber(hdr)) * nrrdElementSize(hdr);
+  try {
+    requireMemory(need, "the NRRD data");
+  } catch (const Error& e) {
+    throw Error(what + e.what());
+  }
+  std::string dataFile;
+  std::uint64_t offset = 0;
+  if (nio->dataFNArr && nio->dataFNArr->len == 1 && nio->dataFN && nio->dataFN[0]) {
+    dataFile = nio->dataFN[0];
+    // Relative to the header's folder, as teem reads it.
+    const std::filesystem::path df(dataFile);
+    if (df.is_relative()) dataFile = (std::filesystem::path(path).parent_path() / df).string();
+  } else if (nio->dataFNArr && nio->dataFNArr->len == 0 && scan.attached) {
+    dataFile = path;
+    offset = scan.dataOffset;
+  } else {
+    return;  // several data files or a file list: teem checks them as it reads
+  }
+  if (dataFile != path) {
+    io_detail::requireReadableFile(dataFile);
+  }
+  if (nio->lineSkip != 0 || nio->byteSkip < 0) return;  // skips teem applies itself
+  const std::string enc = nio->encoding && nio->encoding->name ? nio->encoding->name : "";
+  const std::uint64_t size = io_detail::fileSize(dataFile);
+  if (enc == "raw") {
+    const std::uint64_t have = size > offset + nio->byteSkip ? size - offset - nio->byteSkip : 0;
+    if (have < need)
+      throw Error(what + "the header needs " + std::to_string(need) + " bytes of raw data, the file holds " + std::to_string(have));
+  } else if (enc == "gzip") {
+    if (nio->byteSkip != 0) return;
+    const std::uint64_t compressed = size > offset ? size - offset : 0;
+    if (need > io_detail::gzipMaxLength(compressed))
+      throw Error(what + "the header needs " + std::to_string(need) + " bytes, more than " + std::to_string(compressed) +
+                  " bytes of gzip data can hold");
+    const std::uint64_t have = io_detail::gzipLength(dataFile, offset, need + (1u << 20), what);
+    if (have < need)
+      throw Error(what + "the gzip data holds " + std::to_string(have) + " bytes, the header needs " + std::to_string(need));
+  }
+}
+
 }  // namespace
 
 Volume readNrrd(const std::string& path) {
   io_detail::requireReadableFile(path);
+  nrrdStateVerboseIO = 0;  // teem's own prints ("file not at EOF"): none on the terminal
   const std::string what = "cannot read NRRD '" + path + "': ";
 
   // Pass 1: the header only (teem allocates nothing for the data), so that dims and type are
@@ -94,9 +192,11 @@ Volume readNrrd(const std::string& path) {
     NioPtr nio(nrrdIoStateNew());
     NrrdPtr hdr(nrrdNew());
     if (!nio || !hdr) throw Error(what + "out of memory");
+    const HeaderScan scan = scanHeader(path, what);
     nio->skipData = AIR_TRUE;
     if (nrrdLoad(hdr.get(), path.c_str(), nio.get())) throw Error(what + io_detail::takeNrrdError());
     layout = checkLayout(hdr.get(), path);
+    checkDataSize(hdr.get(), nio.get(), scan, path, what);
   }
 
   // Pass 2: the data.

@@ -18,8 +18,9 @@ struct CameraPath {
   // Throws Error naming `source` and the line for a malformed line.
   static CameraPath parse(std::istream& in, const std::string& source);
   static CameraPath load(const std::string& path);
-  // Writes through a temporary file, so a failure leaves no partial path.
+  // All or nothing (renderer/atomic_file.h): a failure leaves no partial path.
   void save(const std::string& path, const std::string& comment = "") const;
+  std::string text(const std::string& comment = "") const;  // the file's contents
   // An orbit of `frames` frames, `degrees` of azimuth in all, from `start`.
   static CameraPath orbit(const CameraParams& start, int frames, double degrees);
   // A file, or a name in assets/paths ("orbit", "orbit.path", "sixdof.path").

@@ -8,6 +8,23 @@
 
 namespace tcvol {
 
+namespace {
+double bounded(double v, double lo, double hi, double fallback) { return std::isfinite(v) ? std::clamp(v, lo, hi) : fallback; }
+}  // namespace
+
+double sanitizedZoom(double zoom) { return bounded(zoom, kMinZoom, kMaxZoom, 1); }
+
+CameraParams sanitized(const CameraParams& p) {
+  CameraParams q;
+  q.azimuth = bounded(p.azimuth, -kMaxCameraValue, kMaxCameraValue, 0);
+  q.elevation = bounded(p.elevation, -kMaxCameraValue, kMaxCameraValue, 0);
+  q.roll = bounded(p.roll, -kMaxCameraValue, kMaxCameraValue, 0);
+  q.zoom = sanitizedZoom(p.zoom);
+  q.panX = bounded(p.panX, -kMaxCameraValue, kMaxCameraValue, 0);
+  q.panY = bounded(p.panY, -kMaxCameraValue, kMaxCameraValue, 0);
+  return q;
+}
+
 Camera Camera::make(const CameraParams& p, const glm::dvec3& halfExtent, int width, int height) {
   constexpr double kDeg = 3.14159265358979323846 / 180.0;
   const double th = p.azimuth * kDeg, ph = p.elevation * kDeg, ps = p.roll * kDeg;

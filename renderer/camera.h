@@ -12,6 +12,14 @@ struct CameraParams {
   double panX = 0, panY = 0;  // pixels: the image of the volume moves right / down
 };
 
+// What a camera may be asked for (flags, camera paths, the viewer's input): zoom in
+// [kMinZoom, kMaxZoom], angles (degrees) and pan (pixels) within +-kMaxCameraValue.
+constexpr double kMinZoom = 1e-3, kMaxZoom = 1e3, kMaxCameraValue = 1e6;
+// Keeps a pose well defined whatever the input did to it: a non-finite value becomes the
+// default's (std::clamp would pass NaN on), a finite one is clamped to the bounds above.
+CameraParams sanitized(const CameraParams& p);
+double sanitizedZoom(double zoom);
+
 struct Camera {
   int width = 0, height = 0;
   glm::dvec3 d{0, 0, 1};  // toward the eye

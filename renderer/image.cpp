@@ -5,26 +5,36 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
+#include <iomanip>
+#include <cerrno>
 #include <memory>
 
 #include <stb_image.h>
 #include <stb_image_write.h>
 
+#include "renderer/atomic_file.h"
 #include "renderer/error.h"
+#include "renderer/input_file.h"
 
 namespace tcvol {
 
-void writePng(const Image& img, const std::string& path) {
+std::string encodePng(const Image& img) {
   std::vector<std::uint8_t> rgb(static_cast<std::size_t>(img.width) * img.height * 3);
   for (std::size_t i = 0, n = rgb.size() / 3; i < n; ++i)
     for (int c = 0; c < 3; ++c) {
       float x = std::clamp(img.rgba[i * 4 + c], 0.f, 1.f);
       rgb[i * 3 + c] = static_cast<std::uint8_t>(std::lround(255.f * x));
     }
-  if (!stbi_write_png(path.c_str(), img.width, img.height, 3, rgb.data(), img.width * 3))
-    throw Error("cannot write PNG '" + path + "'");
+  std::string bytes;
+  auto append = [](void* ctx, void* data, int n) { static_cast<std::string*>(ctx)->append(static_cast<const char*>(data), n); };
+  if (!stbi_write_png_to_func(append, &bytes, img.width, img.height, 3, rgb.data(), img.width * 3))
+    throw Error("cannot encode a " + std::to_string(img.width) + "x" + std::to_string(img.height) + " PNG");
+  return bytes;
 }
+
+void writePng(const Image& img, const std::string& path) { writeFileAtomically(path, encodePng(img)); }
 
 Image readPng(const std::string& path) {
   int w = 0, h = 0, n = 0;
@@ -35,30 +45,40 @@ Image readPng(const std::string& path) {
   return img;
 }
 
-void writePfm(const Image& img, const std::string& path) {
-  std::ofstream f(path, std::ios::binary);
-  if (!f) throw Error("cannot write PFM '" + path + "'");
-  f << "PF\n" << img.width << ' ' << img.height << "\n-1.0\n";
+std::string encodePfm(const Image& img) {
+  std::string bytes = "PF\n" + std::to_string(img.width) + ' ' + std::to_string(img.height) + "\n-1.0\n";
+  const std::size_t header = bytes.size(), rowBytes = static_cast<std::size_t>(img.width) * 3 * sizeof(float);
+  bytes.resize(header + rowBytes * img.height);
   std::vector<float> row(static_cast<std::size_t>(img.width) * 3);
   for (int y = img.height - 1; y >= 0; --y) {
     for (int x = 0; x < img.width; ++x)
       for (int c = 0; c < 3; ++c) row[x * 3 + c] = img.pixel(x, y)[c];
-    f.write(reinterpret_cast<const char*>(row.data()), static_cast<std::streamsize>(row.size() * sizeof(float)));
+    std::memcpy(&bytes[header + rowBytes * (img.height - 1 - y)], row.data(), rowBytes);
   }
-  if (!f) throw Error("cannot write PFM '" + path + "'");
+  return bytes;
 }
 
+void writePfm(const Image& img, const std::string& path) { writeFileAtomically(path, encodePfm(img)); }
+
 Image readPfm(const std::string& path) {
+  requireRegularFile(path, "PFM");
   std::ifstream f(path, std::ios::binary);
-  if (!f) throw Error("cannot open PFM '" + path + "'");
+  if (!f) throw Error("cannot open PFM '" + path + "': " + std::strerror(errno));
   std::string magic;
   int w = 0, h = 0;
   double scale = 0;
-  f >> magic >> w >> h >> scale;
+  f >> std::setw(3) >> magic >> w >> h >> scale;
   f.get();
-  if (!f || (magic != "PF" && magic != "Pf") || w <= 0 || h <= 0 || w > 65536 || h > 65536 || scale == 0)
+  if (!f || (magic != "PF" && magic != "Pf") || w <= 0 || h <= 0 || w > 65536 || h > 65536 || scale == 0 ||
+      !std::isfinite(scale))
     throw Error("'" + path + "' is not a PFM image");
   const int ch = magic == "PF" ? 3 : 1;
+  // The data the header promises must be in the file before anything is allocated for it.
+  const std::uint64_t need = static_cast<std::uint64_t>(w) * h * ch * sizeof(float);
+  const std::uint64_t have = std::filesystem::file_size(path) - static_cast<std::uint64_t>(f.tellg());
+  if (have < need)
+    throw Error("PFM '" + path + "' is truncated: " + std::to_string(w) + "x" + std::to_string(h) + " needs " +
+                std::to_string(need) + " bytes of data, the file has " + std::to_string(have));
   Image img(w, h);
   std::vector<float> row(static_cast<std::size_t>(w) * ch);
   for (int y = h - 1; y >= 0; --y) {

@@ -15,11 +15,14 @@ struct Image {
   const float* pixel(int x, int y) const { return &rgba[(static_cast<std::size_t>(y) * width + x) * 4]; }
 };
 
-// 8-bit PNG of round(255 clamp(C)), no gamma (stb_image_write). Alpha dropped.
+// 8-bit PNG of round(255 clamp(C)), no gamma (stb_image_write). Alpha dropped. The write*
+// functions write all or nothing (renderer/atomic_file.h); encode* give the file's bytes.
+std::string encodePng(const Image& img);
 void writePng(const Image& img, const std::string& path);
 // An 8-bit PNG back as c / 255 (stb_image); alpha 1 where the file has none. Throws Error.
 Image readPng(const std::string& path);
 // Portable float map (colour "PF", little endian, bottom row first as the format says).
+std::string encodePfm(const Image& img);
 void writePfm(const Image& img, const std::string& path);
 Image readPfm(const std::string& path);
 // Side by side / red-cyan compositions for stereo and for test diffs.

@@ -8,6 +8,8 @@
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
+#include "renderer/parallel_guard.h"
+
 namespace tcvol {
 namespace {
 
@@ -134,16 +136,19 @@ void projectBoundaryCells(const BoundaryCells& cells, const ProjectionTemplate& 
     }
   }
   std::vector<DepthBuffers> partial(threads - 1);
+  ParallelGuard guard;  // a failed allocation of a partial buffer: an Error after the region
 #pragma omp parallel for num_threads(threads) schedule(static, 1)
-  for (int part = 0; part < threads; ++part) {
-    float *zn = depth.zn.data(), *zf = depth.zf.data();
-    if (part > 0) {
-      partial[part - 1].reset(W, H);
-      zn = partial[part - 1].zn.data();
-      zf = partial[part - 1].zf.data();
-    }
-    projectRange(cells, bounds[part], bounds[part + 1], tpl, zn, zf, W, H);
-  }
+  for (int part = 0; part < threads; ++part)
+    guard.run([&] {
+      float *zn = depth.zn.data(), *zf = depth.zf.data();
+      if (part > 0) {
+        partial[part - 1].reset(W, H);
+        zn = partial[part - 1].zn.data();
+        zf = partial[part - 1].zf.data();
+      }
+      projectRange(cells, bounds[part], bounds[part + 1], tpl, zn, zf, W, H);
+    });
+  guard.rethrow();
   // Merge once, by min / max, in bands of pixels.
   const std::int64_t total = static_cast<std::int64_t>(W) * H;
 #pragma omp parallel for num_threads(threads) schedule(static)

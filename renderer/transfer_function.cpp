@@ -6,7 +6,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "renderer/atomic_file.h"
 #include "renderer/error.h"
+#include "renderer/input_file.h"
 
 namespace tcvol {
 
@@ -24,8 +26,9 @@ TransferFunction TransferFunction::parse(std::istream& in, const std::string& so
   std::vector<TfPoint> pts;
   std::string line;
   int lineNo = 0;
-  while (std::getline(in, line)) {
+  while (getLineLimited(in, line, source, lineNo + 1)) {
     ++lineNo;
+    if (pts.size() >= 65536) throw Error(source + ":" + std::to_string(lineNo) + ": more than 65536 control points");
     if (auto h = line.find('#'); h != std::string::npos) line.erase(h);
     std::istringstream ls(line);
     TfPoint p;
@@ -49,6 +52,7 @@ TransferFunction TransferFunction::parse(std::istream& in, const std::string& so
 }
 
 TransferFunction TransferFunction::load(const std::string& path) {
+  requireRegularFile(path, "transfer function");
   std::ifstream f(path);
   if (!f) throw Error("cannot open transfer function '" + path + "'");
   return parse(f, path);
@@ -78,11 +82,10 @@ TransferFunction TransferFunction::fromSpec(const std::string& spec) {
 }
 
 void TransferFunction::save(const std::string& path) const {
-  std::ofstream f(path);
-  if (!f) throw Error("cannot write transfer function '" + path + "'");
+  std::ostringstream f;
   f << "# tcvol transfer function: v r g b a\n";
   for (auto& p : points_) f << p.v << ' ' << p.r << ' ' << p.g << ' ' << p.b << ' ' << p.a << '\n';
-  if (!f) throw Error("cannot write transfer function '" + path + "'");
+  writeFileAtomically(path, f.str());
 }
 
 std::array<double, 4> TransferFunction::eval(double v) const {

@@ -36,7 +36,7 @@ bool drawPad(TrackerPose& pose) {
       changed = true;
     }
   }
-  if (ImGui::IsItemHovered() && io.MouseWheel != 0) {
+  if (ImGui::IsItemHovered() && io.MouseWheel != 0 && std::isfinite(io.MouseWheel)) {
     pose.z = std::clamp(pose.z + 0.05 * io.MouseWheel, -1.0, 1.0);
     changed = true;
   }

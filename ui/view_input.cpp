@@ -19,7 +19,7 @@ bool HandleViewInput(ViewInputState& st, CameraParams& base, const TrackerPose& 
     }
     for (int b = 0; b < 3; ++b)
       if (ImGui::IsMouseClicked(b)) st.dragButton = b;
-    if (io.MouseWheel != 0) {
+    if (io.MouseWheel != 0 && std::isfinite(io.MouseWheel)) {
       base.zoom = std::clamp(base.zoom * std::pow(1.1, io.MouseWheel), 0.05, 50.0);
       changed = true;
     }

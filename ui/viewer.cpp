@@ -13,6 +13,7 @@
 #include <imgui_impl_opengl3.h>
 
 #include "app/scene.h"
+#include "renderer/atomic_file.h"
 #include "renderer/image.h"
 #include "ui/offscreen_context.h"
 #include "ui/script_player.h"
@@ -85,18 +86,32 @@ struct Session {
   }
   bool done(int f) const { return app.quitRequested() || (frames > 0 && f >= frames); }
 
+  // The last frame: the frame count's end or a scripted quit.
   void endFrame(int f, std::vector<std::string>& shots, int w, int h) {
     std::string key = app.takeScreenshotRequest();
     if (!key.empty()) shots.push_back(key);
-    if (frames > 0 && f + 1 == frames && !opt.screenshot.empty()) shots.push_back(opt.screenshot);
     for (auto& s : shots) writeScreenshot(s, w, h);
+    const bool last = (frames > 0 && f + 1 == frames) || app.quitRequested();
+    if (last && !opt.screenshot.empty() && !screenshotTaken) {
+      outputs.add(opt.screenshot, encodePng(readFramebuffer(w, h)));
+      screenshotTaken = true;
+    }
   }
+  // The promised outputs (--screenshot, --record, --state) are written together, all or
+  // none (renderer/atomic_file.h).
   void finish(int framesRun) {
-    app.finish();
-    if (opt.state.empty()) return;
-    app.settle();  // a window run does not wait for its frames: an open may still be running
-    app.writeState(opt.state, framesRun);
+    if (!opt.record.empty()) outputs.add(opt.record, app.recordedText());
+    if (!opt.state.empty()) {
+      app.settle();  // a window run does not wait for its frames: an open may still be running
+      outputs.add(opt.state, app.stateText(framesRun));
+    }
+    outputs.commit();
+    if (screenshotTaken) std::printf("screenshot: %s\n", opt.screenshot.c_str());
+    if (!opt.record.empty()) std::printf("camera path: %s (%zu frames)\n", opt.record.c_str(), app.recordedFrames());
   }
+
+  OutputSet outputs;
+  bool screenshotTaken = false;
 };
 
 int runHeadless(const ViewOptions& opt) {
@@ -132,6 +147,9 @@ int runHeadless(const ViewOptions& opt) {
         glClearColor(0.f, 0.f, 0.f, 1.f);
         glClear(GL_COLOR_BUFFER_BIT);
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+        // No swap ends an offscreen frame: without this Mesa keeps every frame's commands
+        // queued (about 130 KB a frame at 320x240, README.md "Reliability").
+        glFinish();
         s.endFrame(f, shots, w, h);
       }
       s.finish(f);

@@ -14,6 +14,7 @@
 #include "app/commands.h"
 #include "app/scene.h"
 #include "app/view_events.h"
+#include "renderer/atomic_file.h"
 #include "ui/help_panel.h"
 
 namespace tcvol::ui {
@@ -200,6 +201,8 @@ void ViewerApp::updatePath() {
 // the job, or, when nothing changed, until the worker has refined as far as it goes, so
 // that a scripted screenshot of a still view shows the full-quality image.
 void ViewerApp::submit(bool sync, bool interacting) {
+  settings_.camera = sanitized(settings_.camera);  // the pose and zoom stay finite (renderer/camera.h)
+  pose_ = sanitized(pose_);
   Settings snap = settings_;
   snap.width = renderW_;
   snap.height = renderH_;
@@ -332,14 +335,12 @@ void ViewerApp::settle() {
   showFrame();
 }
 
-void ViewerApp::finish() {
-  if (!opt_.record.empty()) {
-    recorded_.save(opt_.record, "recorded by tcvol view (" + scene_.spec + ")");
-    std::printf("camera path: %s (%zu frames)\n", opt_.record.c_str(), recorded_.frames.size());
-  }
+std::string ViewerApp::recordedText() const {
+  if (opt_.record.empty()) return "";
+  return recorded_.text("recorded by tcvol view (" + scene_.spec + ")");
 }
 
-void ViewerApp::writeState(const std::string& path, int frames) const {
+std::string ViewerApp::stateText(int frames) const {
   nlohmann::json j;
   j["frames"] = frames;
   j["window"] = {windowW_, windowH_};
@@ -372,13 +373,8 @@ void ViewerApp::writeState(const std::string& path, int frames) const {
   j["recorded_frames"] = recorded_.frames.size();
   j["widgets"] = nlohmann::json::object();
   for (auto& [name, r] : rects_) j["widgets"][name] = {r.x0, r.y0, r.x1, r.y1};
-  const std::string tmp = path + ".tcvol-tmp";
-  {
-    std::ofstream out(tmp);
-    out << j.dump(2) << '\n';
-    if (!out) throw Error("cannot write state '" + path + "'");
-  }
-  std::filesystem::rename(tmp, path);
+  // A file name that is not UTF-8 (a volume's, a path's) is written with U+FFFD in its place.
+  return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + '\n';
 }
 
 }  // namespace tcvol::ui

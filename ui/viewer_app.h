@@ -41,10 +41,11 @@ class ViewerApp {
   // Waits (up to a minute) until the worker has done what it was asked (an open in flight,
   // refinement) and takes its outcome, so that the state written next is well defined.
   void settle();
-  // Writes the final state (settings, pose, volume, error, TF, widgets) as JSON.
-  void writeState(const std::string& path, int frames) const;
-  // End of the session: saves the --record path.
-  void finish();
+  // The final state (settings, pose, volume, error, TF, widgets) as JSON text.
+  std::string stateText(int frames) const;
+  // End of the session: the --record path's text ("" if none was asked for).
+  std::string recordedText() const;
+  std::size_t recordedFrames() const { return recorded_.frames.size(); }
   RenderWorker& worker() { return *worker_; }
 
  private:

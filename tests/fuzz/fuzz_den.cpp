@@ -1,0 +1,9 @@
+// libFuzzer target: the den reader on arbitrary bytes (a file named *.den).
+#include "io/volume_io.h"
+#include "tests/fuzz/fuzz_util.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string path = tcvol::fuzz::writeInput(data, size, ".den");
+  tcvol::fuzz::expectCleanOutcome([&] { (void)tcvol::loadVolume(path, RawOptions{}); });
+  return 0;
+}

@@ -1,0 +1,11 @@
+// libFuzzer target: ViewScript on arbitrary text.
+#include <sstream>
+
+#include ":parse:app/view_events.h"
+#include "tests/fuzz/fuzz_util.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  std::istringstream in(std::string(reinterpret_cast<const char*>(data), size));
+  tcvol::fuzz::expectCleanOutcome([&] { (void)tcvol::ViewScript(in, "fuzz"); });
+  return 0;
+}
