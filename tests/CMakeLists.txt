@@ -30,3 +30,9 @@ if(TCVOL_PYTHON3)
            COMMAND ${CMAKE_COMMAND} -DPYTHON=${TCVOL_PYTHON3} -DSCRIPT=${CMAKE_SOURCE_DIR}/bench/plot_budget.py
                    -DWORK=${CMAKE_BINARY_DIR}/test-output/plot-budget -P ${CMAKE_CURRENT_SOURCE_DIR}/check_plot_budget.cmake)
 endif()
+# The short memory soak (scripts/soak.sh): flat RSS in the headless viewer and in render --budget.
+find_program(TCVOL_GNU_TIME time PATHS /usr/bin NO_DEFAULT_PATH)
+if(TARGET tcvol_ui AND TCVOL_GNU_TIME)
+  add_test(NAME soak.short COMMAND ${CMAKE_SOURCE_DIR}/scripts/soak.sh 200 100 $<TARGET_FILE:tcvol>)
+  set_tests_properties(soak.short PROPERTIES ENVIRONMENT TCVOL_SOAK_DIR=${CMAKE_BINARY_DIR}/test-output/soak TIMEOUT 600)
+endif()

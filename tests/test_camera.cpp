@@ -14,6 +14,25 @@ void expectVec(const glm::dvec3& a, const glm::dvec3& b, double tol = 1e-12) {
   EXPECT_NEAR(a.y, b.y, tol);
   EXPECT_NEAR(a.z, b.z, tol);
 }
+// std::clamp passes NaN on; sanitized() never does.
+TEST(Camera, SanitizedParamsAreFiniteAndBounded) {
+  CameraParams p;
+  p.azimuth = std::nan("");
+  p.zoom = std::nan("");
+  p.panX = HUGE_VAL;
+  p.panY = -3;
+  p.roll = 1e9;
+  const CameraParams q = sanitized(p);
+  EXPECT_EQ(q.azimuth, 0);
+  EXPECT_EQ(q.zoom, 1);
+  EXPECT_EQ(q.panX, 0);
+  EXPECT_EQ(q.panY, -3);
+  EXPECT_EQ(q.roll, kMaxCameraValue);
+  EXPECT_EQ(sanitizedZoom(1e-9), kMinZoom);
+  EXPECT_EQ(sanitizedZoom(1e9), kMaxZoom);
+  EXPECT_EQ(sanitizedZoom(2.5), 2.5);
+}
+
 }  // namespace
 
 TEST(Camera, DefaultLooksDownMinusZ) {

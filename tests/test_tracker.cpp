@@ -129,5 +129,18 @@ TEST(Tracker, RotatePoseComposesInCameraSpace) {
   for (int i = 0; i < 3; ++i) expectNear(got[i], expect[i], 1e-9);
 }
 
+TEST(Tracker, SanitizedPoseIsAlwaysFinite) {
+  const double nan = std::nan(""), inf = HUGE_VAL;
+  const TrackerPose p = sanitized(TrackerPose{nan, 5, -inf, nan, 1e300, -7});
+  EXPECT_EQ(p.x, 0);
+  EXPECT_EQ(p.y, 1);
+  EXPECT_EQ(p.z, 0);
+  EXPECT_EQ(p.yaw, 0);
+  EXPECT_EQ(p.pitch, kMaxCameraValue);
+  EXPECT_EQ(p.roll, -7);
+  const CameraParams c = applyTracker(CameraParams{}, p, 320, 240);
+  for (double v : {c.azimuth, c.elevation, c.roll, c.zoom, c.panX, c.panY}) EXPECT_TRUE(std::isfinite(v));
+}
+
 }  // namespace
 }  // namespace tcvol

@@ -107,5 +107,42 @@ TEST(ViewEvents, ErrorsNameTheLine) {
   EXPECT_THROW(ViewScript::load("/nonexistent.events"), Error);
 }
 
+// Numbers from the file stop at the boundary: NaN, Inf and absurd values (a NaN wheel made
+// the pose NaN, a -1e8 horizontal wheel tripped an ImGui assertion).
+TEST(ViewEvents, NonFiniteAndAbsurdNumbersAreRefused) {
+  for (const char* bad : {"1 wheel nan", "1 wheel 1 nan", "1 wheel inf", "1 wheel 0 -1e8", "1 wheel 1000", "1 move nan 3",
+                          "1 move 1e300 0", "1 move @view inf 0.5", "1 drag 0 0 nan 1", "nan quit", "inf quit",
+                          "1e7 quit", "1000001 quit"}) {
+    try {
+      parse(std::string("1 quit\n") + bad + "\n");
+      ADD_FAILURE() << "accepted '" << bad << "'";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("ev:2:"), std::string::npos) << bad << ": " << e.what();
+    }
+  }
+  EXPECT_NO_THROW(parse("1000000 quit\n"));
+  EXPECT_NO_THROW(parse("1 wheel -100 100\n"));
+}
+
+TEST(ViewEvents, MessagesAreClearAndEscaped) {
+  auto message = [](const std::string& text) {
+    try {
+      parse(text);
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const std::string key = message("0 key f99999999999\n");
+  EXPECT_NE(key.find("unknown key 'f99999999999'"), std::string::npos) << key;  // not "stoi"
+  const std::string frame = message("1e7 quit\n");
+  EXPECT_NE(frame.find("[0, 1000000], got 1e+07"), std::string::npos) << frame;
+  const std::string ctrl = message("0 \x1b]0;owned\x07 1 2\n");
+  EXPECT_EQ(ctrl.find('\x1b'), std::string::npos) << ctrl;
+  EXPECT_NE(ctrl.find("\\x1b]0;owned\\x07"), std::string::npos) << ctrl;
+  const std::string line = message(std::string(10000, ' ') + "1 quit\n");
+  EXPECT_NE(line.find("line longer than 4096 bytes"), std::string::npos) << line;
+}
+
 }  // namespace
 }  // namespace tcvol

@@ -1,0 +1,94 @@
+#!/usr/bin/env bash
+# Memory soak (README.md, "Reliability"): a scripted headless viewer session of random
+# events over every panel, and a time-critical `tcvol render --budget` run of many frames.
+# Each is run twice with the same input: cut after the warm-up, and in full. The peak RSS of
+# the full run ("end") must stay within 5% plus 2 MB of the warm-up run's ("start"): memory
+# that grew per frame or per event would show as a larger peak. Peaks, not samples taken at
+# some moment, so the result does not depend on the machine's speed or load.
+#
+#   scripts/soak.sh [EVENTS] [FRAMES] [TCVOL]   defaults: 10000 events, 5000 frames, build/app/tcvol
+#   TCVOL_SOAK_WINDOW=1 also runs the viewer in a real window under xvfb-run.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+events=${1:-10000}
+frames=${2:-5000}
+tcvol=${3:-build/app/tcvol}
+work=${TCVOL_SOAK_DIR:-build/soak}
+mkdir -p "$work"
+[ -x "$tcvol" ] || { echo "soak: no tcvol at $tcvol (build first)" >&2; exit 2; }
+[ -x /usr/bin/time ] || { echo "soak: needs GNU time (Debian: time)" >&2; exit 2; }
+
+# The events: every panel's widgets visited once (the warm-up), then random clicks, drags,
+# wheels, double clicks and keys on the widgets of the panel shown. Deterministic (awk's
+# srand with a fixed seed). Actions that write files, open volumes or record paths are left
+# out: they are meant to take memory.
+gen() {  # gen COUNT WARMUP_ONLY
+  awk -v n="$1" -v warmOnly="$2" 'BEGIN {
+    srand(20261215);
+    ntabs = split("tracker budget tf view help data", tabs, " ");
+    w["tracker"] = "tracker.ball tracker.pad tracker.pitch tracker.roll tracker.x tracker.y tracker.yaw tracker.z tracker.reset view";
+    w["budget"] = "budget.adaptive budget.emptyskip budget.level budget.optimal budget.region budget.shading budget.simd budget.slider budget.timecritical budget.plot view";
+    w["tf"] = "tf.canvas tf.log tf.recolour view";
+    w["view"] = "view.azimuth view.scale view.stereo view.zoom view.reset view";
+    w["help"] = "view";
+    w["data"] = "data.current view";
+    f = 2; count = 0;
+    # Warm-up: each panel, each of its widgets clicked and dragged once.
+    for (t = 1; t <= ntabs; ++t) {
+      tab = tabs[t]; line("click @tab." tab " 0.5 0.5", 4);
+      m = split(w[tab], ws, " ");
+      for (i = 1; i <= m; ++i) { line("click @" ws[i] " 0.5 0.5", 4); line("drag @" ws[i] " 0.3 0.5 0.7 0.5 3", 7); }
+      line("move @view 0.5 0.5", 1); line("wheel 1", 1); line("wheel -1", 1);
+    }
+    tab = "help"; line("click @tab.help 0.5 0.5", 4);
+    if (warmOnly) { print f + 2, "quit"; exit }
+    while (count < n) {
+      r = rand();
+      if (r < 0.08) { tab = tabs[1 + int(rand() * ntabs)]; line("click @tab." tab " 0.5 0.5", 4); continue }
+      m = split(w[tab], ws, " ");
+      wd = ws[1 + int(rand() * m)];
+      x = sprintf("%.2f", rand()); y = sprintf("%.2f", rand());
+      if (r < 0.40) line("click @" wd " " x " " y, 4);
+      else if (r < 0.65) { s = 1 + int(rand() * 5); line(sprintf("drag @%s %s %s %.2f %.2f %d", wd, x, y, rand(), rand(), s), s + 4) }
+      else if (r < 0.85) {  # over the view (zoom) or the pad (z): a wheel over a panel scrolls widgets away
+        line("move @" (tab == "tracker" && rand() < 0.5 ? "tracker.pad" : "view") " " x " " y, 1);
+        line(sprintf("wheel %d", int(rand() * 7) - 3), 1);
+      }
+      else if (r < 0.92) line("dclick @view " x " " y, 6);
+      else line(rand() < 0.5 ? "key equal" : "key minus", 3);
+    }
+    print f + 2, "quit";
+  }
+  function line(text, len) { print f, text; f += len; ++count }'
+}
+
+peak() { /usr/bin/time -f %M -o "$work/rss" "$@" > "$work/log" 2>&1 || { cat "$work/log" >&2; exit 1; }; cat "$work/rss"; }
+
+status=0
+check() {  # check NAME START_KB END_KB
+  local limit=$(( $2 + $2 / 20 + 2048 ))
+  if [ "$3" -le "$limit" ]; then verdict=flat; else verdict="GREW (limit ${limit} KB)"; status=1; fi
+  printf 'soak %-18s RSS after warm-up %7d KB, at the end %7d KB (%+.1f%%): %s\n' "$1" "$2" "$3" \
+    "$(awk -v a="$2" -v b="$3" 'BEGIN { print 100 * (b - a) / a }')" "$verdict"
+}
+
+gen "$events" 1 > "$work/warmup.events"
+gen "$events" 0 > "$work/soak.events"
+view=(view --headless -v builtin:spheres --size 640x480 --render-scale 0.5)
+start=$(peak "$tcvol" "${view[@]}" --events "$work/warmup.events")
+end=$(peak "$tcvol" "${view[@]}" --events "$work/soak.events")
+check "viewer($(grep -vc quit "$work/soak.events") ev)" "$start" "$end"
+
+if [ "${TCVOL_SOAK_WINDOW:-0}" = 1 ]; then
+  win=(xvfb-run -a -s "-screen 0 800x600x24" "$tcvol" view -v builtin:spheres --size 640x480 --render-scale 0.5)
+  start=$(peak "${win[@]}" --events "$work/warmup.events")
+  end=$(peak "${win[@]}" --events "$work/soak.events")
+  check "window($(grep -vc quit "$work/soak.events") ev)" "$start" "$end"
+fi
+
+render=(render -v builtin:marschner-lobb --size 256x256 --budget 20)
+warm=$(( frames / 10 > 20 ? frames / 10 : 20 ))
+start=$(peak "$tcvol" "${render[@]}" --frames "$warm")
+end=$(peak "$tcvol" "${render[@]}" --frames "$frames")
+check "render($frames fr)" "$start" "$end"
+exit $status
