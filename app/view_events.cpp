@@ -57,9 +57,9 @@ struct LineReader {
     if (!(in >> w)) fail(std::string("expected ") + what);
     return w;
   }
-  double number(const char* what) { return toNumber(word(what), what); }
+  double number(const char* what, double limit = kMaxValue) { return toNumber(word(what), what, limit); }
   // A finite number within +-kMaxValue (NaN, Inf and absurd values stop at the boundary).
-  double toNumber(const std::string& w, const char* what) const {
+  double toNumber(const std::string& w, const char* what, double limit = kMaxValue) const {
     double v = 0;
     try {
       std::size_t used = 0;
@@ -68,8 +68,8 @@ struct LineReader {
     } catch (const std::exception&) {
       fail(std::string("expected ") + what + ", got '" + escapeForMessage(w) + "'");
     }
-    if (!std::isfinite(v) || std::abs(v) > kMaxValue)
-      fail(std::string(what) + " must be a finite number within +-" + shortNumber(kMaxValue) + ", got '" + escapeForMessage(w) + "'");
+    if (!std::isfinite(v) || std::abs(v) > limit)
+      fail(std::string(what) + " must be a finite number within +-" + shortNumber(limit) + ", got '" + escapeForMessage(w) + "'");
     return v;
   }
   int button() {
@@ -119,7 +119,7 @@ ViewScript ViewScript::parse(std::istream& input, const std::string& source) {
     LineReader r{std::istringstream(text), source, lineNo};
     std::string first;
     if (!r.peekWord(first)) continue;
-    const double f = r.number("a frame number");
+    const double f = r.number("a frame number", 1e300);  // bounded just below
     if (!(f >= 0 && f <= kMaxFrame) || f != std::floor(f))
       r.fail("the frame must be an integer in [0, " + std::to_string(kMaxFrame) + "], got " + shortNumber(f));
     const int frame = static_cast<int>(f);

@@ -36,7 +36,10 @@ FrameStats FastRenderer::render(const Settings& s, const Camera& cam, Image& out
   auto t0 = Clock::now();
   const DepthBuffers* depth = nullptr;
   double projectionMs = 0;
-  if (s.mode == RenderMode::Fast) {
+  // Cells larger than the image: every pixel is cast instead (the brute path, the same image),
+  // so a frame's cost stays bounded by the image, not by the zoom.
+  const bool project = cellFootprintPixels(cam, grid_->spacing) <= static_cast<double>(cam.width) * cam.height;
+  if (s.mode == RenderMode::Fast && project) {
     auto tp = Clock::now();
     ProjectionTemplate tpl = ProjectionTemplate::build(cam, *grid_);
     depth_.reset(cam.width, cam.height);

@@ -82,6 +82,11 @@ ProjectionTemplate ProjectionTemplate::build(const Camera& cam, const Grid& g) {
   return tpl;
 }
 
+double cellFootprintPixels(const Camera& cam, const glm::dvec3& spacing) {
+  const double side = glm::length(spacing) / cam.scale + 3;
+  return side * side;
+}
+
 void DepthBuffers::reset(int w, int h) {
   width = w;
   height = h;

@@ -148,6 +148,19 @@ TEST(HostileNumbers, APlanLargerThanMemoryIsOutOfMemory) {
                         "out of memory"));
 }
 
+// A cell's footprint grows with the zoom; past the image's size every pixel is cast instead
+// (--zoom 500 on a 6x5x4 volume took 2.1 GB and a minute), with the same image.
+TEST(HostileNumbers, AHugeZoomCostsNoMoreThanTheImage) {
+  const fs::path d = freshDir("hostile-zoom");
+  std::string voxels(120, '\0');
+  for (int i = 0; i < 120; ++i) voxels[i] = static_cast<char>((i * 7) % 256);
+  write(d / "tiny.raw", voxels);
+  const std::string base = "render -v " + q(d / "tiny.raw") + " --dims 6x5x4 --type u8 --size 400x300 --zoom 1000 ";
+  ASSERT_EQ(tcvol(base + "--pfm " + q(d / "fast.pfm"), "ulimit -v 1000000;").rc, 0);
+  ASSERT_EQ(tcvol(base + "--mode brute --pfm " + q(d / "brute.pfm")).rc, 0);
+  EXPECT_TRUE(test::identical(readPfm((d / "fast.pfm").string()), readPfm((d / "brute.pfm").string())));
+}
+
 // --- files that never end or are not files ----------------------------------------------
 
 TEST(HostileFiles, FifosDevicesAndFoldersAreRefusedUpFront) {

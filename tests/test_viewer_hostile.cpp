@@ -97,6 +97,26 @@ TEST(ViewerHostile, OutputsAreAllOrNone) {
   EXPECT_TRUE(fs::exists(d / "shot.png") && fs::exists(d / "s.json") && fs::exists(d / "r.path"));
 }
 
+// Under an address-space limit the viewer either runs or says why and exits 1; it never
+// dies of a signal (ImGui used a failed malloc unchecked: SIGSEGV at ulimit -v 600000).
+TEST(ViewerHostile, ShortMemoryIsAnErrorNotACrash) {
+  for (int kb : {300000, 450000, 600000, 750000, 900000}) {
+    const std::string cmd = "ulimit -v " + std::to_string(kb) + "; '" + std::string(TCVOL_BINARY) +
+                            "' view --headless -v builtin:spheres --size 320x240 --frames 3 --screenshot '" +
+                            (dir() / "short-memory.png").string() + "' 2>&1";
+    std::string out;
+    FILE* p = ::popen(cmd.c_str(), "r");
+    char buf[4096];
+    for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) out.append(buf, n);
+    const int st = ::pclose(p);
+    ASSERT_TRUE(WIFEXITED(st)) << kb << " KB: " << out;
+    const int rc = WEXITSTATUS(st);
+    EXPECT_TRUE(rc == 0 || (rc == 1 && out.find("error") != std::string::npos) ||
+                (rc == 1 && out.find("Thread creation failed") != std::string::npos))
+        << kb << " KB: exit " << rc << ": " << out;
+  }
+}
+
 }  // namespace
 }  // namespace tcvol
 #endif

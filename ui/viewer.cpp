@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <new>
 #include <thread>
 
 #include "ui/gl.h"
@@ -64,6 +65,15 @@ void mapKeys(ImGuiIO& io) {
   for (auto& [k, code] : keys) io.KeyMap[k] = code;
 }
 
+// ImGui's allocations go through malloc and use the result unchecked: out of memory, a
+// null pointer would crash (under ulimit -v, inside the font atlas). Throwing instead
+// reaches runMain's one-line "out of memory".
+void* imguiAlloc(std::size_t n, void*) {
+  if (void* p = std::malloc(n)) return p;
+  throw std::bad_alloc();
+}
+void imguiFree(void* p, void*) { std::free(p); }
+
 // What both loops share: the app, the script, the frame count and the screenshots.
 struct Session {
   const ViewOptions& opt;
@@ -119,6 +129,7 @@ int runHeadless(const ViewOptions& opt) {
   ui::OffscreenContext ctx(w, h);
   gl::load(&ui::OffscreenContext::getProc);
   IMGUI_CHECKVERSION();
+  ImGui::SetAllocatorFunctions(imguiAlloc, imguiFree);
   ImGui::CreateContext();
   ImGuiIO& io = ImGui::GetIO();
   io.IniFilename = nullptr;
@@ -184,6 +195,7 @@ int runWindow(const ViewOptions& opt) {
   try {
     gl::load([](const char* name) { return reinterpret_cast<void*>(glfwGetProcAddress(name)); });
     IMGUI_CHECKVERSION();
+    ImGui::SetAllocatorFunctions(imguiAlloc, imguiFree);
     ImGui::CreateContext();
     ImGui::GetIO().IniFilename = nullptr;
     ImGui::StyleColorsDark();
