@@ -10,7 +10,8 @@ PACKAGES=(
   libteem-dev libnifti2-dev zlib1g-dev
   libstb-dev libcli11-dev nlohmann-json3-dev
   mricron-data libvolpack1-dev
-  xvfb xauth python3
+  xvfb xauth python3 time
+  clang libclang-rt-14-dev libomp-dev
 )
 # Optional peer for the benchmark only (large); set TCVOL_WITH_VTK=1 to install it.
 if [ "${TCVOL_WITH_VTK:-0}" = 1 ]; then PACKAGES+=(python3-vtk9 python3-numpy); fi
