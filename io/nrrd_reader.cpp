@@ -112,7 +112,9 @@ HeaderScan scanHeader(const std::string& path, const std::string& what) {
     pos += line.size() + (c == '\n' ? 1 : 0);
     if (pos > kMaxHeaderBytes) throw Error(what + "the header is longer than 1 MiB");
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (lineNo == 1 && line.rfind("NRRD", 0) != 0) throw Error(what + "not a NRRD file (no 'NRRD000X' magic)");
+    // The magic exactly (teem leaks memory on some malformed ones, such as "NRRDnan").
+    if (lineNo == 1 && !(line.size() == 8 && line.rfind("NRRD000", 0) == 0 && line[7] >= '1' && line[7] <= '5'))
+      throw Error(what + "not a NRRD file (the first line must be the magic NRRD0001 .. NRRD0005)");
     if (line.empty()) {
       if (c == '\n') {
         scan.attached = true;

@@ -24,6 +24,8 @@ cmake --build build-fuzz -j "$(nproc)" --target "${targets[@]/#/fuzz_}"
 
 mkdir -p build-fuzz/findings
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+# The text parsers are seeded with the repository's own assets too.
+declare -A assets=([tf]=assets/tf [events]=assets/events [camera_path]=assets/paths)
 failed=()
 for t in "${targets[@]}"; do
   mkdir -p "build-fuzz/corpus/$t"
@@ -32,7 +34,7 @@ for t in "${targets[@]}"; do
   # TCVOL_MAX_MEMORY=512M first); -timeout: an input that takes 10 s is a hang.
   if "build-fuzz/tests/fuzz/fuzz_$t" -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
       -print_final_stats=1 -artifact_prefix="build-fuzz/findings/$t-" \
-      "build-fuzz/corpus/$t" "tests/fuzz/corpus/$t" > "$log" 2>&1; then
+      "build-fuzz/corpus/$t" "tests/fuzz/corpus/$t" ${assets[$t]:-} > "$log" 2>&1; then
     runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo '?')
     echo "fuzz $t: clean, $runs inputs in ${secs} s"
   else

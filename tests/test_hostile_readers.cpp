@@ -100,6 +100,14 @@ TEST(HostileReaders, NrrdSizesOutOfRangeSayWhat) {
   }
 }
 
+// Found by the fuzzer (fuzz_nrrd): teem leaked an airArray on a malformed magic line.
+TEST(HostileReaders, NrrdMalformedMagicIsRefusedBeforeTeem) {
+  for (const std::string magic : {"NRRDnan\n\n", "NRRD0nan004\ntype: uchar\n", "NRRD00044\n", "NRRD0009\n"}) {
+    const std::string e = errorOf(put("magic.nrrd", magic));
+    EXPECT_NE(e.find("the first line must be the magic NRRD0001 .. NRRD0005"), std::string::npos) << e;
+  }
+}
+
 TEST(HostileReaders, NrrdHeaderLinesHaveALimit) {
   const std::string e = errorOf(put("long.nrrd", kHead + "content: " + std::string(10000, 'a') + "\n\n12345678"));
   EXPECT_NE(e.find("longer than 4096 bytes"), std::string::npos) << e;

@@ -4,6 +4,6 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string path = tcvol::fuzz::writeInput(data, size, ".nrrd");
-  tcvol::fuzz::expectCleanOutcome([&] { (void)tcvol::loadVolume(path, RawOptions{}); });
+  tcvol::fuzz::expectCleanOutcome([&] { (void)tcvol::loadVolume(path, tcvol::RawOptions{}); });
   return 0;
 }

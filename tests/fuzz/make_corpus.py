@@ -1,9 +1,8 @@
 #!/usr/bin/env python3
 """Writes the seed corpus of the fuzz targets (tests/fuzz/corpus/<target>/): small valid
-files of each format, a few near misses, and the repository's own text assets."""
+files of each format and text files using every part of each syntax."""
 import gzip
 import os
-import shutil
 import struct
 
 here = os.path.dirname(os.path.abspath(__file__))
@@ -74,12 +73,10 @@ put("raw", "u16be.raw", bytes([1, 1, 0, 5]) + voxels(4, 2))
 put("pfm", "rgb.pfm", b"PF\n2 1\n-1.0\n" + struct.pack("<6f", 0, 0.5, 1, 0.25, 0.75, 1))
 put("pfm", "grey-be.pfm", b"Pf\n1 2\n1.0\n" + struct.pack(">2f", 0.5, 1))
 
-for target, folder in (("tf", "tf"), ("events", "events"), ("camera_path", "paths")):
-    src = os.path.join(root, "assets", folder)
-    for name in sorted(os.listdir(src)):
-        d = os.path.join(out, target)
-        os.makedirs(d, exist_ok=True)
-        shutil.copy(os.path.join(src, name), os.path.join(d, name))
+# The text parsers are also seeded with assets/tf, assets/events and assets/paths, which
+# scripts/fuzz.sh passes as further corpus folders (not copied here).
+put("tf", "small.tf", "# v r g b a\n0 0 0 0 0\n0.5 1 0.5 0 0.25  # a comment\n\n1 1 1 1 1\n")
+put("camera_path", "small.path", "# azimuth elevation roll zoom panX panY\n0 20 0 1 0 0\n10 20 5 1.5 -3 4\n")
 put("events", "every-action.events",
     '2 move 10 20\n3 click right @view 0.5 0.5\n6 dclick 4 4\n9 drag middle @tracker.pad 0.1 0.2 0.9 0.8 3\n'
     '20 wheel -2 1\n21 key ctrl+shift+f5\n22 type "a # b"\n23 resize 128 96\n24 screenshot "x.png"\n25 quit\n')
