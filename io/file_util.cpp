@@ -52,6 +52,15 @@ std::uint64_t fileSize(const std::string& path) {
   return static_cast<std::uint64_t>(st.st_size);
 }
 
+// zlib's message without the "<fd:3>: " it puts before it for a stream opened by gzdopen.
+std::string zlibMessage(gzFile gz) {
+  int err = 0;
+  const char* msg = ::gzerror(gz, &err);
+  std::string m = msg ? msg : "error";
+  if (m.rfind("<fd:", 0) == 0 && m.find(": ") != std::string::npos) m = m.substr(m.find(": ") + 2);
+  return "corrupt gzip data (zlib: " + m + ")";
+}
+
 std::uint64_t gzipLength(const std::string& path, std::uint64_t offset, std::uint64_t limit, const std::string& what) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) throwCannotOpen(path, errno);
@@ -75,12 +84,15 @@ std::uint64_t gzipLength(const std::string& path, std::uint64_t offset, std::uin
       break;
     }
     if (n < 0) {
-      int err = 0;
-      const char* msg = ::gzerror(gz, &err);
-      problem = std::string("corrupt gzip data (zlib: ") + (msg ? msg : "error") + ")";
+      problem = zlibMessage(gz);
       break;
     }
-    if (n == 0) break;
+    if (n == 0) {  // the end, or a stream cut short (zlib says so only here)
+      int err = 0;
+      ::gzerror(gz, &err);
+      if (err != Z_OK) problem = zlibMessage(gz);
+      break;
+    }
     total += static_cast<std::uint64_t>(n);
     if (total > limit) {
       problem = "the gzip data decompresses to more than " + std::to_string(limit) + " bytes";

@@ -108,6 +108,16 @@ TEST(HostileReaders, NrrdMalformedMagicIsRefusedBeforeTeem) {
   }
 }
 
+// Found by the fuzzer (fuzz_nrrd): a second gzip member cut short made teem's reader leak
+// its inflate state; it is a corrupt stream before teem reads it.
+TEST(HostileReaders, NrrdGzipWithATruncatedSecondMemberIsCorrupt) {
+  const unsigned char bytes[] = {0x1f, 0x8b, 0x08, 0x00, 0xd2, 0xac, 0x20, 0x6b, 0x02, 0xff, 0x63, 0x50, 0xf5, 0xca, 0x9f,
+                                 0xb2, 0xf3, 0x1e, 0x87, 0x6e, 0x1f, 0x8b, 0x08, 0x00, 0xd2, 0xac, 0x20};
+  const std::string e = errorOf(put("member.nrrd", "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 3 2 2\nencoding: gzip\n"
+                                                   "spacings: 1 1 2\n\n" + std::string(reinterpret_cast<const char*>(bytes), sizeof bytes)));
+  EXPECT_NE(e.find("corrupt gzip data (zlib: unexpected end of file)"), std::string::npos) << e;
+}
+
 TEST(HostileReaders, NrrdHeaderLinesHaveALimit) {
   const std::string e = errorOf(put("long.nrrd", kHead + "content: " + std::string(10000, 'a') + "\n\n12345678"));
   EXPECT_NE(e.find("longer than 4096 bytes"), std::string::npos) << e;
