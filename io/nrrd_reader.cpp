@@ -92,6 +92,7 @@ double axisSpacing(const Nrrd* n, unsigned axis) {
 struct HeaderScan {
   std::uint64_t dataOffset = 0;  // attached data: the byte after the blank line
   bool attached = false;
+  bool detached = false;  // a "data file:" line
 };
 
 constexpr std::size_t kMaxHeaderLine = 4096, kMaxHeaderBytes = 1 << 20;
@@ -122,6 +123,8 @@ HeaderScan scanHeader(const std::string& path, const std::string& what) {
       }
       break;
     }
+    if (line.find('\0') != std::string::npos) throw Error(what + "a NUL byte in header line " + std::to_string(lineNo));
+    if (line.rfind("data file:", 0) == 0 || line.rfind("datafile:", 0) == 0) scan.detached = true;
     if (line.rfind("sizes:", 0) == 0) {
       std::istringstream in(line.substr(6));
       for (std::string w; in >> w;) {
@@ -132,6 +135,8 @@ HeaderScan scanHeader(const std::string& path, const std::string& what) {
     }
     if (c == EOF) break;
   }
+  if (!scan.attached && !scan.detached)
+    throw Error(what + "no blank line ends the header, and no 'data file' names where the data is");
   return scan;
 }
 

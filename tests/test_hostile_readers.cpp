@@ -118,6 +118,16 @@ TEST(HostileReaders, NrrdGzipWithATruncatedSecondMemberIsCorrupt) {
   EXPECT_NE(e.find("corrupt gzip data (zlib: unexpected end of file)"), std::string::npos) << e;
 }
 
+// Found by the fuzzer (fuzz_nrrd): a header ended by a line of NUL bytes instead of a blank
+// line made teem's gzip reader leak.
+TEST(HostileReaders, NrrdHeaderWithoutItsBlankLineIsRefused) {
+  const std::string head = "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 3 2 2\nencoding: gzip\nspacings: 1 1 2\n";
+  const std::string nul = errorOf(put("nul.nrrd", head + std::string(30, '\0') + "\x08" + std::string(1, '\0') + "Nnank"));
+  EXPECT_NE(nul.find("a NUL byte in header line 7"), std::string::npos) << nul;
+  const std::string open = errorOf(put("open.nrrd", head));
+  EXPECT_NE(open.find("no blank line ends the header"), std::string::npos) << open;
+}
+
 TEST(HostileReaders, NrrdHeaderLinesHaveALimit) {
   const std::string e = errorOf(put("long.nrrd", kHead + "content: " + std::string(10000, 'a') + "\n\n12345678"));
   EXPECT_NE(e.find("longer than 4096 bytes"), std::string::npos) << e;
