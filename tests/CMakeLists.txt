@@ -70,7 +70,7 @@ if(TCVOL_PYTHON3)
 endif()
 # The short memory soak (scripts/soak.sh): flat RSS in the headless viewer and in render --budget.
 find_program(TCVOL_GNU_TIME time PATHS /usr/bin NO_DEFAULT_PATH)
-if(TARGET tcvol_ui AND TCVOL_GNU_TIME)
+if(TARGET tcvol_ui AND TCVOL_GNU_TIME AND NOT TCVOL_SANITIZE)  # ASan's quarantine grows by design
   add_test(NAME soak.short COMMAND ${CMAKE_SOURCE_DIR}/scripts/soak.sh 200 100 $<TARGET_FILE:tcvol>)
   set_tests_properties(soak.short PROPERTIES ENVIRONMENT TCVOL_SOAK_DIR=${CMAKE_BINARY_DIR}/test-output/soak TIMEOUT 600)
 endif()

@@ -46,6 +46,15 @@ fs::path freshDir(const std::string& name) {
   return d;
 }
 
+// "ulimit -v KB;" before a command, or nothing in a sanitizer build (ASan reserves far more
+// address space than such a limit allows, so the binary could not even start).
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
+#endif
+std::string addressLimit(long kb) { return kSanitized ? "" : "ulimit -v " + std::to_string(kb) + ";"; }
+
 std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
 
 void write(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
@@ -144,8 +153,9 @@ TEST(HostileNumbers, APlanLargerThanMemoryIsOutOfMemory) {
   EXPECT_TRUE(failsWith(tcvol(kRender.substr(0, kRender.find("--size")) + "--size 4096x4096 --threads 200",
                               "TCVOL_MAX_MEMORY=2G"),
                         "out of memory"));
-  EXPECT_TRUE(failsWith(tcvol(kRender.substr(0, kRender.find("--size")) + "--size 16384x16384", "ulimit -v 2000000;"),
-                        "out of memory"));
+  if (!kSanitized)
+    EXPECT_TRUE(failsWith(tcvol(kRender.substr(0, kRender.find("--size")) + "--size 16384x16384", addressLimit(2000000)),
+                          "out of memory"));
 }
 
 // A cell's footprint grows with the zoom; past the image's size every pixel is cast instead
@@ -156,7 +166,7 @@ TEST(HostileNumbers, AHugeZoomCostsNoMoreThanTheImage) {
   for (int i = 0; i < 120; ++i) voxels[i] = static_cast<char>((i * 7) % 256);
   write(d / "tiny.raw", voxels);
   const std::string base = "render -v " + q(d / "tiny.raw") + " --dims 6x5x4 --type u8 --size 400x300 --zoom 1000 ";
-  ASSERT_EQ(tcvol(base + "--pfm " + q(d / "fast.pfm"), "ulimit -v 1000000;").rc, 0);
+  ASSERT_EQ(tcvol(base + "--pfm " + q(d / "fast.pfm"), addressLimit(1000000)).rc, 0);
   ASSERT_EQ(tcvol(base + "--mode brute --pfm " + q(d / "brute.pfm")).rc, 0);
   EXPECT_TRUE(test::identical(readPfm((d / "fast.pfm").string()), readPfm((d / "brute.pfm").string())));
 }
@@ -224,7 +234,7 @@ TEST(HostileCompare, NanOrInfPixelsFailLoudly) {
 TEST(HostileCompare, APfmThatPromisesMoreThanItHoldsIsRefusedBeforeAllocating) {
   const fs::path d = freshDir("hostile-pfm");
   write(d / "big.pfm", "PF\n16384 8192\n-1.0\n");
-  EXPECT_TRUE(failsWith(tcvol("compare " + q(d / "big.pfm") + " " + q(d / "big.pfm"), "ulimit -v 1000000;"), "truncated"));
+  EXPECT_TRUE(failsWith(tcvol("compare " + q(d / "big.pfm") + " " + q(d / "big.pfm"), addressLimit(1000000)), "truncated"));
 }
 
 }  // namespace
