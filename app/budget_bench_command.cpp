@@ -22,6 +22,7 @@
 #include "bench/bench_config.h"
 #include "bench/reference_cache.h"
 #include "bench/budget_bench.h"
+#include "renderer/atomic_file.h"
 #include "renderer/reference_renderer.h"
 
 namespace tcvol {
@@ -205,8 +206,10 @@ int runBudgetBench(BudgetBenchOptions o) {
   }
   md << "Load average at the end: " << fmt(loadAverage(), 2) << ".\n";
   const fs::path csvPath = fs::path(o.out) / "budget.csv", mdPath = fs::path(o.out) / "budget.md";
-  std::ofstream(csvPath) << csv.str();
-  std::ofstream(mdPath) << md.str();
+  OutputSet outputs;  // both or neither (renderer/atomic_file.h)
+  outputs.add(csvPath.string(), csv.str());
+  outputs.add(mdPath.string(), md.str());
+  outputs.commit();
   std::printf("wrote %s and %s\n", csvPath.string().c_str(), mdPath.string().c_str());
   return 0;
 }

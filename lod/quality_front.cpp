@@ -6,6 +6,7 @@
 #include <limits>
 #include <sstream>
 
+#include "renderer/atomic_file.h"
 #include "renderer/error.h"
 
 namespace tcvol {
@@ -141,12 +142,12 @@ QualityFront QualityFront::load(const std::string& path) {
 }
 
 void QualityFront::save(const std::string& path) const {
-  std::ofstream out(path);
+  std::ostringstream out;
   out << "# level step ert downsample imageRegion colorThreshold expectedError (best first)\n";
   for (const auto& c : candidates)
     out << c.level << ' ' << c.step << ' ' << c.ert << ' ' << c.downsample << ' ' << c.imageRegion << ' '
         << c.colorThreshold << ' ' << c.expectedError << '\n';
-  if (!out) throw Error("cannot write front '" + path + "'");
+  writeFileAtomically(path, out.str());  // all or nothing (renderer/atomic_file.h)
 }
 
 }  // namespace tcvol

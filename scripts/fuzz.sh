@@ -17,7 +17,9 @@ command -v clang++ >/dev/null || { echo "fuzz: needs clang (Debian: clang libcla
 if [ ! -f build-fuzz/build.ninja ]; then
   launcher=()
   command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
-  cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
+  # -O1 with line tables only (as OSS-Fuzz builds): quick to compile, stack traces with lines.
+  cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=None -DCMAKE_C_FLAGS="-O1 -gline-tables-only" \
+    -DCMAKE_CXX_FLAGS="-O1 -gline-tables-only" -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
     -DTCVOL_FUZZ=ON -DTCVOL_BUILD_UI=OFF -DTCVOL_BUILD_TESTS=OFF "${launcher[@]}" > /dev/null
 fi
 cmake --build build-fuzz -j "$(nproc)" --target "${targets[@]/#/fuzz_}"

@@ -1,5 +1,5 @@
 #pragma once
-// Shared by the libFuzzer targets (tests/fuzz/README.md): the input goes to a file with the
+// Shared by the libFuzzer targets (README.md, "Reliability"): the input goes to a file with the
 // reader's extension, the reader runs, and a tcvol::Error (a clear refusal) is a pass.
 // Anything else (a crash, a sanitizer report, another exception, a leak) is a finding.
 #include <unistd.h>
