@@ -2,6 +2,7 @@
 #include <sstream>
 
 #include "app/commands.h"
+#include "renderer/atomic_file.h"
 #include "view/view_options.h"
 #ifdef TCVOL_HAVE_UI
 #include "ui/viewer.h"
@@ -24,7 +25,7 @@ Command addViewCommand(CLI::App& app) {
   view->add_option("--stereo", st->stereo, "off | anaglyph | side-by-side")->check(CLI::IsMember({"off", "anaglyph", "side-by-side"}));
   view->add_option("--eye-separation", st->view.settings.eyeSeparation, "stereo eye separation (degrees of azimuth)");
   view->add_flag("--headless", st->view.headless, "render offscreen with OSMesa (no display)");
-  view->add_option("--frames", st->view.frames, "run N frames then exit (0: until closed)")->check(CLI::Range(0, 10000000));
+  view->add_option("--frames", st->view.frames, "run N frames then exit (0: until closed)")->check(CLI::Range(0, 1000000));
   view->add_option("--screenshot", st->view.screenshot, "write a PNG of the window after the last frame");
   view->add_option("--events", st->view.events, "scripted input file (docs/viewer.md)");
   view->add_option("--state", st->view.state, "write the final UI state as JSON");
@@ -45,6 +46,8 @@ Command addViewCommand(CLI::App& app) {
             if (v.windowWidth < 64 || v.windowHeight < 64) throw Error("the window must be at least 64x64");
             if (view->get_option("--budget")->count() == 0) s.budgetMs = kViewerBudgetMs;
             s.stereo = parseStereoMode(st->stereo.c_str());
+            for (const std::string* p : {&v.screenshot, &v.state, &v.record})  // before the session
+              if (!p->empty()) checkWritable(*p);
 #ifdef TCVOL_HAVE_UI
             return runViewer(v);
 #else

@@ -163,6 +163,8 @@ const FormatEntry& formatFor(const std::string& path, const LoadOptions& opts) {
     }
     throw Error("cannot read folder '" + path + "': it holds no DICOM or TIFF slice file (" + known + ")");
   }
+  // Past folders only regular files: a FIFO blocks in open(), a device never ends.
+  io_detail::requireReadableFile(path);
   if (const FormatEntry* f = formatByExtension(path)) return *f;
   if (opts.raw.dims) {
     for (const auto& f : formatRegistry())

@@ -1,6 +1,7 @@
 # The renderers and what they share (no GL, no ImGui): boundary cells, projection,
 # traversal, the reference renderer, images and metrics.
 add_library(tcvol_renderer STATIC
+  atomic_file.cpp
   boundary_cells.cpp
   camera.cpp
   empty_distance.cpp
@@ -8,6 +9,8 @@ add_library(tcvol_renderer STATIC
   frame_renderer.cpp
   grid.cpp
   image.cpp
+  input_file.cpp
+  memory_budget.cpp
   metrics.cpp
   memory_report.cpp
   process_memory.cpp

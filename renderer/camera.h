@@ -17,6 +17,13 @@ struct CameraParams {
 // over `degrees`; count 1: `degrees` per view). The one orbit of the CLI, the bench and the
 // camera paths, so that they all compute the same angles to the last bit.
 CameraParams orbitView(const CameraParams& start, double degrees, int i, int count);
+// What a camera may be asked for (flags, camera paths, the viewer's input): zoom in
+// [kMinZoom, kMaxZoom], angles (degrees) and pan (pixels) within +-kMaxCameraValue.
+constexpr double kMinZoom = 1e-3, kMaxZoom = 1e3, kMaxCameraValue = 1e6;
+// Keeps a pose well defined whatever the input did to it: a non-finite value becomes the
+// default's (std::clamp would pass NaN on), a finite one is clamped to the bounds above.
+CameraParams sanitized(const CameraParams& p);
+double sanitizedZoom(double zoom);
 
 struct Camera {
   int width = 0, height = 0;

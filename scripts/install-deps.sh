@@ -11,7 +11,8 @@ PACKAGES=(
   libgdcm-dev libtiff-dev libvtk9-dev
   libstb-dev libcli11-dev nlohmann-json3-dev
   mricron-data libvolpack1-dev
-  xvfb xauth python3
+  xvfb xauth python3 time
+  clang libclang-rt-14-dev libomp-dev
 )
 # libvtk9-dev (MetaImage, .vti, NIfTI-2; docs/file-formats.md) brings python3-vtk9 with it;
 # the benchmark's VTK peer needs numpy as well: set TCVOL_WITH_VTK=1 to install it.

@@ -3,6 +3,7 @@ find_package(GTest REQUIRED)
 find_package(ZLIB REQUIRED)
 add_executable(tcvol_tests
   test_accelerations.cpp
+  test_atomic_file.cpp
   test_bench_config.cpp
   test_bench_runner.cpp
   test_budget_bench.cpp
@@ -16,6 +17,8 @@ add_executable(tcvol_tests
   test_frame_renderer.cpp
   test_frame_stats.cpp
   test_histogram.cpp
+  test_hostile_input.cpp
+  test_hostile_readers.cpp
   test_lod_hierarchy.cpp
   test_lod_renderer.cpp
   test_needed_samples.cpp
@@ -37,6 +40,7 @@ add_executable(tcvol_tests
   test_tracker.cpp
   test_transfer_function.cpp
   test_view_events.cpp
+  test_viewer_hostile.cpp
   test_viewer_screenshots.cpp
   test_volpack_renderer.cpp
   test_volume.cpp)
@@ -71,4 +75,10 @@ if(TCVOL_PYTHON3)
   add_test(NAME bench_plot_budget
            COMMAND ${CMAKE_COMMAND} -DPYTHON=${TCVOL_PYTHON3} -DSCRIPT=${CMAKE_SOURCE_DIR}/bench/plot_budget.py
                    -DWORK=${CMAKE_BINARY_DIR}/test-output/plot-budget -P ${CMAKE_CURRENT_SOURCE_DIR}/check_plot_budget.cmake)
+endif()
+# The short memory soak (scripts/soak.sh): flat RSS in the headless viewer and in render --budget.
+find_program(TCVOL_GNU_TIME time PATHS /usr/bin NO_DEFAULT_PATH)
+if(TARGET tcvol_ui AND TCVOL_GNU_TIME AND NOT TCVOL_SANITIZE)  # ASan's quarantine grows by design
+  add_test(NAME soak.short COMMAND ${CMAKE_SOURCE_DIR}/scripts/soak.sh 200 100 $<TARGET_FILE:tcvol>)
+  set_tests_properties(soak.short PROPERTIES ENVIRONMENT TCVOL_SOAK_DIR=${CMAKE_BINARY_DIR}/test-output/soak TIMEOUT 600)
 endif()

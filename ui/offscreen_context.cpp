@@ -1,6 +1,7 @@
 #include "ui/offscreen_context.h"
 
 #include <dlfcn.h>
+#include <sys/mman.h>
 
 #include <string>
 
@@ -41,7 +42,21 @@ const OsMesa& osmesa() {
 
 }  // namespace
 
+// Mesa's software rasteriser does not survive a failed allocation (it crashes compiling
+// shaders), so the address space it needs is asked for first: a reservation of kMesaHeadroom
+// that fails means "out of memory" now, in one line, instead of a crash later.
+static constexpr std::size_t kMesaHeadroom = std::size_t(384) << 20;
+
+static void requireAddressSpace(std::size_t bytes) {
+  void* p = ::mmap(nullptr, bytes, PROT_NONE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
+  if (p == MAP_FAILED)
+    throw Error("out of memory: the offscreen renderer needs about " + std::to_string(bytes >> 20) +
+                " MiB of address space (ulimit -v)");
+  ::munmap(p, bytes);
+}
+
 OffscreenContext::OffscreenContext(int width, int height) : width_(width), height_(height) {
+  requireAddressSpace(kMesaHeadroom + static_cast<std::size_t>(width) * height * 4);
   const OsMesa& api = osmesa();
   // 3.3 core; no forward-compatible flag (Mesa answers with 4.5 core).
   const int attribs[] = {OSMESA_FORMAT,       OSMESA_RGBA, OSMESA_DEPTH_BITS, 0, OSMESA_STENCIL_BITS, 0,
