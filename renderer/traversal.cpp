@@ -139,49 +139,58 @@ inline void voxelGradUnits(const Frame& F, const T* v, std::size_t idx, const in
   }
 }
 
-// The gradient interpolated on one voxel layer like bilinear(): corner (base, coordinates c)
-// and its in-plane neighbours along axes U, V with fractions fu, fv; world units. The corner
-// differences are exact integers; they are interpolated as floats and scaled once. Simd: the
-// same IEEE operations per component with vector extensions, so both give equal results.
-template <class T, bool Simd>
-inline void gradBilinear(const Frame& F, const T* v, std::size_t base, const int c[3], int U, int V, float fu, float fv,
-                         float* out) {
-  alignas(16) int d00[4] = {0, 0, 0, 0}, d10[4] = {0, 0, 0, 0}, d01[4] = {0, 0, 0, 0}, d11[4] = {0, 0, 0, 0};
+// The gradient differences at the 4 corners of a cell face on one voxel layer: corner (base,
+// coordinates c) and its in-plane neighbours along axes U, V, as floats (exact integers),
+// unscaled: what gradBilinear() interpolates, and what castOptimal keeps for the next samples.
+struct CornerSet {
+  std::size_t base = ~std::size_t(0);
+  alignas(16) float d[4][4];  // corners (0,0), (1,0), (0,1), (1,1) in (U, V); xyz and 0
+};
+
+template <class T>
+inline void cornerDiffs(const Frame& F, const T* v, std::size_t base, const int c[3], int U, int V, CornerSet& out) {
+  alignas(16) int d[4][4] = {};
   const std::size_t sU = F.vs[U], sV = F.vs[V];
   const int A = 3 - U - V;
   if (c[U] >= 1 && c[U] + 2 <= F.n[U] - 1 && c[V] >= 1 && c[V] + 2 <= F.n[V] - 1 && c[A] >= 1 && c[A] + 1 <= F.n[A] - 1) {
     // Every corner is interior on every axis: central differences only.
     const std::ptrdiff_t s0 = static_cast<std::ptrdiff_t>(F.vs[0]), s1 = static_cast<std::ptrdiff_t>(F.vs[1]),
                          s2 = static_cast<std::ptrdiff_t>(F.vs[2]);
-    auto corner = [&](std::size_t idx, int* d) {
+    auto corner = [&](std::size_t idx, int* e) {
       const T* q = v + idx;
-      d[0] = static_cast<int>(q[s0]) - static_cast<int>(q[-s0]);
-      d[1] = static_cast<int>(q[s1]) - static_cast<int>(q[-s1]);
-      d[2] = static_cast<int>(q[s2]) - static_cast<int>(q[-s2]);
+      e[0] = static_cast<int>(q[s0]) - static_cast<int>(q[-s0]);
+      e[1] = static_cast<int>(q[s1]) - static_cast<int>(q[-s1]);
+      e[2] = static_cast<int>(q[s2]) - static_cast<int>(q[-s2]);
     };
-    corner(base, d00);
-    corner(base + sU, d10);
-    corner(base + sV, d01);
-    corner(base + sU + sV, d11);
+    corner(base, d[0]);
+    corner(base + sU, d[1]);
+    corner(base + sV, d[2]);
+    corner(base + sU + sV, d[3]);
   } else {
     int q[3] = {c[0], c[1], c[2]};
-    voxelGradUnits(F, v, base, q, d00);
+    voxelGradUnits(F, v, base, q, d[0]);
     q[U] += 1;
-    voxelGradUnits(F, v, base + sU, q, d10);
+    voxelGradUnits(F, v, base + sU, q, d[1]);
     q[V] += 1;
-    voxelGradUnits(F, v, base + sU + sV, q, d11);
+    voxelGradUnits(F, v, base + sU + sV, q, d[3]);
     q[U] -= 1;
-    voxelGradUnits(F, v, base + sV, q, d01);
+    voxelGradUnits(F, v, base + sV, q, d[2]);
   }
+  for (int k = 0; k < 4; ++k)
+    for (int a = 0; a < 4; ++a) out.d[k][a] = static_cast<float>(d[k][a]);
+  out.base = base;
+}
+
+// The bilinear interpolation of a corner set at (fu, fv), scaled to world units. Simd: the
+// same IEEE operations per component with vector extensions, so both give equal results.
+template <bool Simd>
+inline void interpCorners(const Frame& F, const CornerSet& cs, float fu, float fv, float* out) {
   if constexpr (Simd) {
-    typedef int i4 __attribute__((vector_size(16)));
-    i4 i00, i10, i01, i11;
-    __builtin_memcpy(&i00, d00, 16);
-    __builtin_memcpy(&i10, d10, 16);
-    __builtin_memcpy(&i01, d01, 16);
-    __builtin_memcpy(&i11, d11, 16);
-    const v4 a00 = __builtin_convertvector(i00, v4), a10 = __builtin_convertvector(i10, v4);
-    const v4 a01 = __builtin_convertvector(i01, v4), a11 = __builtin_convertvector(i11, v4);
+    v4 a00, a10, a01, a11;
+    __builtin_memcpy(&a00, cs.d[0], 16);
+    __builtin_memcpy(&a10, cs.d[1], 16);
+    __builtin_memcpy(&a01, cs.d[2], 16);
+    __builtin_memcpy(&a11, cs.d[3], 16);
     const v4 a = a00 + fu * (a10 - a00);
     const v4 b = a01 + fu * (a11 - a01);
     const v4 k = {F.gc[0], F.gc[1], F.gc[2], 0.f};
@@ -189,14 +198,40 @@ inline void gradBilinear(const Frame& F, const T* v, std::size_t base, const int
     __builtin_memcpy(out, &r, 16);
   } else {
     for (int k = 0; k < 4; ++k) {
-      const float g00 = static_cast<float>(d00[k]), g10 = static_cast<float>(d10[k]);
-      const float g01 = static_cast<float>(d01[k]), g11 = static_cast<float>(d11[k]);
-      const float a = g00 + fu * (g10 - g00);
-      const float b = g01 + fu * (g11 - g01);
+      const float a = cs.d[0][k] + fu * (cs.d[1][k] - cs.d[0][k]);
+      const float b = cs.d[2][k] + fu * (cs.d[3][k] - cs.d[2][k]);
       out[k] = (a + fv * (b - a)) * (k < 3 ? F.gc[k] : 0.f);
     }
   }
 }
+
+// The gradient interpolated on one voxel layer like bilinear(), in world units.
+template <class T, bool Simd>
+inline void gradBilinear(const Frame& F, const T* v, std::size_t base, const int c[3], int U, int V, float fu, float fv,
+                         float* out) {
+  CornerSet cs;
+  cornerDiffs(F, v, base, c, U, V, cs);
+  interpCorners<Simd>(F, cs, fu, fv, out);
+}
+
+// The last two corner sets a ray needed: consecutive samples mostly stand in the same cells
+// (a step moves 1/m of a cell), so their corner differences are computed once. A set is a
+// function of its base alone, so the cache changes no bit.
+template <class T>
+struct CornerCache {
+  CornerSet sets[2];
+  int recent = 0;
+  const CornerSet& get(const Frame& F, const T* v, std::size_t base, const int c[3], int U, int V) {
+    if (sets[recent].base == base) return sets[recent];
+    if (sets[recent ^ 1].base == base) {
+      recent ^= 1;
+      return sets[recent];
+    }
+    recent ^= 1;  // replace the one used less recently
+    cornerDiffs(F, v, base, c, U, V, sets[recent]);
+    return sets[recent];
+  }
+};
 
 template <bool Simd>
 inline void lerp4(const float* a, const float* b, float f, float* out) {
@@ -329,8 +364,12 @@ void castOptimal(const Frame& F, const glm::dvec3& o, double tLo, double tHi, Ac
     ls.val = bilinear(v, ls.base, vU, vV, fu, fv);
     ls.hasGrad = false;
   };
+  CornerCache<T> cache;
+  auto gradAt = [&](std::size_t base, const int c[3], float gu, float gv, float* out) {
+    interpCorners<Simd>(F, cache.get(F, v, base, c, U, V), gu, gv, out);
+  };
   auto layerGrad = [&](LayerSample& ls) {
-    if (!ls.hasGrad) gradBilinear<T, Simd>(F, v, ls.base, ls.c, U, V, ls.fu, ls.fv, ls.g);
+    if (!ls.hasGrad) gradAt(ls.base, ls.c, ls.fu, ls.fv, ls.g);
     ls.hasGrad = true;
   };
   enter(n0);
@@ -411,9 +450,9 @@ void castOptimal(const Frame& F, const glm::dvec3& o, double tLo, double tHi, Ac
       c[A] = static_cast<int>(lower);
       c[U] = iu;
       c[V] = iv;
-      gradBilinear<T, Simd>(F, v, b0, c, U, V, fu, fv, g0);
+      gradAt(b0, c, fu, fv, g0);
       c[A] += 1;
-      gradBilinear<T, Simd>(F, v, b0 + vA, c, U, V, fu, fv, g1);
+      gradAt(b0 + vA, c, fu, fv, g1);
       lerp4<Simd>(g0, g1, f, g);
     };
     if (composite<Shade>(F, val, grad, acc)) break;
