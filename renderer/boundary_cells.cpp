@@ -14,11 +14,20 @@ struct Classifier {
   const T* v;
   const OpacityBins& bins;
   std::vector<std::uint8_t> state;  // per brick
+  std::vector<int> lo, hi;          // per code: the TF table entries its value rounds to, outward
   std::size_t sy, sz;
 
   Classifier(const Grid& grid, const T* codes, const OpacityBins& b) : g(grid), v(codes), bins(b) {
     sy = static_cast<std::size_t>(g.nx);
     sz = sy * static_cast<std::size_t>(g.ny);
+    const std::size_t codeCount = static_cast<std::size_t>(g.maxCode()) + 1;
+    lo.resize(codeCount);
+    hi.resize(codeCount);
+    for (std::size_t c = 0; c < codeCount; ++c) {
+      const float x = static_cast<float>(c) * g.scale;
+      lo[c] = OpacityBins::entryLo(x);
+      hi[c] = OpacityBins::entryHi(x) + 1;  // prefix index one past
+    }
     const BrickRanges& r = g.bricks;
     state.resize(r.lo.size());
     const std::int64_t n = static_cast<std::int64_t>(state.size());
@@ -50,8 +59,7 @@ struct Classifier {
       mn = std::min(mn, c[o]);
       mx = std::max(mx, c[o]);
     }
-    return bins.anyOpaque(OpacityBins::entryLo(static_cast<float>(mn) * g.scale),
-                          OpacityBins::entryHi(static_cast<float>(mx) * g.scale));
+    return bins.prefix[hi[mx]] - bins.prefix[lo[mn]] > 0;
   }
 };
 
@@ -75,7 +83,7 @@ BoundaryCells buildWith(const Grid& g, const T* codes, const OpacityBins& bins) 
 #pragma omp parallel reduction(+ : nonEmpty, boundary)
   {
     const int L = B + 2;
-    std::vector<std::uint8_t> local(static_cast<std::size_t>(L) * L * L);
+    std::vector<std::uint8_t> local(static_cast<std::size_t>(L) * L * L), ex(local.size()), ey(local.size());
     std::vector<std::uint8_t> bnd;  // boundary flags of one brick row: (k, j, i) local rows
 #pragma omp for schedule(dynamic, 1)
     for (int row = 0; row < rows; ++row) {
@@ -112,16 +120,26 @@ BoundaryCells buildWith(const Grid& g, const T* codes, const OpacityBins& bins) 
               const bool inside = i >= 0 && j >= 0 && k >= 0 && i < cx && j < cy && k < cz;
               local[lidx(i, j, k)] = inside && C.cellNonEmpty(i, j, k);
             }
-        for (int k = k0; k < k1; ++k)
+        // "All 27 neighbours non-empty" as a separable erosion: x, then y, then z.
+        const int ni = i1 - i0, nj2 = j1 - j0, nk2 = k1 - k0;
+        auto at = [&](const std::vector<std::uint8_t>& a, int i, int j, int k) -> std::uint8_t {
+          return a[lidx(i, j, k)];
+        };
+        for (int k = k0 - 1; k <= k1; ++k)
+          for (int j = j0 - 1; j <= j1; ++j)
+            for (int i = i0; i < i0 + ni; ++i)
+              ex[lidx(i, j, k)] = at(local, i - 1, j, k) & at(local, i, j, k) & at(local, i + 1, j, k);
+        for (int k = k0 - 1; k <= k1; ++k)
+          for (int j = j0; j < j0 + nj2; ++j)
+            for (int i = i0; i < i0 + ni; ++i)
+              ey[lidx(i, j, k)] = at(ex, i, j - 1, k) & at(ex, i, j, k) & at(ex, i, j + 1, k);
+        for (int k = k0; k < k0 + nk2; ++k)
           for (int j = j0; j < j1; ++j)
             for (int i = i0; i < i1; ++i) {
               if (!local[lidx(i, j, k)]) continue;
               ++nonEmpty;
               markBlock(i, j, k);
-              bool nearEmpty = false;
-              for (int dk = -1; dk <= 1 && !nearEmpty; ++dk)
-                for (int dj = -1; dj <= 1 && !nearEmpty; ++dj)
-                  for (int di = -1; di <= 1 && !nearEmpty; ++di) nearEmpty = !local[lidx(i + di, j + dj, k + dk)];
+              const bool nearEmpty = !(at(ey, i, j, k - 1) & at(ey, i, j, k) & at(ey, i, j, k + 1));
               if (nearEmpty) {
                 bnd[static_cast<std::size_t>(i) + static_cast<std::size_t>(cx) * ((j - j0) + static_cast<std::size_t>(nj) * (k - k0))] = 1;
                 anyBoundary = true;
