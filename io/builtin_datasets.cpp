@@ -89,6 +89,8 @@ Volume makePhantom(int n) {
   // pattern, two ventricles; thin vessels of 1.5 voxels radius along the axes at any n.
   const double ax = 0.80, ay = 0.92, az = 0.85;
   const double vesselR = 1.5 / h;  // in units of h
+  const double edge = 1.5 / h;     // boundary ramps, in units of h
+  auto ramp = [edge](double d) { return std::clamp(d / edge + 0.5, 0.0, 1.0); };
   struct Tube { int axis; double a, b; };  // the two other coordinates, in units of h
   const Tube tubes[] = {{0, 0.10, 0.05}, {0, -0.30, 0.20}, {1, 0.25, -0.15}, {1, -0.20, 0.30}, {2, 0.05, -0.35}, {2, 0.35, 0.10}};
 #pragma omp parallel for schedule(dynamic, 4) collapse(2)
@@ -97,7 +99,7 @@ Volume makePhantom(int n) {
       std::uint8_t* row = out + (static_cast<std::size_t>(k) * n + j) * n;
       const double y = (j - h) / h, z = (k - h) / h;
       const double yz = (y / ay) * (y / ay) + (z / az) * (z / az);
-      if (yz >= 1) {
+      if (yz >= (1 + edge) * (1 + edge)) {
         std::memset(row, 0, static_cast<std::size_t>(n));
         continue;
       }
@@ -105,21 +107,22 @@ Volume makePhantom(int n) {
         const double x = (i - h) / h;
         const double r = std::sqrt((x / ax) * (x / ax) + yz);  // 1 on the head's surface
         double v = 0;
-        if (r < 1) {
-          if (r > 0.97) v = 70;         // scalp
-          else if (r > 0.90) v = 230;   // skull
-          else {
-            v = 95 + 22 * std::sin(9 * x) * std::sin(11 * y) * std::sin(10 * z);  // tissue folds
-            const double vl = ((x - 0.15) / 0.10) * ((x - 0.15) / 0.10) + (y / 0.25) * (y / 0.25) + (z / 0.15) * (z / 0.15);
-            const double vr = ((x + 0.15) / 0.10) * ((x + 0.15) / 0.10) + (y / 0.25) * (y / 0.25) + (z / 0.15) * (z / 0.15);
-            if (vl < 1 || vr < 1) v = 20;  // ventricles
-            for (const Tube& t : tubes) {
-              const double p = t.axis == 0 ? y : x, q = t.axis == 2 ? y : z;
-              const double d = std::sqrt((p - t.a) * (p - t.a) + (q - t.b) * (q - t.b));
-              if (d < vesselR) v = 200;  // vessels
-            }
+        if (r < 1 + edge) {
+          // Every boundary is a ramp about 1.5 voxels wide (partial volume, as a scanner sees
+          // it), so the phantom has no staircase edges to alias.
+          const double scalp = ramp(r - 0.97) * ramp(1 - r), skull = ramp(r - 0.90) * ramp(0.97 - r), inside = ramp(0.90 - r);
+          double tissue = 95 + 22 * std::sin(9 * x) * std::sin(11 * y) * std::sin(10 * z);  // folds
+          const double vl = std::sqrt(((x - 0.15) / 0.10) * ((x - 0.15) / 0.10) + (y / 0.25) * (y / 0.25) + (z / 0.15) * (z / 0.15));
+          const double vr = std::sqrt(((x + 0.15) / 0.10) * ((x + 0.15) / 0.10) + (y / 0.25) * (y / 0.25) + (z / 0.15) * (z / 0.15));
+          const double ventricle = std::max(ramp((1 - vl) * 0.10), ramp((1 - vr) * 0.10));
+          tissue += (20 - tissue) * ventricle;
+          for (const Tube& t : tubes) {
+            const double p = t.axis == 0 ? y : x, q = t.axis == 2 ? y : z;
+            const double d = std::sqrt((p - t.a) * (p - t.a) + (q - t.b) * (q - t.b));
+            tissue += (200 - tissue) * ramp(vesselR - d);  // vessels
           }
-          v += 3 * hashNoise(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j), static_cast<std::uint32_t>(k));
+          v = 70 * scalp + 230 * skull + tissue * inside;
+          v += 3 * hashNoise(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j), static_cast<std::uint32_t>(k)) * ramp(1 - r);
         }
         row[i] = static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0, 255.0)));
       }
