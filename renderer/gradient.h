@@ -1,7 +1,8 @@
 #pragma once
 // The contract's gradient (docs/rendering-model.md section 3): central differences of v at voxel
 // centres divided by 2 * spacing, one-sided (divided by the spacing) on the border voxels;
-// xyz interleaved. One definition for the fast path (float) and the reference (double).
+// xyz interleaved, for the reference renderer (double). The fast path computes the same
+// differences from the voxel codes where a shaded sample is visible (renderer/traversal.cpp).
 #include <cstddef>
 #include <vector>
 
