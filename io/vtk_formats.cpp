@@ -22,7 +22,9 @@
 #include <vtkXMLImageDataReader.h>
 #include <vtkXMLImageDataWriter.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include <glm/matrix.hpp>
@@ -249,9 +251,43 @@ void writeVti(const Volume& vol, const std::string& path) {
     throw Error(what + (errors.message.empty() ? "the VTK writer failed" : errors.message));
 }
 
+// The NIfTI-2 header checked before VTK parses it (VTK's reader trusts it: a 348-byte
+// NIfTI-1 size with the NIfTI-2 magic made it fault): the 540-byte size in either byte order,
+// the magic, 1..7 dimensions of 1..2^31 voxels, a vox_offset past the header.
+void checkNifti2Header(const std::string& path, const std::string& what) {
+  gzFile gz = ::gzopen(path.c_str(), "rb");
+  if (!gz) throw Error(what + "cannot open it");
+  unsigned char h[540];
+  const int got = ::gzread(gz, h, sizeof h);
+  ::gzclose(gz);
+  if (got != static_cast<int>(sizeof h)) throw Error(what + "shorter than the 540-byte NIfTI-2 header");
+  std::int32_t size;
+  std::memcpy(&size, h, 4);
+  const bool swapped = size == 0x1c020000;
+  if (size != 540 && !swapped) throw Error(what + "the header size is " + std::to_string(size) + ", not 540");
+  if (std::memcmp(h + 4, "n+2\0\r\n\032\n", 8) != 0) throw Error(what + "no NIfTI-2 magic");
+  auto i64 = [&](int off) {
+    unsigned char b[8];
+    std::memcpy(b, h + off, 8);
+    if (swapped) std::reverse(b, b + 8);
+    std::int64_t v;
+    std::memcpy(&v, b, 8);
+    return v;
+  };
+  const std::int64_t nd = i64(16);
+  if (nd < 1 || nd > 7) throw Error(what + "dim[0] is " + std::to_string(nd) + ", not 1..7");
+  for (int d = 1; d <= nd; ++d) {
+    const std::int64_t n = i64(16 + 8 * d);
+    if (n < 1 || n > (std::int64_t(1) << 31)) throw Error(what + "dim[" + std::to_string(d) + "] is " + std::to_string(n));
+  }
+  const std::int64_t off = i64(168);
+  if (off < 540) throw Error(what + "vox_offset " + std::to_string(off) + " lies inside the header");
+}
+
 Volume readNifti2(const std::string& path) {
   io_detail::requireReadableFile(path);
   const std::string what = "cannot read NIfTI-2 '" + path + "': ";
+  checkNifti2Header(path, what);
   vtkNew<vtkNIFTIImageReader> r;
   ErrorCatcher errors(r);
   if (!r->CanReadFile(path.c_str())) throw Error(what + "not a NIfTI file VTK can read");

@@ -423,6 +423,20 @@ TEST(Nifti2, RoundTripWithSform) {
 
 TEST(Nifti2, MalformedFiles) {
   fs::path d = freshDir("nifti2-bad");
+  // Found by fuzz_nifti: NIfTI-1's 348-byte header size with the NIfTI-2 magic made VTK's
+  // reader fault (SIGBUS); the header is checked before VTK sees it.
+  const fs::path crash = fs::path(TCVOL_ASSET_DIR) / ".." / "tests" / "fuzz" / "corpus" / "nifti" / "regression-nifti1-size-nifti2-magic.nii";
+  ASSERT_TRUE(fs::exists(crash));
+  errorOf([&] { loadVolume(crash.string()); }, "header size");
+  {
+    Volume one = makeVolume(VoxelType::U8, {4, 4, 4});
+    writeNifti2(one, (d / "zero-dims.nii").string());
+    std::fstream f(d / "zero-dims.nii", std::ios::in | std::ios::out | std::ios::binary);
+    const std::int64_t zero = 0;
+    f.seekp(16);  // dim[0]
+    f.write(reinterpret_cast<const char*>(&zero), 8);
+  }
+  errorOf([&] { loadVolume((d / "zero-dims.nii").string()); }, "dim[0]");
   Volume v = makeVolume(VoxelType::F32, {16, 16, 16});
   writeNifti2(v, (d / "cut.nii").string());
   truncateFile(d / "cut.nii", fs::file_size(d / "cut.nii") / 2);
