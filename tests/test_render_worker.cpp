@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <mutex>
+#include <vector>
 
 #include "renderer/transfer_function.h"
 #include "tests/settings_fields.h"
@@ -123,6 +125,43 @@ TEST(RenderWorker, TheBudgetAloneKeepsTheImageAndTheLevelCountsOnlyWithoutOne) {
   EXPECT_TRUE(ui::sameImage(a, b));
   b.budgetMs = 10;  // time-critical switched on
   EXPECT_FALSE(ui::sameImage(a, b));
+}
+
+// A still view under a budget far below one full-quality frame: the controller refines in
+// row pieces, and the worker shows each pass only once it is whole (docs/viewer.md,
+// "Frames"), so the picture sharpens as a whole instead of a sharp band sweeping down.
+TEST(RenderWorker, RefinementShowsWholePassesOnly) {
+  WorkerFixture w;
+  std::mutex m;
+  std::vector<RenderedFrame> seen;
+  w.worker->setFrameObserver([&](const RenderedFrame& f) {
+    std::lock_guard lock(m);
+    seen.push_back(f);
+  });
+  RenderJob still = w.base;
+  still.settings.width = 64;
+  still.settings.height = 48;
+  still.settings.budgetMs = 0.01;  // nothing fits: the final frame is rendered in pieces
+  w.run(still);
+  ASSERT_TRUE(w.worker->waitSettled(kWait));
+  // The same view without a budget: the full-quality frame in one piece.
+  RenderJob fixed = still;
+  fixed.settings.budgetMs = 0;
+  fixed.settings.level = 0;
+  const RenderedFrame full = w.run(fixed);
+  ASSERT_TRUE(full.final);
+  std::lock_guard lock(m);
+  ASSERT_GE(seen.size(), 3u);
+  seen.pop_back();  // the fixed frame itself
+  // Exactly one frame of the refinement is at full quality, the last: the pieces of the
+  // final pass were not shown before it was whole, and it is the full-quality image.
+  int atFull = 0;
+  for (const RenderedFrame& f : seen) atFull += f.settings.level == 0 && f.downsample == 1 && f.kind == FrameKind::Refine;
+  EXPECT_EQ(atFull, 1);
+  const RenderedFrame& last = seen.back();
+  EXPECT_TRUE(last.final);
+  EXPECT_GT(last.pieces, 1) << "the final pass was not cut into pieces: the test shows nothing";
+  EXPECT_EQ(last.rgba8, full.rgba8);
 }
 
 TEST(RenderWorker, ABadVolumeKeepsTheOldOneAndSaysWhy) {

@@ -18,6 +18,7 @@
 #include "renderer/transfer_function.h"
 #include "renderer/image.h"
 #include "tests/test_util.h"
+#include "tests/viewer_run.h"
 
 namespace tcvol {
 namespace {
@@ -28,73 +29,11 @@ TEST(ViewerScreenshot, Skipped) { GTEST_SKIP() << "built without the viewer (TCV
 
 namespace fs = std::filesystem;
 
-// The size every screenshot test uses (and scripts/update-golden.sh): small and quick.
-constexpr const char* kSize = "480x320";
-
-struct ViewRun {
-  int rc = -1;
-  Image shot;
-  nlohmann::json state;
-  std::string log;
-};
-
-std::string readText(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-// Runs the viewer headless with `events` (may be empty) and extra arguments.
-ViewRun runView(const std::string& name, const std::string& events, const std::string& extra = "",
-                const std::string& size = kSize) {
-  const fs::path dir = test::outputDir();
-  const fs::path png = dir / (name + ".png"), state = dir / (name + ".json"), log = dir / (name + ".log");
-  fs::remove(png);
-  fs::remove(state);
-  std::string cmd = std::string("'") + TCVOL_BINARY + "' view --headless --size " + size + " --screenshot '" +
-                    png.string() + "' --state '" + state.string() + "' " + extra;
-  if (!events.empty()) {
-    const fs::path ev = dir / (name + ".events");
-    std::ofstream(ev) << events;
-    cmd += " --events '" + ev.string() + "'";
-  }
-  cmd += " > '" + log.string() + "' 2>&1";
-  ViewRun r;
-  const int status = std::system(cmd.c_str());
-  r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.log = readText(log);
-  if (r.rc == 0) {
-    r.shot = readPng(png.string());
-    r.state = nlohmann::json::parse(readText(state));
-  }
-  return r;
-}
-
-Image crop(const Image& img, const nlohmann::json& rect) {
-  const int x0 = static_cast<int>(std::ceil(rect[0].get<double>())), y0 = static_cast<int>(std::ceil(rect[1].get<double>()));
-  const int x1 = std::min(img.width, static_cast<int>(rect[2].get<double>()));
-  const int y1 = std::min(img.height, static_cast<int>(rect[3].get<double>()));
-  Image out(std::max(0, x1 - x0), std::max(0, y1 - y0));
-  for (int y = 0; y < out.height; ++y)
-    for (int x = 0; x < out.width; ++x)
-      for (int c = 0; c < 4; ++c) out.pixel(x, y)[c] = img.pixel(x0 + x, y0 + y)[c];
-  return out;
-}
-
-// Brightness-weighted centre of an image.
-glm::dvec2 centroid(const Image& img) {
-  double sx = 0, sy = 0, sw = 0;
-  for (int y = 0; y < img.height; ++y)
-    for (int x = 0; x < img.width; ++x) {
-      const float* p = img.pixel(x, y);
-      const double w = p[0] + p[1] + p[2];
-      sx += w * x;
-      sy += w * y;
-      sw += w;
-    }
-  return sw > 0 ? glm::dvec2(sx / sw, sy / sw) : glm::dvec2(-1, -1);
-}
+using test::centroid;
+using test::crop;
+using test::readText;
+using test::runView;
+using test::ViewRun;
 
 ViewRun defaultRun(const std::string& name) { return runView(name, "", "--frames 3"); }
 

@@ -38,8 +38,8 @@ void drawChoice(const FrameReport& last, const WorkerReport& worker, bool timeCr
   char state[64];
   if (!timeCritical) std::snprintf(state, sizeof state, "fixed level");
   else if (worker.idle) std::snprintf(state, sizeof state, "%s", last.final ? "idle, full quality" : "idle");
-  else if (last.kind == FrameKind::Refine && last.rowEnd > last.rowBegin)
-    std::snprintf(state, sizeof state, "refining rows %d-%d", last.rowBegin, last.rowEnd);
+  else if (worker.refineProgress > 0)
+    std::snprintf(state, sizeof state, "sharpening %.0f%%", 100 * worker.refineProgress);
   else std::snprintf(state, sizeof state, "%s%s", frameKindName(last.kind), last.final ? ", full quality" : "");
   // The expected error is in the front's units: the RMSE against the full-quality frame
   // measured at calibration, interpolated for the candidate (docs/lod.md, section 4).

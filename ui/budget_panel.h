@@ -26,7 +26,6 @@ struct FrameReport {
   bool final = false;
   double downsample = 1;
   double expectedError = -1;  // the controller's (-1: none)
-  int rowBegin = 0, rowEnd = 0;  // a refinement piece's rows
   int width = 0, height = 0;
 };
 
@@ -34,6 +33,7 @@ struct FrameReport {
 struct WorkerReport {
   int levels = 1;     // of the shown volume's hierarchy
   bool idle = false;  // nothing left to render
+  double refineProgress = 0;  // of a sharper image being rendered in pieces (0: none)
 };
 
 void recordFrameTime(BudgetPanelState& st, double ms);

@@ -96,7 +96,7 @@ void ViewerApp::drawPanels(float width, float height) {
         case 0:
           if (DrawTrackerPanel(trackerPanel_, pose_)) isPlaying_ = false;
           break;
-        case 1: DrawBudgetPanel(budgetPanel_, settings_, report_.get(), {scene_.levels, scene_.idle}); break;
+        case 1: DrawBudgetPanel(budgetPanel_, settings_, report_.get(), {scene_.levels, scene_.idle, scene_.refineProgress}); break;
         case 2:
           if (DrawTfEditor(tfEditor_, tf_, scene_.histogram)) ++tfVersion_;
           break;
@@ -200,7 +200,7 @@ void ViewerApp::updatePath() {
 // Sends the snapshot when it (or the interaction state) changed. Synchronous runs wait for
 // the job, or, when nothing changed, until the worker has refined as far as it goes, so
 // that a scripted screenshot of a still view shows the full-quality image.
-void ViewerApp::submit(bool sync, bool interacting) {
+void ViewerApp::submit(bool sync, bool held) {
   settings_.camera = sanitized(settings_.camera);  // the pose and zoom stay finite (renderer/camera.h)
   pose_ = sanitized(pose_);
   Settings snap = settings_;
@@ -215,7 +215,11 @@ void ViewerApp::submit(bool sync, bool interacting) {
   job.tfVersion = tfVersion_;
   job.volumeSpec = openSpec_;
   job.volumeVersion = volumeVersion_;
-  job.interacting = interacting;
+  // The image changes with this job (what the worker renders anew for, view/render_worker.h).
+  const bool imageChanges = !lastSent_ || !sameImage(job.settings, lastSent_->settings) ||
+                            job.tfVersion != lastSent_->tfVersion || job.volumeVersion != lastSent_->volumeVersion;
+  heldChanged_ = held && (heldChanged_ || imageChanges);
+  job.interacting = isPlaying_ || heldChanged_;
   if (lastSent_ && sameRequest(job, *lastSent_)) {
     if (sync && !worker_->waitSettled(60)) message_ = "render still running after 60 s";
     return;
@@ -238,8 +242,6 @@ void ViewerApp::showFrame() {
   report_->final = frame_.final;
   report_->downsample = frame_.downsample;
   report_->expectedError = frame_.expectedError;
-  report_->rowBegin = frame_.rowBegin;
-  report_->rowEnd = frame_.rowEnd;
   report_->width = frame_.width;
   report_->height = frame_.height;
   recordFrameTime(budgetPanel_, frame_.stats.ms);
@@ -255,6 +257,7 @@ void ViewerApp::showFrame() {
   e["downsample"] = frame_.downsample;
   e["expected_error"] = frame_.expectedError;
   e["image_region"] = frame_.settings.imageRegion;
+  e["pieces"] = frame_.pieces;
   frameLog_.push_back(std::move(e));
   constexpr std::size_t kLogFrames = 1000;
   if (frameLog_.size() > kLogFrames) frameLog_.erase(frameLog_.begin());
@@ -277,11 +280,12 @@ void ViewerApp::frame(int w, int h, bool sync) {
   if (reset) resetView();
   handleShortcuts();
   updatePath();
-  // A control held with the mouse (a view drag, a pad, a slider) or a path playing: the
-  // view is moving even in a frame where it did not change, so the worker does not refine.
-  const bool interacting =
-      viewInput_.dragButton >= 0 || isPlaying_ || (ImGui::IsAnyItemActive() && ImGui::IsMouseDown(ImGuiMouseButton_Left));
-  submit(sync, interacting);
+  // A control held with the mouse (a view drag, a pad, a slider) that has changed the image
+  // since it was pressed, or a path playing: the view is moving even in a frame where it
+  // did not change, so the worker does not refine. A press that changes nothing (a tab, a
+  // button, a click in the view without a drag) is no interaction: the idle image stays.
+  const bool held = viewInput_.dragButton >= 0 || (ImGui::IsAnyItemActive() && ImGui::IsMouseDown(ImGuiMouseButton_Left));
+  submit(sync, held);
   if (sync) pollWorker();  // a volume opened during this frame's render shows its error now
   showFrame();
   ++frameCount_;

@@ -55,7 +55,8 @@ class ViewerApp {
   void handleShortcuts();
   void resetView();
   void updatePath();
-  void submit(bool sync, bool interacting);
+  // held: a control is held with the mouse (it counts as interaction once it changed the image).
+  void submit(bool sync, bool held);
   void showFrame();
 
   ViewOptions opt_;
@@ -86,6 +87,7 @@ class ViewerApp {
   std::unique_ptr<RenderWorker> worker_;
   std::uint64_t submittedId_ = 0;
   std::optional<RenderJob> lastSent_;  // the job last sent (sameRequest: send again when it differs)
+  bool heldChanged_ = false;  // the control held now has changed the image since it was pressed
   RenderedFrame frame_;
   int frameCount_ = 0;           // UI frames drawn
   nlohmann::json frameLog_;      // the frames shown, newest last (capped): --state writes it

@@ -261,12 +261,13 @@ bool RenderWorker::process(const RenderJob& job, bool fresh) {
 }
 
 // Renders `f` for every view (the view's camera replaces f's) and shows the result.
-FrameStats RenderWorker::renderViews(const LodFrame& f, const std::vector<Settings>& views, const Image*& shown) {
+FrameStats RenderWorker::renderViews(const LodFrame& f, const std::vector<Settings>& views, const Image*& shown,
+                                     bool aside) {
   FrameStats sum;
   for (std::size_t e = 0; e < views.size(); ++e) {
     LodFrame v = f;
     v.settings.camera = views[e].camera;
-    sum += session_->renderer().render(v, eye_[e], static_cast<int>(e));
+    sum += session_->renderer().render(v, aside ? passEye_[e] : eye_[e], static_cast<int>(e));
   }
   shown = composeViews(views);
   return sum;
@@ -295,12 +296,35 @@ bool RenderWorker::renderTimeCritical(const RenderJob& job, const Settings& s, b
   }
   const auto t0 = Clock::now();
   const Image* shown = nullptr;
-  FrameStats sum = renderViews(r.frame, views, shown);
+  // A pass cut into row pieces is rendered aside and shown only once complete, so the
+  // picture sharpens as a whole instead of a sharp band sweeping down a coarse one.
+  const bool piece = r.frame.piece;
+  const bool complete = !piece || r.frame.rowEnd >= views[0].height;
+  FrameStats sum = renderViews(r.frame, views, shown, piece);
   FrameStats one = sum.share(n);  // what the controller planned each view for
   ctl.report(one);
   sum.predictedMs = one.predictedMs * n;
   sum.ms = msSince(t0);
-  publish(job, s, sum, r.frame, *shown, r.kind, r.final, r.expectedError);
+  if (piece && r.frame.projectBegin == 0 && r.frame.projectEnd > 0) {  // a pass begins
+    passMs_ = 0;
+    passPieces_ = 0;
+  }
+  if (piece) ++passPieces_;
+  if (!complete) {
+    passMs_ += sum.ms;
+    std::lock_guard lock(m_);
+    scene_.idle = false;
+    scene_.refineProgress = static_cast<double>(r.frame.rowEnd) / views[0].height;
+    return true;
+  }
+  if (piece) {
+    for (int e = 0; e < n; ++e) std::swap(eye_[e], passEye_[e]);
+    shown = composeViews(views);
+    sum.ms += passMs_;  // the whole pass
+  }
+  publish(job, s, sum, r.frame, *shown, r.kind, r.final, r.expectedError, piece ? passPieces_ : 1);
+  passMs_ = 0;
+  passPieces_ = 0;
   return true;
 }
 
@@ -329,7 +353,7 @@ void RenderWorker::renderFixedLevel(const RenderJob& job, const Settings& s, boo
 }
 
 void RenderWorker::publish(const RenderJob& job, const Settings& s, FrameStats stats, const LodFrame& f,
-                           const Image& img, FrameKind kind, bool final, double expectedError) {
+                           const Image& img, FrameKind kind, bool final, double expectedError, int pieces) {
   stats.classifyMs += classifyMs_;
   classifyMs_ = 0;
   RenderedFrame frame;
@@ -344,16 +368,15 @@ void RenderWorker::publish(const RenderJob& job, const Settings& s, FrameStats s
   frame.final = final;
   frame.downsample = f.downsample;
   frame.expectedError = expectedError;
-  if (f.piece) {
-    frame.rowBegin = f.rowBegin;
-    frame.rowEnd = f.rowEnd;
-  }
+  frame.pieces = pieces;
   frame.width = img.width;
   frame.height = img.height;
   toRgba8(img, frame.rgba8);
+  if (observer_) observer_(frame);
   std::lock_guard lock(m_);
   finished_ = std::move(frame);
   scene_.idle = false;
+  scene_.refineProgress = 0;
 }
 
 }  // namespace tcvol::ui

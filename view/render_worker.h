@@ -13,6 +13,7 @@
 // a budget it renders Settings.level, once per change.
 #include <chrono>
 #include <condition_variable>
+#include <functional>
 #include <cstdint>
 #include <memory>
 #include <mutex>
@@ -52,7 +53,7 @@ struct RenderedFrame {
   bool final = false;       // the image is the full-quality frame
   double downsample = 1;    // image sample distance of the frame
   double expectedError = -1;  // the controller's, in its front's units (RMSE once calibrated); -1: none
-  int rowBegin = 0, rowEnd = 0;  // a refinement piece's rows (both 0: the whole image)
+  int pieces = 1;  // renders it took: a refinement pass cut into row pieces is shown whole, once done
   int width = 0, height = 0;
   std::vector<std::uint8_t> rgba8;  // round(255 clamp(C)) like writePng, alpha 255
 };
@@ -73,6 +74,9 @@ struct SceneInfo {
   std::string openStage;
   double openProgress = 0;
   bool idle = false;  // the full-quality image (or the fixed level) is shown: nothing to do
+  // A refinement pass in row pieces under way (shown once complete): the share of its rows
+  // done; 0 when none is.
+  double refineProgress = 0;
 };
 
 class RenderWorker {
@@ -82,6 +86,10 @@ class RenderWorker {
   ~RenderWorker();
   RenderWorker(const RenderWorker&) = delete;
   RenderWorker& operator=(const RenderWorker&) = delete;
+
+  // Called on the worker thread with every frame it publishes (before the UI can take it):
+  // tests see every frame, a movie writer every finished one. Set before the first submit.
+  void setFrameObserver(std::function<void(const RenderedFrame&)> f) { observer_ = std::move(f); }
 
   void submit(RenderJob job);  // replaces a job not yet started
   // Moves out the newest finished frame if it is newer than `out`.
@@ -103,15 +111,17 @@ class RenderWorker {
   std::unique_ptr<LodSession> buildSession(const Volume& vol, const TransferFunction& tf, const Settings& base);
   bool renderTimeCritical(const RenderJob& job, const Settings& s, bool moving);
   void renderFixedLevel(const RenderJob& job, const Settings& s, bool changed);
-  FrameStats renderViews(const LodFrame& f, const std::vector<Settings>& views, const Image*& shown);
+  // aside: into passEye_ (the pieces of a pass not shown yet), else into eye_.
+  FrameStats renderViews(const LodFrame& f, const std::vector<Settings>& views, const Image*& shown, bool aside = false);
   const Image* composeViews(const std::vector<Settings>& views);
   void publish(const RenderJob& job, const Settings& s, FrameStats stats, const LodFrame& f, const Image& img,
-               FrameKind kind, bool final, double expectedError = -1);
+               FrameKind kind, bool final, double expectedError = -1, int pieces = 1);
   void setError(const std::string& e);
   void setStage(const std::string& stage, double fraction);
   double nowMs() const;
 
   SceneOptions options_;
+  std::function<void(const RenderedFrame&)> observer_;
   // Owned by the worker thread once it runs.
   std::optional<Scene> firstScene_;  // until the first job builds its session
   std::unique_ptr<LodSession> session_;
@@ -121,6 +131,9 @@ class RenderWorker {
   std::optional<Settings> lastImage_;  // the previous job's settings (sameImage)
   bool fixedShown_ = false;  // the fixed-level image of lastImage_ is shown
   Image image_, eye_[2];
+  Image passEye_[2];   // a refinement pass in row pieces, shown when its last piece is done
+  double passMs_ = 0;  // of the pieces of that pass so far
+  int passPieces_ = 0;
   std::uint64_t seq_ = 0;
   Clock::time_point start_ = Clock::now();
 
