@@ -45,6 +45,9 @@ Command addViewCommand(CLI::App& app) {
             }
             if (v.windowWidth < 64 || v.windowHeight < 64) throw Error("the window must be at least 64x64");
             if (view->get_option("--budget")->count() == 0) s.budgetMs = kViewerBudgetMs;
+            // The viewer's own defaults (docs/viewer.md): shaded, the window from the data.
+            if (view->get_option("--shading")->count() == 0) s.shading = true;
+            v.scene.dataWindow = true;
             s.stereo = parseStereoMode(st->stereo.c_str());
             for (const std::string* p : {&v.screenshot, &v.state, &v.record})  // before the session
               if (!p->empty()) checkWritable(*p);

@@ -41,6 +41,7 @@ add_executable(tcvol_tests
   test_transfer_function.cpp
   test_view_events.cpp
   test_viewer_hostile.cpp
+  test_viewer_defaults.cpp
   test_viewer_idle.cpp
   test_viewer_screenshots.cpp
   test_volpack_renderer.cpp

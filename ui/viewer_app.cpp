@@ -345,6 +345,7 @@ std::string ViewerApp::stateText(int frames) const {
   j["window"] = {windowW_, windowH_};
   j["volume"] = scene_.spec;
   j["dims"] = {scene_.nx, scene_.ny, scene_.nz};
+  j["window"] = {scene_.windowLo, scene_.windowHi};
   j["error"] = scene_.error;
   j["message"] = message_;
   Settings snap = settings_;

@@ -40,7 +40,7 @@ void addSettingsOptions(CLI::App& app, Settings& s, std::string& sizeText, std::
   app.add_option("--zoom", s.camera.zoom, "zoom (1: the whole box fits), [0.001, 1000]");
   app.add_option("--pan-x", s.camera.panX, "pan right (pixels)");
   app.add_option("--pan-y", s.camera.panY, "pan down (pixels)");
-  app.add_flag("--shading", s.shading, "Phong head-light shading (docs/rendering-model.md section 3)");
+  app.add_flag("--shading,!--no-shading", s.shading, "Phong head-light shading (docs/rendering-model.md section 3)");
   app.add_option("--mode", modeText, "fast | brute | reference")->default_str("fast");
   app.add_option("--step", s.step, "sample step in units of L0 (fast: 0.4, reference: 1/16)");
   app.add_option("--ert", s.ert, "early ray termination opacity, (0, 1]");

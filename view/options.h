@@ -15,6 +15,9 @@ struct SceneOptions {
   std::string volume = "builtin:efield";
   std::string tf;  // empty: the dataset's preset or grey-ramp
   std::string dims, type, spacing, endian = "little", window;
+  // No --window: the data's own range [min, max] instead of the type's (u8: 0-255), so the TF
+  // spans the values the file holds. The viewer's default; render and bench keep the type range.
+  bool dataWindow = false;
   RawOptions raw() const;
 };
 

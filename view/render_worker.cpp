@@ -31,6 +31,8 @@ void describeScene(SceneInfo& info, const std::string& spec, const Scene& scene,
   info.nx = static_cast<int>(scene.volume.nx());
   info.ny = static_cast<int>(scene.volume.ny());
   info.nz = static_cast<int>(scene.volume.nz());
+  info.windowLo = scene.volume.windowLo();
+  info.windowHi = scene.volume.windowHi();
   info.histogram = valueHistogram(grid, kHistogramBins);
   info.defaultTf = scene.tf;
   info.defaultTfName = scene.tfSpec;

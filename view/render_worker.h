@@ -64,6 +64,7 @@ struct SceneInfo {
   std::uint64_t version = 0;  // bumped when a volume was opened
   std::string spec;
   int nx = 0, ny = 0, nz = 0;
+  double windowLo = 0, windowHi = 1;  // the raw values the TF's 0 and 1 stand for
   int levels = 1;                 // of its hierarchy (1 until it is built)
   std::vector<double> histogram;  // 128 bins of v
   TransferFunction defaultTf;     // the opened volume's preset

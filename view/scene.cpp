@@ -18,6 +18,8 @@ Scene loadScene(const SceneOptions& opt) {
     std::istringstream in(opt.window);
     if (!(in >> lo >> c >> hi) || c != ',' || (in >> extra)) throw Error("--window must be LO,HI, got '" + opt.window + "'");
     s.volume.setWindow(lo, hi);
+  } else if (opt.dataWindow && s.volume.dataMax() > s.volume.dataMin()) {
+    s.volume.setWindow(s.volume.dataMin(), s.volume.dataMax());
   }
   s.tfSpec = opt.tf.empty() ? defaultTransferFunction(opt.volume) : opt.tf;
   s.tf = TransferFunction::fromSpec(s.tfSpec);
