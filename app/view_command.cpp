@@ -33,6 +33,7 @@ Command addViewCommand(CLI::App& app) {
   view->add_option("--record", st->view.record, "record the camera of every frame to a path file");
   view->add_option("--panel", st->view.panel, "panel shown first")
       ->check(CLI::IsMember({"tracker", "budget", "tf", "data", "view", "help"}));
+  view->add_flag("!--no-overlays", st->view.overlays, "start without the patient axes, scale bar and colour bar (O toggles)");
   view->add_flag("--sync", st->view.sync, "wait for each frame's render (scripted runs)");
   return {view, [st, view]() -> int {
             ViewOptions v = st->view;
@@ -48,6 +49,7 @@ Command addViewCommand(CLI::App& app) {
             // The viewer's own defaults (docs/viewer.md): shaded, the window from the data.
             if (view->get_option("--shading")->count() == 0) s.shading = true;
             v.scene.dataWindow = true;
+            v.scene.rightHanded = true;
             s.stereo = parseStereoMode(st->stereo.c_str());
             for (const std::string* p : {&v.screenshot, &v.state, &v.record})  // before the session
               if (!p->empty()) checkWritable(*p);

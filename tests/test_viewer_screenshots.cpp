@@ -61,9 +61,10 @@ TEST(ViewerScreenshot, DefaultSceneMatchesGolden) {
 }
 
 TEST(ViewerScreenshot, TrackerPadDragMovesTheVolume) {
-  const ViewRun base = defaultRun("view-pad-base");
+  // Without the overlays: the centroids are of the volume's image alone.
+  const ViewRun base = runView("view-pad-base", "", "--frames 3 --no-overlays");
   // Press the pad's centre, drag right and up: the tracker's x, y become about 0.6, 0.4.
-  const ViewRun r = runView("view-pad-drag", "2 drag @tracker.pad 0.5 0.5 0.8 0.3 6\n");
+  const ViewRun r = runView("view-pad-drag", "2 drag @tracker.pad 0.5 0.5 0.8 0.3 6\n", "--no-overlays");
   ASSERT_EQ(base.rc, 0) << base.log;
   ASSERT_EQ(r.rc, 0) << r.log;
   EXPECT_NEAR(r.state["tracker"]["x"].get<double>(), 0.6, 0.02);

@@ -32,6 +32,7 @@ add_library(tcvol_ui STATIC
   gl.cpp
   help_panel.cpp
   offscreen_context.cpp
+  overlays.cpp
   script_player.cpp
   tf_editor.cpp
   tracker_panel.cpp

@@ -16,6 +16,7 @@
 #include "view/scene.h"
 #include "view/view_events.h"
 #include "ui/help_panel.h"
+#include "ui/overlays.h"
 
 namespace tcvol::ui {
 
@@ -37,6 +38,8 @@ ViewerApp::ViewerApp(const ViewOptions& opt) : opt_(opt), settings_(opt.settings
   worker_ = std::make_unique<RenderWorker>(std::move(scene), opt.scene);
   scene_ = worker_->scene();
   sceneVersion_ = scene_.version;
+  axes_ = patientAxes(scene_.placement);
+  settings_.camera = frontCamera();
   // Budget 0 on the command line: time-critical rendering off, at --level; the slider keeps
   // the viewer's default budget for when it is switched on.
   budgetPanel_.timeCritical = settings_.budgetMs > 0;
@@ -49,6 +52,7 @@ ViewerApp::ViewerApp(const ViewOptions& opt) : opt_(opt), settings_(opt.settings
     isPlaying_ = true;
   }
   recording_ = !opt.record.empty();
+  showOverlays_ = opt.overlays;
 }
 
 std::string ViewerApp::takeScreenshotRequest() {
@@ -57,8 +61,11 @@ std::string ViewerApp::takeScreenshotRequest() {
   return s;
 }
 
+// The command line's camera taken relative to the volume's front view (view/orientation.h).
+CameraParams ViewerApp::frontCamera() const { return anatomicalCamera(opt_.settings.camera, axes_); }
+
 void ViewerApp::resetView() {
-  settings_.camera = opt_.settings.camera;
+  settings_.camera = frontCamera();
   pose_ = TrackerPose{};
 }
 
@@ -70,6 +77,8 @@ void ViewerApp::pollWorker() {
     ++tfVersion_;
     tfEditor_.selected = tfEditor_.dragging = -1;
     opening_ = false;
+    axes_ = patientAxes(scene_.placement);  // the new volume opens in its own front view
+    resetView();
   }
   if (scene_.errorVersion != errorVersion_) {
     errorVersion_ = scene_.errorVersion;
@@ -182,6 +191,7 @@ void ViewerApp::handleShortcuts() {
   }
   if (pressed(GLFW_KEY_F1)) selectTab_ = 5;
   if (pressed(GLFW_KEY_F2)) showPanels_ = !showPanels_;
+  if (pressed(GLFW_KEY_O)) showOverlays_ = !showOverlays_;
   if (pressed(GLFW_KEY_Q) || pressed(GLFW_KEY_ESCAPE)) quit_ = true;
 }
 
@@ -291,7 +301,20 @@ void ViewerApp::frame(int w, int h, bool sync) {
   ++frameCount_;
   ImDrawList* bg = ImGui::GetBackgroundDrawList();
   bg->AddRectFilled(ImVec2(view_.x0, view_.y0), ImVec2(view_.x1, view_.y1), IM_COL32(0, 0, 0, 255));
-  noteRect("image", texture_.draw(bg, view_));
+  const WidgetRect shown = texture_.draw(bg, view_);
+  noteRect("image", shown);
+  if (showOverlays_ && !texture_.empty() && frame_.settings.stereo == StereoMode::Off) {
+    OverlayInput ov;
+    ov.axes = axes_;
+    ov.camera = frame_.settings.camera;
+    ov.renderWidth = frame_.width;
+    ov.renderHeight = frame_.height;
+    ov.halfExtent = scene_.halfExtent;
+    ov.tf = &tf_;
+    ov.windowLo = scene_.windowLo;
+    ov.windowHi = scene_.windowHi;
+    DrawOverlays(bg, shown, ov);
+  }
   // Status lines at the foot of the view (they never move the panels' layout).
   float y = view_.y1 - 18;
   const float wrap = view_.x1 - view_.x0 - 12;
@@ -360,6 +383,8 @@ std::string ViewerApp::stateText(int frames) const {
   j["camera"] = {{"azimuth", c.azimuth}, {"elevation", c.elevation}, {"roll", c.roll},
                  {"zoom", c.zoom},       {"pan_x", c.panX},          {"pan_y", c.panY}};
   j["render_scale"] = renderScale_;
+  j["overlays"] = showOverlays_;
+  j["patient_space"] = patientSpaceName(scene_.placement.space);
   j["tf"] = nlohmann::json::array();
   for (auto& p : tf_.points()) j["tf"].push_back({p.v, p.r, p.g, p.b, p.a});
   j["time_critical"] = budgetPanel_.timeCritical;

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/camera_path.h"
+#include "view/orientation.h"
 #include "view/tracker.h"
 #include "view/view_options.h"
 #include "ui/budget_panel.h"
@@ -54,6 +55,7 @@ class ViewerApp {
   void drawPanels(float width, float height);
   void handleShortcuts();
   void resetView();
+  CameraParams frontCamera() const;
   void updatePath();
   // held: a control is held with the mouse (it counts as interaction once it changed the image).
   void submit(bool sync, bool held);
@@ -79,6 +81,8 @@ class ViewerApp {
   ViewInputState viewInput_;
   int selectTab_ = 0;  // tab to select next frame, -1: none
   bool showPanels_ = true;
+  bool showOverlays_ = true;  // patient axes, scale bar, colour bar (O)
+  PatientAxes axes_;          // of the volume shown
 
   CameraPath recorded_, playing_;
   bool recording_ = false, isPlaying_ = false;

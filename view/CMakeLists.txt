@@ -4,6 +4,7 @@ find_package(Threads REQUIRED)
 add_library(tcvol_view STATIC
   histogram.cpp
   options.cpp
+  orientation.cpp
   render_worker.cpp
   scene.cpp
   tracker.cpp

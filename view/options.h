@@ -18,6 +18,9 @@ struct SceneOptions {
   // No --window: the data's own range [min, max] instead of the type's (u8: 0-255), so the TF
   // spans the values the file holds. The viewer's default; render and bench keep the type range.
   bool dataWindow = false;
+  // A placement with left-handed directions: the volume mirrored along i into a right-handed
+  // one (view/orientation.h), so that turning the camera can show the anatomy unmirrored.
+  bool rightHanded = false;
   RawOptions raw() const;
 };
 

@@ -31,6 +31,8 @@ void describeScene(SceneInfo& info, const std::string& spec, const Scene& scene,
   info.nx = static_cast<int>(scene.volume.nx());
   info.ny = static_cast<int>(scene.volume.ny());
   info.nz = static_cast<int>(scene.volume.nz());
+  info.placement = scene.volume.placement();
+  info.halfExtent = scene.volume.halfExtent();
   info.windowLo = scene.volume.windowLo();
   info.windowHi = scene.volume.windowHi();
   info.histogram = valueHistogram(grid, kHistogramBins);

@@ -65,6 +65,8 @@ struct SceneInfo {
   std::string spec;
   int nx = 0, ny = 0, nz = 0;
   double windowLo = 0, windowHi = 1;  // the raw values the TF's 0 and 1 stand for
+  Placement placement;                // where the file puts it in patient space
+  glm::dvec3 halfExtent{0.5};         // world (mm) half box of the voxel centres
   int levels = 1;                 // of its hierarchy (1 until it is built)
   std::vector<double> histogram;  // 128 bins of v
   TransferFunction defaultTf;     // the opened volume's preset

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "renderer/image.h"
+#include "view/orientation.h"
 
 namespace tcvol {
 
@@ -21,6 +22,9 @@ Scene loadScene(const SceneOptions& opt) {
   } else if (opt.dataWindow && s.volume.dataMax() > s.volume.dataMin()) {
     s.volume.setWindow(s.volume.dataMin(), s.volume.dataMax());
   }
+  if (opt.rightHanded && mirrorToRightHanded(s.volume))
+    std::fprintf(stderr, "tcvol: note: '%s' is stored left-handed; the viewer mirrors it along i to show the anatomy\n",
+                 opt.volume.c_str());
   s.tfSpec = opt.tf.empty() ? defaultTransferFunction(opt.volume) : opt.tf;
   s.tf = TransferFunction::fromSpec(s.tfSpec);
   if (s.volume.nonFiniteCount() > 0)

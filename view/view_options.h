@@ -24,6 +24,7 @@ struct ViewOptions {
   std::string state;          // JSON of the final UI state (tests read it)
   std::string play, record;   // camera paths (io/camera_path.h)
   std::string panel = "tracker";  // the panel shown first
+  bool overlays = true;       // patient axes, scale bar, colour bar over the image (O toggles)
   bool sync = false;          // wait for each frame's render (headless always does)
 };
 
