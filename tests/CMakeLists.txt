@@ -44,6 +44,7 @@ add_executable(tcvol_tests
   test_viewer_hostile.cpp
   test_viewer_defaults.cpp
   test_viewer_idle.cpp
+  test_viewer_still.cpp
   test_viewer_screenshots.cpp
   test_volpack_renderer.cpp
   test_volume.cpp)

@@ -35,6 +35,7 @@ TEST(ViewerIdle, PanelClicksScreenshotsAndHoverKeepTheIdleFrame) {
                             "5 click @tab.budget 0.5 0.5\n"   // a tab
                             "9 click @tab.view 0.5 0.5\n"
                             "13 click @view.screenshot 0.5 0.5\n"  // the screenshot button
+                            "16 move @view 0.1 0.1\n"            // off the button: no tooltip
                             "17 screenshot \"" + b.string() + "\"\n"
                             "18 move @view 0.3 0.3\n"          // hovering the view
                             "19 move @view 0.6 0.4\n"

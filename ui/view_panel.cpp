@@ -29,13 +29,24 @@ bool DrawViewPanel(ViewPanelState& st, Settings& s, double& renderScale, const P
   }
   noteItem("view.stereo");
   const double eyeLo = 0, eyeHi = 20;
-  changed |= ImGui::SliderScalar("eye sep. (deg)", ImGuiDataType_Double, &s.eyeSeparation, &eyeLo, &eyeHi, "%.1f");
+  changed |= ImGui::SliderScalar("eye angle", ImGuiDataType_Double, &s.eyeSeparation, &eyeLo, &eyeHi, "%.1f deg");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("stereo: the angle between the two eyes' views (degrees of azimuth)");
   ImGui::PopItemWidth();
   if (ImGui::Button("reset view")) act.reset = true;
   noteItem("view.reset");
   ImGui::SameLine();
   if (ImGui::Button("screenshot")) act.screenshot = true;
   noteItem("view.screenshot");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("P: the rendered image alone at full quality, at the size chosen here (tcvol-view-NNN.png);\n"
+                      "Shift+P or 'with panels': the window as shown");
+  int scale = st.imageScale >= 4 ? 2 : st.imageScale >= 2 ? 1 : 0;
+  ImGui::SetNextItemWidth(60);
+  if (ImGui::Combo("##imagescale", &scale, "1x\0" "2x\0" "4x\0")) st.imageScale = scale == 2 ? 4 : scale == 1 ? 2 : 1;
+  noteItem("view.imagescale");
+  ImGui::SameLine();
+  ImGui::Checkbox("with panels", &st.withPanels);
+  noteItem("view.withpanels");
 
   ImGui::Separator();
   ImGui::TextDisabled("camera path");

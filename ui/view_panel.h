@@ -10,6 +10,8 @@ namespace tcvol::ui {
 struct ViewPanelState {
   char pathFile[512] = "tcvol-path.path";
   bool loop = false;
+  double imageScale = 1;    // screenshots: the rendered image at this times its size ...
+  bool withPanels = false;  // ... or the window as shown, panels included
 };
 
 struct ViewPanelActions {

@@ -91,6 +91,7 @@ struct Session {
   std::vector<std::string> input(int f, Resize&& resize) {
     ScriptPlayer::Actions act = script.apply(ImGui::GetIO(), f, app.rects());
     if (act.quit) app.requestQuit();
+    for (auto& [file, scale] : act.images) app.requestImage(file, scale);
     if (act.width > 0) resize(act.width, act.height);
     return act.screenshots;
   }

@@ -80,6 +80,10 @@ void ViewerApp::pollWorker() {
     axes_ = patientAxes(scene_.placement);  // the new volume opens in its own front view
     resetView();
   }
+  if (scene_.stillVersion != stillVersion_) {
+    stillVersion_ = scene_.stillVersion;
+    message_ = scene_.stillMessage;
+  }
   if (scene_.errorVersion != errorVersion_) {
     errorVersion_ = scene_.errorVersion;
     opening_ = false;
@@ -123,7 +127,10 @@ void ViewerApp::drawPanels(float width, float height) {
           PathStatus ps{recording_, isPlaying_, recorded_.frames.size(), playFrame_, playing_.frames.size()};
           DrawViewPanel(viewPanel_, settings_, renderScale_, ps, act);
           if (act.reset) resetView();
-          if (act.screenshot) screenshotRequest_ = "*";
+          if (act.screenshot) {
+            if (viewPanel_.withPanels) screenshotRequest_ = "*";
+            else requestImage(nextScreenshotName(), viewPanel_.imageScale);
+          }
           if (act.toggleRecord) {
             recording_ = !recording_;
             if (recording_) recorded_.frames.clear();
@@ -174,7 +181,10 @@ void ViewerApp::handleShortcuts() {
   if (pressed(GLFW_KEY_1)) settings_.stereo = StereoMode::Off;
   if (pressed(GLFW_KEY_2)) settings_.stereo = StereoMode::Anaglyph;
   if (pressed(GLFW_KEY_3)) settings_.stereo = StereoMode::SideBySide;
-  if (pressed(GLFW_KEY_P)) screenshotRequest_ = "*";
+  if (pressed(GLFW_KEY_P)) {
+    if (ImGui::GetIO().KeyShift) screenshotRequest_ = "*";  // the window, panels included
+    else requestImage(nextScreenshotName(), viewPanel_.imageScale);
+  }
   if (pressed(GLFW_KEY_C)) {
     recording_ = !recording_;
     if (recording_) recorded_.frames.clear();
@@ -296,6 +306,17 @@ void ViewerApp::frame(int w, int h, bool sync) {
   // button, a click in the view without a drag) is no interaction: the idle image stays.
   const bool held = viewInput_.dragButton >= 0 || (ImGui::IsAnyItemActive() && ImGui::IsMouseDown(ImGuiMouseButton_Left));
   submit(sync, held);
+  if (!imageRequests_.empty() && lastSent_) {
+    for (auto& [path, scale] : imageRequests_) {
+      StillRequest r;
+      r.settings = scaleStill(lastSent_->settings, scale);
+      r.tf = lastSent_->tf;
+      r.path = path;
+      worker_->requestStill(std::move(r));
+    }
+    imageRequests_.clear();
+    if (sync && !worker_->waitSettled(60)) message_ = "render still running after 60 s";
+  }
   if (sync) pollWorker();  // a volume opened during this frame's render shows its error now
   showFrame();
   ++frameCount_;
@@ -339,16 +360,21 @@ void ViewerApp::frame(int w, int h, bool sync) {
     status(line, IM_COL32(240, 90, 90, 255), "path");
   }
   if (screenshotRequest_ == "*") {
-    namespace fs = std::filesystem;
-    std::string name;
-    do {
-      char buf[64];
-      std::snprintf(buf, sizeof buf, "tcvol-view-%03d.png", ++screenshotCounter_);
-      name = buf;
-    } while (fs::exists(name) && screenshotCounter_ < 999);
-    screenshotRequest_ = name;
-    message_ = "screenshot " + name;
+    screenshotRequest_ = nextScreenshotName();
+    message_ = "screenshot " + screenshotRequest_;
   }
+}
+
+// tcvol-view-NNN.png, the first not taken (never overwrites a file).
+std::string ViewerApp::nextScreenshotName() {
+  namespace fs = std::filesystem;
+  std::string name;
+  do {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "tcvol-view-%03d.png", ++screenshotCounter_);
+    name = buf;
+  } while (fs::exists(name) && screenshotCounter_ < 999);
+  return name;
 }
 
 void ViewerApp::settle() {

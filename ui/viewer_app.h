@@ -37,6 +37,9 @@ class ViewerApp {
   void requestQuit() { quit_ = true; }
   // A screenshot asked for by a key or a button ("" if none); the loop writes it.
   std::string takeScreenshotRequest();
+  // The rendered image alone at `scale` times the render size, offscreen at full quality
+  // (view/render_worker.h StillRequest), written to `path` once this frame's job is sent.
+  void requestImage(const std::string& path, double scale) { imageRequests_.emplace_back(path, scale); }
   void setMessage(const std::string& m) { message_ = m; }
   // Widget rectangles of the frame drawn last.
   const WidgetRects& rects() const { return rects_; }
@@ -56,6 +59,7 @@ class ViewerApp {
   void handleShortcuts();
   void resetView();
   CameraParams frontCamera() const;
+  std::string nextScreenshotName();
   void updatePath();
   // held: a control is held with the mouse (it counts as interaction once it changed the image).
   void submit(bool sync, bool held);
@@ -100,6 +104,8 @@ class ViewerApp {
   WidgetRects rects_;
 
   std::string message_, screenshotRequest_;
+  std::vector<std::pair<std::string, double>> imageRequests_;
+  std::uint64_t stillVersion_ = 0;
   int screenshotCounter_ = 0;
   bool quit_ = false;
 };

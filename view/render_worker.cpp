@@ -91,6 +91,26 @@ RenderWorker::~RenderWorker() {
   thread_.join();
 }
 
+Settings scaleStill(const Settings& view, double scale) {
+  Settings s = view;
+  s.width = std::max(1, static_cast<int>(std::lround(view.width * scale)));
+  s.height = std::max(1, static_cast<int>(std::lround(view.height * scale)));
+  s.camera.panX *= static_cast<double>(s.width) / view.width;
+  s.camera.panY *= static_cast<double>(s.height) / view.height;
+  s.budgetMs = 0;
+  s.level = 0;
+  return s;
+}
+
+void RenderWorker::requestStill(StillRequest r) {
+  {
+    std::lock_guard lock(m_);
+    stills_.push_back(std::move(r));
+    settled_ = false;
+  }
+  cv_.notify_all();
+}
+
 void RenderWorker::submit(RenderJob job) {
   {
     std::lock_guard lock(m_);
@@ -120,7 +140,7 @@ bool RenderWorker::waitFor(std::uint64_t id, double seconds) {
 
 bool RenderWorker::waitSettled(double seconds) {
   std::unique_lock lock(m_);
-  return cv_.wait_for(lock, std::chrono::duration<double>(seconds), [&] { return settled_ && !pending_; });
+  return cv_.wait_for(lock, std::chrono::duration<double>(seconds), [&] { return settled_ && !pending_ && stills_.empty(); });
 }
 
 double RenderWorker::nowMs() const {
@@ -132,19 +152,29 @@ void RenderWorker::run() {
   bool more = false;  // the last job has more to render (refinement) without a new job
   for (;;) {
     bool fresh = false;
+    std::optional<StillRequest> still;
     {
       std::unique_lock lock(m_);
-      if (!pending_ && !more) {
+      if (!pending_ && !more && stills_.empty()) {
         settled_ = true;
         cv_.notify_all();
       }
-      cv_.wait(lock, [&] { return quit_ || pending_.has_value() || more; });
+      cv_.wait(lock, [&] { return quit_ || pending_.has_value() || more || !stills_.empty(); });
       if (quit_) return;
+      // A new job first, then still images, then more refinement.
       if (pending_) {
         job = std::move(*pending_);
         pending_.reset();
         fresh = true;
+      } else if (!stills_.empty()) {
+        still = std::move(stills_.front());
+        stills_.erase(stills_.begin());
       }
+    }
+    if (still) {
+      renderStill(*still);
+      cv_.notify_all();
+      continue;
     }
     more = process(job, fresh);
     if (fresh) {
@@ -153,6 +183,34 @@ void RenderWorker::run() {
     }
     cv_.notify_all();
   }
+}
+
+void RenderWorker::renderStill(const StillRequest& r) {
+  std::string msg;
+  try {
+    if (!session_) throw Error("no volume to render");
+    if (r.tf && !samePoints(*r.tf, tf_)) {  // the TF the UI shows, not yet sent
+      classifyMs_ += session_->setTransferFunction(*r.tf);
+      tf_ = *r.tf;
+      lastImage_.reset();  // the shown image is of the old TF: render anew for the next job
+    }
+    Settings s = r.settings;
+    if (s.mode == RenderMode::Reference) s.mode = RenderMode::Fast;
+    const std::vector<Settings> views = eyeViews(s);
+    LodFrames frames(*session_);
+    Image eyes[2];
+    for (std::size_t e = 0; e < views.size(); ++e) frames.render(views[e], eyes[e]);
+    const Image img = views.size() != 2 ? std::move(eyes[0])
+                      : s.stereo == StereoMode::Anaglyph ? anaglyph(eyes[0], eyes[1])
+                                                          : sideBySide(eyes[0], eyes[1]);
+    writeImageAtomically(img, r.path, false);
+    msg = "saved " + r.path + " (" + std::to_string(img.width) + "x" + std::to_string(img.height) + ")";
+  } catch (const std::exception& e) {
+    msg = std::string("image not saved: ") + e.what();
+  }
+  std::lock_guard lock(m_);
+  scene_.stillMessage = msg;
+  ++scene_.stillVersion;
 }
 
 void RenderWorker::setError(const std::string& e) {

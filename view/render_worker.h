@@ -58,6 +58,17 @@ struct RenderedFrame {
   std::vector<std::uint8_t> rgba8;  // round(255 clamp(C)) like writePng, alpha 255
 };
 
+// An image of the view alone, rendered offscreen at full quality (level 0, no budget) at any
+// size and written as PNG; the shown frame and the refinement are left as they were.
+struct StillRequest {
+  Settings settings;  // the view (stereo included) at the size wanted: scaleStill() of the shown one
+  std::shared_ptr<const TransferFunction> tf;  // what the UI shows (the worker's own if null)
+  std::string path;
+};
+// The view's settings at `scale` times its size: the same picture (zoom is relative to the
+// image size; pan is in pixels, so it scales too).
+Settings scaleStill(const Settings& view, double scale);
+
 // The volume currently shown, the outcome of the last open request, and what the worker
 // is doing.
 struct SceneInfo {
@@ -80,6 +91,9 @@ struct SceneInfo {
   // A refinement pass in row pieces under way (shown once complete): the share of its rows
   // done; 0 when none is.
   double refineProgress = 0;
+  // The outcome of the last still image: "saved PATH (WxH)" or the error.
+  std::uint64_t stillVersion = 0;
+  std::string stillMessage;
 };
 
 class RenderWorker {
@@ -95,6 +109,7 @@ class RenderWorker {
   void setFrameObserver(std::function<void(const RenderedFrame&)> f) { observer_ = std::move(f); }
 
   void submit(RenderJob job);  // replaces a job not yet started
+  void requestStill(StillRequest r);  // rendered between jobs, in order
   // Moves out the newest finished frame if it is newer than `out`.
   bool takeFrame(RenderedFrame& out);
   SceneInfo scene() const;
@@ -119,6 +134,7 @@ class RenderWorker {
   const Image* composeViews(const std::vector<Settings>& views);
   void publish(const RenderJob& job, const Settings& s, FrameStats stats, const LodFrame& f, const Image& img,
                FrameKind kind, bool final, double expectedError = -1, int pieces = 1);
+  void renderStill(const StillRequest& r);
   void setError(const std::string& e);
   void setStage(const std::string& stage, double fraction);
   double nowMs() const;
@@ -143,6 +159,7 @@ class RenderWorker {
   mutable std::mutex m_;
   std::condition_variable cv_;
   std::optional<RenderJob> pending_;
+  std::vector<StillRequest> stills_;
   RenderedFrame finished_;
   std::uint64_t finishedJob_ = 0;
   bool settled_ = false;

@@ -201,6 +201,16 @@ ViewScript ViewScript::parse(std::istream& input, const std::string& source) {
       if (!(r.in >> std::quoted(s)) || s.empty())
         r.fail(action == "type" ? "expected \"TEXT\"" : "expected a file name");
       add(frame, action == "type" ? ViewEvent::Kind::Text : ViewEvent::Kind::Screenshot).text = s;
+    } else if (action == "image") {
+      std::string s;
+      if (!(r.in >> std::quoted(s)) || s.empty()) r.fail("expected a file name");
+      ViewEvent& e = add(frame, ViewEvent::Kind::Image);
+      e.text = s;
+      std::string w;
+      if (r.peekWord(w)) {
+        e.scale = r.number("SCALE");
+        if (!(e.scale >= 0.05 && e.scale <= 16)) r.fail("image SCALE must lie in [0.05, 16]");
+      }
     } else if (action == "resize") {
       const double w = r.number("W"), h = r.number("H");
       if (w < 64 || h < 64 || w > 16384 || h > 16384 || w != static_cast<int>(w) || h != static_cast<int>(h))
@@ -211,7 +221,7 @@ ViewScript ViewScript::parse(std::istream& input, const std::string& source) {
     } else if (action == "quit") {
       add(frame, ViewEvent::Kind::Quit);
     } else {
-      r.fail("unknown action '" + escapeForMessage(action) + "' (move down up click dclick drag wheel key type screenshot quit resize)");
+      r.fail("unknown action '" + escapeForMessage(action) + "' (move down up click dclick drag wheel key type screenshot image quit resize)");
     }
     r.end();
   }
