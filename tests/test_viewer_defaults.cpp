@@ -31,12 +31,12 @@ TEST(ViewerDefaults, ShadedAndWindowedToTheData) {
   const test::ViewRun r = test::runView("view-defaults", "", volume + "--frames 3");
   ASSERT_EQ(r.rc, 0) << r.log;
   EXPECT_TRUE(r.state["settings"]["shading"].get<bool>());
-  EXPECT_EQ(r.state["window"], nlohmann::json::array({0.0, 130.0}));
+  EXPECT_EQ(r.state["value_window"], nlohmann::json::array({0.0, 130.0}));
   // Asked for: off, and the window given.
   const test::ViewRun off = test::runView("view-defaults-off", "", volume + "--frames 3 --no-shading --window 0,255");
   ASSERT_EQ(off.rc, 0) << off.log;
   EXPECT_FALSE(off.state["settings"]["shading"].get<bool>());
-  EXPECT_EQ(off.state["window"], nlohmann::json::array({0.0, 255.0}));
+  EXPECT_EQ(off.state["value_window"], nlohmann::json::array({0.0, 255.0}));
   // The CLI's render and info keep the type range (the bench's figures are at those defaults).
   const fs::path log = test::outputDir() / "view-defaults-info.log";
   const std::string cmd = std::string("'") + TCVOL_BINARY + "' info " + volume + "> '" + log.string() + "' 2>&1";

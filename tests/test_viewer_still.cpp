@@ -27,8 +27,8 @@ TEST(ViewerStill, AnImageAtTwiceTheSizeIsTheRenderersImage) {
   EXPECT_NE(r.state["message"].get<std::string>().find("saved"), std::string::npos) << r.state["message"];
   // `tcvol render` of the same view at that size, with the viewer's defaults (shading on,
   // the window from the data).
-  const std::string window = std::to_string(r.state["window"][0].get<double>()) + "," +
-                             std::to_string(r.state["window"][1].get<double>());
+  const std::string window = std::to_string(r.state["value_window"][0].get<double>()) + "," +
+                             std::to_string(r.state["value_window"][1].get<double>());
   const std::string cmd = std::string("'") + TCVOL_BINARY + "' render -v builtin:efield --size " + std::to_string(2 * w) + "x" +
                           std::to_string(2 * h) + " --azimuth 5 --shading --window " + window + " --out '" + ref.string() + "' > '" +
                           (dir / "view-still-ref.log").string() + "' 2>&1";

@@ -235,4 +235,10 @@ bool DrawTfEditor(TfEditorState& st, TransferFunction& tf, const std::vector<dou
   return changed;
 }
 
+void selectPreset(TfEditorState& st, const std::string& name) {
+  const auto names = TransferFunction::presetNames();
+  for (std::size_t i = 0; i < names.size(); ++i)
+    if (names[i] == name) st.preset = static_cast<int>(i);
+}
+
 }  // namespace tcvol::ui

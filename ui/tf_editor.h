@@ -18,6 +18,9 @@ struct TfEditorState {
   bool messageIsError = false;
 };
 
+// The preset box shows `name` (the volume's preset) when it is one of the presets.
+void selectPreset(TfEditorState& st, const std::string& name);
+
 // Returns true when `tf` changed.
 bool DrawTfEditor(TfEditorState& st, TransferFunction& tf, const std::vector<double>& histogram);
 

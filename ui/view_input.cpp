@@ -43,7 +43,8 @@ bool HandleViewInput(ViewInputState& st, CameraParams& base, const TrackerPose& 
       base = rotateCamera(base, glm::transpose(rt) * arcball(from, to) * rt);
       break;
     }
-    case 1: base.zoom = std::clamp(base.zoom * std::exp(-0.01 * d.y), 0.05, 50.0); break;
+    // Gentle: 100 pixels of drag zoom by 1.5x.
+    case 1: base.zoom = std::clamp(base.zoom * std::exp(-0.004 * d.y), 0.05, 50.0); break;
     case 2:
       base.panX += d.x * imageScale;
       base.panY += d.y * imageScale;

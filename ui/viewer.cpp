@@ -1,5 +1,6 @@
 #include "ui/viewer.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -177,6 +178,12 @@ int runHeadless(const ViewOptions& opt) {
   return 0;
 }
 
+ViewerApp* gKeyApp = nullptr;  // the app the window's key callback reports to
+void keyCallback(GLFWwindow* w, int key, int scancode, int action, int mods) {
+  ImGui_ImplGlfw_KeyCallback(w, key, scancode, action, mods);
+  if (action == GLFW_PRESS && gKeyApp) gKeyApp->noteKeyPress(key);
+}
+
 void glfwError(int code, const char* what) { std::fprintf(stderr, "tcvol: GLFW error %d: %s\n", code, what); }
 
 int runWindow(const ViewOptions& opt) {
@@ -199,13 +206,29 @@ int runWindow(const ViewOptions& opt) {
     ImGui::SetAllocatorFunctions(imguiAlloc, imguiFree);
     ImGui::CreateContext();
     ImGui::GetIO().IniFilename = nullptr;
+    // Double-clicks at a desktop's usual interval (GLFW does not report the system's).
+    ImGui::GetIO().MouseDoubleClickTime = 0.5f;
     ImGui::StyleColorsDark();
     ImGui_ImplGlfw_InitForOpenGL(window, true);
     if (!ImGui_ImplOpenGL3_Init("#version 330 core")) throw Error("the ImGui OpenGL 3 backend failed to start");
     {
       Session s(opt);
+      gKeyApp = &s.app;
+      glfwSetKeyCallback(window, keyCallback);  // after ImGui's own, which it forwards to
+      // New frames wake the loop; with nothing moving it sleeps until an event (or a
+      // second: the worker's messages) instead of redrawing.
+      s.app.worker().setFrameObserver([](const ui::RenderedFrame&) { glfwPostEmptyEvent(); });
+      int busyFrames = 0;  // frames to draw after an event (ImGui settles hover and focus)
       for (; !s.done(f) && !glfwWindowShouldClose(window); ++f) {
-        glfwPollEvents();
+        if (s.app.still() && busyFrames <= 0 && opt.events.empty()) {
+          const auto t0 = std::chrono::steady_clock::now();
+          glfwWaitEventsTimeout(1.0);
+          if (std::chrono::steady_clock::now() - t0 < std::chrono::milliseconds(990)) busyFrames = 3;
+        } else {
+          glfwPollEvents();
+          if (!s.app.still()) busyFrames = 3;
+          else --busyFrames;
+        }
         if (glfwGetWindowAttrib(window, GLFW_ICONIFIED)) {  // nothing to draw: do not spin
           glfwWaitEventsTimeout(0.1);
           --f;
@@ -230,11 +253,13 @@ int runWindow(const ViewOptions& opt) {
         glfwSwapBuffers(window);
       }
       s.finish(f);
+      gKeyApp = nullptr;
     }
     ImGui_ImplOpenGL3_Shutdown();
     ImGui_ImplGlfw_Shutdown();
     ImGui::DestroyContext();
   } catch (...) {
+    gKeyApp = nullptr;
     if (ImGui::GetCurrentContext()) {
       if (ImGui::GetIO().BackendRendererUserData) ImGui_ImplOpenGL3_Shutdown();
       if (ImGui::GetIO().BackendPlatformUserData) ImGui_ImplGlfw_Shutdown();

@@ -40,6 +40,7 @@ ViewerApp::ViewerApp(const ViewOptions& opt) : opt_(opt), settings_(opt.settings
   sceneVersion_ = scene_.version;
   axes_ = patientAxes(scene_.placement);
   settings_.camera = frontCamera();
+  selectPreset(tfEditor_, scene_.defaultTfName);
   // Budget 0 on the command line: time-critical rendering off, at --level; the slider keeps
   // the viewer's default budget for when it is switched on.
   budgetPanel_.timeCritical = settings_.budgetMs > 0;
@@ -77,6 +78,7 @@ void ViewerApp::pollWorker() {
     ++tfVersion_;
     tfEditor_.selected = tfEditor_.dragging = -1;
     opening_ = false;
+    selectPreset(tfEditor_, scene_.defaultTfName);
     axes_ = patientAxes(scene_.placement);  // the new volume opens in its own front view
     resetView();
   }
@@ -167,8 +169,14 @@ void ViewerApp::drawPanels(float width, float height) {
 
 void ViewerApp::handleShortcuts() {
   const ImGuiIO& io = ImGui::GetIO();
+  std::vector<int> presses;
+  std::swap(presses, keyPresses_);
   if (io.WantCaptureKeyboard || io.WantTextInput) return;
-  auto pressed = [](int key) { return ImGui::IsKeyPressed(key, false); };
+  // A window reports every press through its key callback (a tap shorter than a frame
+  // included); scripted runs set the keys' state frame by frame.
+  auto pressed = [&](int key) {
+    return keyQueue_ ? std::find(presses.begin(), presses.end(), key) != presses.end() : ImGui::IsKeyPressed(key, false);
+  };
   CameraParams& c = settings_.camera;
   if (pressed(GLFW_KEY_R)) resetView();
   if (ImGui::IsKeyPressed(GLFW_KEY_LEFT)) c.azimuth -= 5;
@@ -394,7 +402,7 @@ std::string ViewerApp::stateText(int frames) const {
   j["window"] = {windowW_, windowH_};
   j["volume"] = scene_.spec;
   j["dims"] = {scene_.nx, scene_.ny, scene_.nz};
-  j["window"] = {scene_.windowLo, scene_.windowHi};
+  j["value_window"] = {scene_.windowLo, scene_.windowHi};
   j["error"] = scene_.error;
   j["message"] = message_;
   Settings snap = settings_;

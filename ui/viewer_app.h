@@ -41,6 +41,16 @@ class ViewerApp {
   // (view/render_worker.h StillRequest), written to `path` once this frame's job is sent.
   void requestImage(const std::string& path, double scale) { imageRequests_.emplace_back(path, scale); }
   void setMessage(const std::string& m) { message_ = m; }
+  // A key press from the window's key callback: shortcuts then come from these presses, so
+  // a tap released before the next frame still counts.
+  void noteKeyPress(int key) {
+    keyQueue_ = true;
+    keyPresses_.push_back(key);
+  }
+  // Nothing is moving, refining, opening or playing: the window may wait for events.
+  bool still() const {
+    return scene_.idle && scene_.openStage.empty() && !isPlaying_ && imageRequests_.empty() && viewInput_.dragButton < 0;
+  }
   // Widget rectangles of the frame drawn last.
   const WidgetRects& rects() const { return rects_; }
   // Waits (up to a minute) until the worker has done what it was asked (an open in flight,
@@ -105,6 +115,8 @@ class ViewerApp {
 
   std::string message_, screenshotRequest_;
   std::vector<std::pair<std::string, double>> imageRequests_;
+  std::vector<int> keyPresses_;
+  bool keyQueue_ = false;
   std::uint64_t stillVersion_ = 0;
   int screenshotCounter_ = 0;
   bool quit_ = false;
