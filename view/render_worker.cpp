@@ -368,12 +368,13 @@ bool RenderWorker::renderTimeCritical(const RenderJob& job, const Settings& s, b
   sum.predictedMs = one.predictedMs * n;
   sum.ms = msSince(t0);
   if (piece && r.frame.projectBegin == 0 && r.frame.projectEnd > 0) {  // a pass begins
-    passMs_ = 0;
+    passMs_ = passPredictedMs_ = 0;
     passPieces_ = 0;
   }
   if (piece) ++passPieces_;
   if (!complete) {
     passMs_ += sum.ms;
+    passPredictedMs_ += sum.predictedMs;
     std::lock_guard lock(m_);
     scene_.idle = false;
     scene_.refineProgress = static_cast<double>(r.frame.rowEnd) / views[0].height;
@@ -383,9 +384,10 @@ bool RenderWorker::renderTimeCritical(const RenderJob& job, const Settings& s, b
     for (int e = 0; e < n; ++e) std::swap(eye_[e], passEye_[e]);
     shown = composeViews(views);
     sum.ms += passMs_;  // the whole pass
+    sum.predictedMs += passPredictedMs_;
   }
   publish(job, s, sum, r.frame, *shown, r.kind, r.final, r.expectedError, piece ? passPieces_ : 1);
-  passMs_ = 0;
+  passMs_ = passPredictedMs_ = 0;
   passPieces_ = 0;
   return true;
 }

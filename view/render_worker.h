@@ -151,7 +151,7 @@ class RenderWorker {
   bool fixedShown_ = false;  // the fixed-level image of lastImage_ is shown
   Image image_, eye_[2];
   Image passEye_[2];   // a refinement pass in row pieces, shown when its last piece is done
-  double passMs_ = 0;  // of the pieces of that pass so far
+  double passMs_ = 0, passPredictedMs_ = 0;  // of the pieces of that pass so far
   int passPieces_ = 0;
   std::uint64_t seq_ = 0;
   Clock::time_point start_ = Clock::now();
