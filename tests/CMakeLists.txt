@@ -40,9 +40,11 @@ add_executable(tcvol_tests
   test_time_critical_controller.cpp
   test_tracker.cpp
   test_transfer_function.cpp
+  test_undo_history.cpp
   test_view_events.cpp
-  test_viewer_hostile.cpp
   test_viewer_defaults.cpp
+  test_viewer_drop.cpp
+  test_viewer_hostile.cpp
   test_viewer_idle.cpp
   test_viewer_still.cpp
   test_viewer_screenshots.cpp

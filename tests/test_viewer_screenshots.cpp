@@ -105,7 +105,7 @@ std::vector<int> levelsAtBudget(const nlohmann::json& log, double lo, double hi)
   return out;
 }
 
-// ch2 at 512x512 while the orbit path plays: at 500 ms the controller can afford level 0
+// ch2 at 512x512, unshaded (the costs this was measured at), while the orbit path plays: at 500 ms the controller can afford level 0
 // (about 100 ms a frame here), at 1 ms nothing fits and it takes the coarse end of the
 // front. Asserts on the chosen levels only, never on timings.
 TEST(ViewerScreenshot, BudgetSliderChangesTheChosenLevel) {
@@ -114,7 +114,7 @@ TEST(ViewerScreenshot, BudgetSliderChangesTheChosenLevel) {
   const fs::path assets = TCVOL_ASSET_DIR;
   // The panel takes 290 of the 802 pixels: a 512x512 view.
   const ViewRun r = runView("view-budget-level", "",
-                            "'" + ch2.string() + "' --budget 500 --frames 44 --play '" +
+                            "'" + ch2.string() + "' --no-shading --budget 500 --frames 44 --play '" +
                                 (assets / "paths" / "orbit.path").string() + "' --events '" +
                                 (assets / "events" / "budget-drag.events").string() + "'",
                             "802x512");

@@ -20,6 +20,7 @@ class ScriptPlayer {
   struct Actions {
     std::vector<std::string> screenshots;
     std::vector<std::pair<std::string, double>> images;  // the rendered image alone: file, scale
+    std::vector<std::string> drops;                       // files dropped on the window
     bool quit = false;
     int width = 0, height = 0;  // a resize asked for (0: none)
   };

@@ -93,6 +93,7 @@ struct Session {
     ScriptPlayer::Actions act = script.apply(ImGui::GetIO(), f, app.rects());
     if (act.quit) app.requestQuit();
     for (auto& [file, scale] : act.images) app.requestImage(file, scale);
+    app.dropFiles(act.drops);
     if (act.width > 0) resize(act.width, act.height);
     return act.screenshots;
   }
@@ -184,6 +185,12 @@ void keyCallback(GLFWwindow* w, int key, int scancode, int action, int mods) {
   if (action == GLFW_PRESS && gKeyApp) gKeyApp->noteKeyPress(key);
 }
 
+void dropCallback(GLFWwindow*, int count, const char** paths) {
+  if (!gKeyApp || count < 1) return;
+  std::vector<std::string> files(paths, paths + count);
+  gKeyApp->dropFiles(files);
+}
+
 void glfwError(int code, const char* what) { std::fprintf(stderr, "tcvol: GLFW error %d: %s\n", code, what); }
 
 int runWindow(const ViewOptions& opt) {
@@ -210,11 +217,21 @@ int runWindow(const ViewOptions& opt) {
     ImGui::GetIO().MouseDoubleClickTime = 0.5f;
     ImGui::StyleColorsDark();
     ImGui_ImplGlfw_InitForOpenGL(window, true);
+    // HiDPI: the window's content scale enlarges the font and every size of the style.
+    float xscale = 1, yscale = 1;
+    glfwGetWindowContentScale(window, &xscale, &yscale);
+    const float uiScale = std::clamp(std::max(xscale, yscale), 1.f, 4.f);
+    if (uiScale > 1) {
+      ImGui::GetIO().FontGlobalScale = uiScale;
+      ImGui::GetStyle().ScaleAllSizes(uiScale);
+    }
     if (!ImGui_ImplOpenGL3_Init("#version 330 core")) throw Error("the ImGui OpenGL 3 backend failed to start");
     {
       Session s(opt);
       gKeyApp = &s.app;
+      s.app.setUiScale(uiScale);
       glfwSetKeyCallback(window, keyCallback);  // after ImGui's own, which it forwards to
+      glfwSetDropCallback(window, dropCallback);
       // New frames wake the loop; with nothing moving it sleeps until an event (or a
       // second: the worker's messages) instead of redrawing.
       s.app.worker().setFrameObserver([](const ui::RenderedFrame&) { glfwPostEmptyEvent(); });

@@ -79,6 +79,7 @@ void ViewerApp::pollWorker() {
     tfEditor_.selected = tfEditor_.dragging = -1;
     opening_ = false;
     selectPreset(tfEditor_, scene_.defaultTfName);
+    undo_ = UndoHistory();  // the edits were of the old volume
     axes_ = patientAxes(scene_.placement);  // the new volume opens in its own front view
     resetView();
   }
@@ -117,11 +118,7 @@ void ViewerApp::drawPanels(float width, float height) {
           break;
         case 3: {
           std::string open;
-          if (DrawDataPanel(dataPanel_, scene_, opening_, open)) {
-            openSpec_ = open;
-            ++volumeVersion_;
-            opening_ = true;
-          }
+          if (DrawDataPanel(dataPanel_, scene_, opening_, open)) openVolume(open);
           break;
         }
         case 4: {
@@ -167,6 +164,33 @@ void ViewerApp::drawPanels(float width, float height) {
   ImGui::End();
 }
 
+void ViewerApp::openVolume(const std::string& spec) {
+  openSpec_ = spec;
+  ++volumeVersion_;
+  opening_ = true;
+}
+
+void ViewerApp::dropFiles(const std::vector<std::string>& paths) {
+  if (paths.empty()) return;
+  openVolume(paths.front());
+  message_ = "opening " + paths.front() + (paths.size() > 1 ? " (the first of the files dropped)" : "");
+}
+
+UndoState ViewerApp::undoState() const {
+  return {settings_.camera, pose_, tf_.points()};
+}
+
+void ViewerApp::restore(const UndoState& s) {
+  settings_.camera = s.camera;
+  pose_ = s.pose;
+  if (!sameUndoState(undoState(), s)) {
+    tf_ = TransferFunction(s.tf);
+    ++tfVersion_;
+    tfEditor_.selected = tfEditor_.dragging = -1;
+  }
+  isPlaying_ = false;
+}
+
 void ViewerApp::handleShortcuts() {
   const ImGuiIO& io = ImGui::GetIO();
   std::vector<int> presses;
@@ -178,6 +202,11 @@ void ViewerApp::handleShortcuts() {
     return keyQueue_ ? std::find(presses.begin(), presses.end(), key) != presses.end() : ImGui::IsKeyPressed(key, false);
   };
   CameraParams& c = settings_.camera;
+  if (pressed(GLFW_KEY_Z) && io.KeyCtrl) {  // Ctrl+Z undo, Ctrl+Shift+Z redo
+    if (auto s = io.KeyShift ? undo_.redo() : undo_.undo()) restore(*s);
+    else message_ = io.KeyShift ? "nothing to redo" : "nothing to undo";
+    return;
+  }
   if (pressed(GLFW_KEY_R)) resetView();
   if (ImGui::IsKeyPressed(GLFW_KEY_LEFT)) c.azimuth -= 5;
   if (ImGui::IsKeyPressed(GLFW_KEY_RIGHT)) c.azimuth += 5;
@@ -296,7 +325,7 @@ void ViewerApp::frame(int w, int h, bool sync) {
   windowW_ = w;
   windowH_ = h;
   pollWorker();
-  const float side = showPanels_ ? std::min(290.f, std::floor(0.5f * w)) : 0.f;
+  const float side = showPanels_ ? std::min(290.f * uiScale_, std::floor(0.5f * w)) : 0.f;
   view_ = {side, 0, static_cast<float>(w), static_cast<float>(h)};
   noteRect("view", view_);
   if (side > 0) drawPanels(side, static_cast<float>(h));
@@ -314,6 +343,8 @@ void ViewerApp::frame(int w, int h, bool sync) {
   // button, a click in the view without a drag) is no interaction: the idle image stays.
   const bool held = viewInput_.dragButton >= 0 || (ImGui::IsAnyItemActive() && ImGui::IsMouseDown(ImGuiMouseButton_Left));
   submit(sync, held);
+  // One undo step per edit: recorded once no control is held (a drag is one step).
+  if (!held && !ImGui::IsMouseDown(ImGuiMouseButton_Left)) undo_.record(undoState());
   if (!imageRequests_.empty() && lastSent_) {
     for (auto& [path, scale] : imageRequests_) {
       StillRequest r;

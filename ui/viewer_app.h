@@ -11,6 +11,7 @@
 
 #include "io/camera_path.h"
 #include "view/orientation.h"
+#include "view/undo_history.h"
 #include "view/tracker.h"
 #include "view/view_options.h"
 #include "ui/budget_panel.h"
@@ -40,6 +41,10 @@ class ViewerApp {
   // The rendered image alone at `scale` times the render size, offscreen at full quality
   // (view/render_worker.h StillRequest), written to `path` once this frame's job is sent.
   void requestImage(const std::string& path, double scale) { imageRequests_.emplace_back(path, scale); }
+  // Files dropped on the window (or by the events file's `drop`): the first is opened like
+  // the data panel's open (the old volume stays if it fails).
+  void dropFiles(const std::vector<std::string>& paths);
+  void setUiScale(float s) { uiScale_ = s; }  // HiDPI: the panels' width follows the font
   void setMessage(const std::string& m) { message_ = m; }
   // A key press from the window's key callback: shortcuts then come from these presses, so
   // a tap released before the next frame still counts.
@@ -74,6 +79,9 @@ class ViewerApp {
   // held: a control is held with the mouse (it counts as interaction once it changed the image).
   void submit(bool sync, bool held);
   void showFrame();
+  void openVolume(const std::string& spec);
+  UndoState undoState() const;
+  void restore(const UndoState& s);
 
   ViewOptions opt_;
   Settings settings_;  // the user's settings; settings_.camera is the mouse-driven base camera
@@ -116,7 +124,9 @@ class ViewerApp {
   std::string message_, screenshotRequest_;
   std::vector<std::pair<std::string, double>> imageRequests_;
   std::vector<int> keyPresses_;
+  UndoHistory undo_;
   bool keyQueue_ = false;
+  float uiScale_ = 1;
   std::uint64_t stillVersion_ = 0;
   int screenshotCounter_ = 0;
   bool quit_ = false;

@@ -8,6 +8,7 @@ add_library(tcvol_view STATIC
   render_worker.cpp
   scene.cpp
   tracker.cpp
+  undo_history.cpp
   view_events.cpp)
 tcvol_layer_headers(tcvol_view view)
 target_link_libraries(tcvol_view PUBLIC tcvol_lod tcvol_io tcvol_renderer CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)

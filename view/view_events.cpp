@@ -196,6 +196,10 @@ ViewScript ViewScript::parse(std::istream& input, const std::string& source) {
       ViewEvent& up = add(frame + 1, ViewEvent::Kind::KeyUp);
       up.key = k;
       up.mods = mods;
+    } else if (action == "drop") {
+      std::string s;
+      if (!(r.in >> std::quoted(s)) || s.empty()) r.fail("expected a file name");
+      add(frame, ViewEvent::Kind::Drop).text = s;
     } else if (action == "type" || action == "screenshot") {
       std::string s;
       if (!(r.in >> std::quoted(s)) || s.empty())
@@ -221,7 +225,7 @@ ViewScript ViewScript::parse(std::istream& input, const std::string& source) {
     } else if (action == "quit") {
       add(frame, ViewEvent::Kind::Quit);
     } else {
-      r.fail("unknown action '" + escapeForMessage(action) + "' (move down up click dclick drag wheel key type screenshot image quit resize)");
+      r.fail("unknown action '" + escapeForMessage(action) + "' (move down up click dclick drag wheel key type screenshot image drop quit resize)");
     }
     r.end();
   }

@@ -8,6 +8,7 @@
 //   FRAME key [MOD+]NAME                 FRAME type "TEXT"
 //   FRAME screenshot FILE                FRAME quit
 //   FRAME image FILE [SCALE]             (the rendered image alone, offscreen, SCALE x its size)
+//   FRAME drop FILE                      (a file dropped on the window)
 //   FRAME resize W H                     (the window, or the offscreen buffer)
 // POS is `X Y` in window pixels (top left is 0 0) or `@WIDGET FX FY`, fractions of a named
 // widget's rectangle as drawn in the frame before (e.g. @tracker.pad 0.5 0.5); widgets are
@@ -27,7 +28,7 @@ struct ViewPos {
 };
 
 struct ViewEvent {
-  enum class Kind { Move, Down, Up, Wheel, KeyDown, KeyUp, Text, Screenshot, Image, Quit, Resize };
+  enum class Kind { Move, Down, Up, Wheel, KeyDown, KeyUp, Text, Screenshot, Image, Drop, Quit, Resize };
   int frame = 0;
   Kind kind = Kind::Move;
   ViewPos pos;                  // Move
@@ -36,7 +37,7 @@ struct ViewEvent {
   int width = 0, height = 0;    // Resize
   int key = 0;                  // KeyDown, KeyUp: a GLFW key code
   int mods = 0;                 // bit 0 shift, 1 ctrl, 2 alt (GLFW_MOD_*)
-  std::string text;             // Text: UTF-8 characters; Screenshot, Image: the file
+  std::string text;             // Text: UTF-8 characters; Screenshot, Image, Drop: the file
   double scale = 1;             // Image: times the render size
   int line = 0;                 // in the events file, for messages
 };
