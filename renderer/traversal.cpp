@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <vector>
 
 namespace tcvol {
@@ -58,15 +59,20 @@ inline std::size_t blockOf(const Frame& F, int i, int j, int k) {
 }
 
 struct Accum {
-  float C[3] = {0, 0, 0};
+  alignas(16) float C[4] = {0, 0, 0, 0};  // colour; C[3] is scratch for 4-wide arithmetic
   float A = 0;
 };
 
+struct FaceTable;
+
+// What one row (or block of rows) of rays counts, and the scratch its rays share.
 struct Counts {
   std::uint64_t samples = 0, needed = 0, cast = 0, viable = 0;
+  std::unique_ptr<FaceTable> faces;  // allocated by the first shaded ray
 };
 
 typedef float v4 __attribute__((vector_size(16)));
+typedef int v4i __attribute__((vector_size(16)));
 
 // Classify, shade and composite one sample; true once the ray is opaque enough to stop.
 // `val` is in code units; the gradient (world xyz, per unit length of v) is computed by
@@ -80,7 +86,11 @@ inline bool composite(const Frame& F, float val, Grad&& grad, Accum& acc) {
   const float* e = F.tf + bi * 4;
   const float alpha = e[3] + bf * (e[7] - e[3]);
   if (alpha <= 0.f) return false;
-  float r = e[0] + bf * (e[4] - e[0]), gg = e[1] + bf * (e[5] - e[1]), b = e[2] + bf * (e[6] - e[2]);
+  // The four channels lerped at once: per lane the same IEEE operations as one at a time.
+  v4 lo, hi;
+  __builtin_memcpy(&lo, e, 16);
+  __builtin_memcpy(&hi, e + 4, 16);
+  v4 c = lo + bf * (hi - lo);
   if constexpr (Shade) {
     alignas(16) float g[4];
     grad(g);
@@ -90,15 +100,14 @@ inline bool composite(const Frame& F, float val, Grad&& grad, Accum& acc) {
       const float n2 = ndl * ndl, n4 = n2 * n2, n8 = n4 * n4, n16 = n8 * n8;
       const float spec = 0.2f * (n16 * n4);  // ks |n.h|^20 with h = l (head-light)
       const float diff = 0.3f + 0.7f * ndl;
-      r = r * diff + spec;
-      gg = gg * diff + spec;
-      b = b * diff + spec;
+      c = c * diff + spec;
     }
   }
   const float wgt = (1.f - acc.A) * alpha;
-  acc.C[0] += wgt * r;
-  acc.C[1] += wgt * gg;
-  acc.C[2] += wgt * b;
+  v4 C;
+  __builtin_memcpy(&C, acc.C, 16);
+  C += wgt * c;  // lane 3 is not used
+  __builtin_memcpy(acc.C, &C, 16);
   acc.A += wgt;
   return acc.A >= F.ert;
 }
@@ -107,9 +116,8 @@ inline bool composite(const Frame& F, float val, Grad&& grad, Accum& acc) {
 // is clipped to it), up to float rounding: a position a hair below 0 truncates to cell 0 with
 // a tiny negative fraction, one a hair above n - 1 lands in the last cell with f a hair above 1.
 inline void cellOf(float p, int n, int& i0, float& f) {
-  int i = static_cast<int>(p);
-  if (i > n - 2) i = n - 2;
-  if (i < 0) i = 0;
+  // Clamping p before truncation gives the same cell as clamping the truncated index.
+  const int i = static_cast<int>(std::max(std::min(p, static_cast<float>(n - 2)), 0.f));
   i0 = i;
   f = p - static_cast<float>(i);
 }
@@ -149,36 +157,39 @@ struct CornerSet {
 
 template <class T>
 inline void cornerDiffs(const Frame& F, const T* v, std::size_t base, const int c[3], int U, int V, CornerSet& out) {
-  alignas(16) int d[4][4] = {};
   const std::size_t sU = F.vs[U], sV = F.vs[V];
   const int A = 3 - U - V;
-  if (c[U] >= 1 && c[U] + 2 <= F.n[U] - 1 && c[V] >= 1 && c[V] + 2 <= F.n[V] - 1 && c[A] >= 1 && c[A] + 1 <= F.n[A] - 1) {
-    // Every corner is interior on every axis: central differences only.
-    const std::ptrdiff_t s0 = static_cast<std::ptrdiff_t>(F.vs[0]), s1 = static_cast<std::ptrdiff_t>(F.vs[1]),
-                         s2 = static_cast<std::ptrdiff_t>(F.vs[2]);
-    auto corner = [&](std::size_t idx, int* e) {
+  out.base = base;
+  // Interior: 1 <= c[U], c[U] + 2 <= n[U] - 1 (likewise V), 1 <= c[A] <= n[A] - 2.
+  auto within = [](int x, int hi) { return static_cast<unsigned>(x - 1) <= static_cast<unsigned>(hi - 1); };
+  if (within(c[U], F.n[U] - 3) && within(c[V], F.n[V] - 3) && within(c[A], F.n[A] - 2)) [[likely]] {
+    // Every corner is interior on every axis: central differences only, converted to floats
+    // four at a time (exact: differences of codes).
+    const std::ptrdiff_t s1 = static_cast<std::ptrdiff_t>(F.vs[1]), s2 = static_cast<std::ptrdiff_t>(F.vs[2]);
+    auto corner = [&](std::size_t idx, float* e) {
       const T* q = v + idx;
-      e[0] = static_cast<int>(q[s0]) - static_cast<int>(q[-s0]);
-      e[1] = static_cast<int>(q[s1]) - static_cast<int>(q[-s1]);
-      e[2] = static_cast<int>(q[s2]) - static_cast<int>(q[-s2]);
+      const v4i di = {static_cast<int>(q[1]) - static_cast<int>(q[-1]), static_cast<int>(q[s1]) - static_cast<int>(q[-s1]),
+                      static_cast<int>(q[s2]) - static_cast<int>(q[-s2]), 0};
+      const v4 df = __builtin_convertvector(di, v4);
+      __builtin_memcpy(e, &df, 16);
     };
-    corner(base, d[0]);
-    corner(base + sU, d[1]);
-    corner(base + sV, d[2]);
-    corner(base + sU + sV, d[3]);
-  } else {
-    int q[3] = {c[0], c[1], c[2]};
-    voxelGradUnits(F, v, base, q, d[0]);
-    q[U] += 1;
-    voxelGradUnits(F, v, base + sU, q, d[1]);
-    q[V] += 1;
-    voxelGradUnits(F, v, base + sU + sV, q, d[3]);
-    q[U] -= 1;
-    voxelGradUnits(F, v, base + sV, q, d[2]);
+    corner(base, out.d[0]);
+    corner(base + sU, out.d[1]);
+    corner(base + sV, out.d[2]);
+    corner(base + sU + sV, out.d[3]);
+    return;
   }
+  alignas(16) int d[4][4] = {};
+  int q[3] = {c[0], c[1], c[2]};
+  voxelGradUnits(F, v, base, q, d[0]);
+  q[U] += 1;
+  voxelGradUnits(F, v, base + sU, q, d[1]);
+  q[V] += 1;
+  voxelGradUnits(F, v, base + sU + sV, q, d[3]);
+  q[U] -= 1;
+  voxelGradUnits(F, v, base + sV, q, d[2]);
   for (int k = 0; k < 4; ++k)
     for (int a = 0; a < 4; ++a) out.d[k][a] = static_cast<float>(d[k][a]);
-  out.base = base;
 }
 
 // The bilinear interpolation of a corner set at (fu, fv), scaled to world units. Simd: the
@@ -214,22 +225,20 @@ inline void gradBilinear(const Frame& F, const T* v, std::size_t base, const int
   interpCorners<Simd>(F, cs, fu, fv, out);
 }
 
-// The last two corner sets a ray needed: consecutive samples mostly stand in the same cells
-// (a step moves 1/m of a cell), so their corner differences are computed once. A set is a
-// function of its base alone, so the cache changes no bit.
-template <class T>
-struct CornerCache {
-  CornerSet sets[2];
-  int recent = 0;
+// The corner sets the rays of one row (or one block of rows) computed, direct-mapped by base:
+// consecutive samples of a ray mostly stand in the same cells (a step moves 1/m of a cell),
+// and neighbouring rays cross the same cells where pixels are smaller than cells, so a set is
+// computed once for all of them. A set is a function of its base alone (the frame fixes the
+// face's axes), so the table changes no bit.
+struct FaceTable {
+  static constexpr int kBits = 9;
+  CornerSet sets[1 << kBits];
+  template <class T>
   const CornerSet& get(const Frame& F, const T* v, std::size_t base, const int c[3], int U, int V) {
-    if (sets[recent].base == base) return sets[recent];
-    if (sets[recent ^ 1].base == base) {
-      recent ^= 1;
-      return sets[recent];
-    }
-    recent ^= 1;  // replace the one used less recently
-    cornerDiffs(F, v, base, c, U, V, sets[recent]);
-    return sets[recent];
+    CornerSet& s = sets[(base * 0x9E3779B97F4A7C15ull) >> (64 - kBits)];
+    if (s.base != base) [[unlikely]]
+      cornerDiffs(F, v, base, c, U, V, s);
+    return s;
   }
 };
 
@@ -364,9 +373,13 @@ void castOptimal(const Frame& F, const glm::dvec3& o, double tLo, double tHi, Ac
     ls.val = bilinear(v, ls.base, vU, vV, fu, fv);
     ls.hasGrad = false;
   };
-  CornerCache<T> cache;
+  FaceTable* faces = nullptr;
+  if constexpr (Shade) {
+    if (!cnt.faces) cnt.faces = std::make_unique<FaceTable>();
+    faces = cnt.faces.get();
+  }
   auto gradAt = [&](std::size_t base, const int c[3], float gu, float gv, float* out) {
-    interpCorners<Simd>(F, cache.get(F, v, base, c, U, V), gu, gv, out);
+    interpCorners<Simd>(F, faces->get(F, v, base, c, U, V), gu, gv, out);
   };
   auto layerGrad = [&](LayerSample& ls) {
     if (!ls.hasGrad) gradAt(ls.base, ls.c, ls.fu, ls.fv, ls.g);
