@@ -6,12 +6,15 @@ add_library(tcvol_bench STATIC
   bench_runner.cpp
   budget_bench.cpp
   needed_samples.cpp
+  sample_floor.cpp
   orbit.cpp
   pareto.cpp
   peers.cpp
   reference_cache.cpp
   report.cpp)
 tcvol_layer_headers(tcvol_bench bench)
+# The floor kernels' 32-byte vectors never cross a call (bench/sample_floor.cpp).
+set_source_files_properties(sample_floor.cpp PROPERTIES COMPILE_OPTIONS -Wno-psabi)
 target_link_libraries(tcvol_bench PUBLIC tcvol_lod tcvol_io tcvol_renderer nlohmann_json::nlohmann_json)
 target_compile_definitions(tcvol_bench PRIVATE
   TCVOL_BENCH_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"

@@ -16,6 +16,7 @@
 #include "bench/orbit.h"
 #include "bench/peers.h"
 #include "bench/reference_cache.h"
+#include "bench/sample_floor.h"
 #include "io/volume_io.h"
 #include "renderer/clock.h"
 #include "renderer/fast_renderer.h"
@@ -56,6 +57,7 @@ struct Dataset {
   std::unique_ptr<FastFrames> fast;
   std::unique_ptr<ReferenceFrames> ref;  // built on the first cache miss
   std::uint64_t hash = 0;
+  SampleFloor floor[2];  // unshaded, shaded (bench/sample_floor.h)
 };
 
 // The reference views of one (size, shading): images and samples needed.
@@ -148,6 +150,17 @@ class Runner {
                 static_cast<long long>(d.vol.nx()), static_cast<long long>(d.vol.ny()), static_cast<long long>(d.vol.nz()),
                 d.tfSpec.c_str(), static_cast<unsigned long long>(d.fast->renderer().boundaryCells().cellCount), classifyMs);
     std::fflush(stdout);
+    {
+      TfTable table;
+      table.build(d.tf, Settings{}.effectiveStep());
+      for (bool shading : shadings()) {
+        SampleFloor& f = d.floor[shading ? 1 : 0];
+        f = measureSampleFloor(*d.grid, table, shading);
+        std::printf("  floor %s: %.2f ns a needed sample scalar, %.2f ns SIMD (8 rays)\n", shading ? "shaded" : "unshaded",
+                    f.scalarNs, f.simdNs);
+        res_.floors.push_back({spec.name, shading, f.scalarNs, f.simdNs});
+      }
+    }
 
     const auto orbit = orbitViews(c_.views, c_.elevation);
     for (int size : c_.sizes)
@@ -246,6 +259,7 @@ class Runner {
     std::vector<double> ms;
     double samples = 0;
     std::uint64_t takenOnRef = 0, neededOnRef = 0;
+    double projectionOnRef = 0;
     ErrorAccum err;
     for (std::size_t i = 0; i < orbit.size(); ++i) {
       s.camera = orbit[i];
@@ -265,6 +279,7 @@ class Runner {
         err.add(img, it->second);
         takenOnRef += st.samples;
         neededOnRef += ev.needed.at(static_cast<int>(i));
+        projectionOnRef += st.projectionMs;
       }
     }
     r.medianMs = median(ms);
@@ -279,13 +294,19 @@ class Runner {
     r.worstPsnr = err.worst;
     r.samplesPerPixel = samples / (static_cast<double>(W) * H * orbit.size());
     r.takenPerNeeded = neededOnRef ? static_cast<double>(takenOnRef) / neededOnRef : 0;
+    if (err.views > 0) {
+      // The frame's floor on the reference views: their mean needed samples at the SIMD cost.
+      r.floorMs = frameFloorMs(static_cast<double>(neededOnRef) / err.views, d.floor[shading ? 1 : 0].simdNs, threads,
+                               projectionOnRef / err.views);
+      r.floorMultiple = r.floorMs > 0 ? r.medianMs / r.floorMs : 0;
+    }
     return r;
   }
 
   void addRow(const Row& r) {
-    std::printf("  %-14s %4dx%-4d %-8s %-26s %dt %8.2f ms (p90 %7.2f)  PSNR %7.2f dB  max %.3f  spp %6.2f  taken/needed %6.2f\n",
+    std::printf("  %-14s %4dx%-4d %-8s %-26s %dt %8.2f ms (p90 %7.2f)  PSNR %7.2f dB  max %.3f  spp %6.2f  taken/needed %6.2f  floor %6.2f ms (x%.1f)\n",
                 r.dataset.c_str(), r.width, r.height, r.shading ? "shaded" : "unshaded", r.config.c_str(), r.threads, r.medianMs,
-                r.p90Ms, tablePsnr(r.psnr), r.maxAbs, r.samplesPerPixel, r.takenPerNeeded);
+                r.p90Ms, tablePsnr(r.psnr), r.maxAbs, r.samplesPerPixel, r.takenPerNeeded, r.floorMs, r.floorMultiple);
     std::fflush(stdout);
     res_.rows.push_back(r);
   }

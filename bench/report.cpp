@@ -75,13 +75,14 @@ void markParetoFronts(std::vector<Row>& rows) {
 void writeRowsCsv(const BenchResults& r, const std::string& path) {
   std::ostringstream o;
   o << "dataset,width,height,shading,group,config,param,value,threads,views,error_views,median_ms,p90_ms,mean_ms,"
-       "psnr_db,rmse,max_abs,worst_view_psnr_db,samples_per_pixel,taken_per_needed,pareto_front\n";
+       "psnr_db,rmse,max_abs,worst_view_psnr_db,samples_per_pixel,taken_per_needed,pareto_front,floor_ms,floor_multiple\n";
   for (auto& x : r.rows)
     o << x.dataset << ',' << x.width << ',' << x.height << ',' << (x.shading ? 1 : 0) << ',' << x.group << ",\"" << x.config
       << "\",\"" << x.param << "\"," << x.value << ',' << x.threads << ',' << x.views << ',' << x.errorViews << ','
       << f("%.4f", x.medianMs) << ',' << f("%.4f", x.p90Ms) << ',' << f("%.4f", x.meanMs) << ',' << f("%.3f", tablePsnr(x.psnr))
       << ',' << f("%.6g", x.rmse) << ',' << f("%.6g", x.maxAbs) << ',' << f("%.3f", tablePsnr(x.worstPsnr)) << ','
-      << f("%.4f", x.samplesPerPixel) << ',' << f("%.4f", x.takenPerNeeded) << ',' << (x.front ? 1 : 0) << '\n';
+      << f("%.4f", x.samplesPerPixel) << ',' << f("%.4f", x.takenPerNeeded) << ',' << (x.front ? 1 : 0) << ','
+      << f("%.4f", x.floorMs) << ',' << f("%.2f", x.floorMultiple) << '\n';
   writeAtomically(path, o.str());
 }
 
@@ -136,13 +137,14 @@ void writeMarkdown(const BenchResults& r, const std::string& path) {
   for (auto& g : groupsOf(r.rows)) {
     o << "## " << std::get<0>(g) << " " << sizeName(std::get<1>(g), std::get<2>(g)) << ", " << shadingName(std::get<3>(g))
       << "\n\n";
-    o << "| configuration | threads | median ms | p90 ms | PSNR dB | RMSE | max err | worst view dB | samples/px | taken/needed | front |\n";
-    o << "|---|---|---|---|---|---|---|---|---|---|---|\n";
+    o << "| configuration | threads | median ms | p90 ms | PSNR dB | RMSE | max err | worst view dB | samples/px | taken/needed | front | floor ms | × floor |\n";
+    o << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (auto& x : r.rows) {
       if (groupOf(x) != g) continue;
       o << "| " << x.config << " | " << x.threads << " | " << f("%.2f", x.medianMs) << " | " << f("%.2f", x.p90Ms) << " | "
         << db(x.psnr) << " | " << f("%.2e", x.rmse) << " | " << f("%.3f", x.maxAbs) << " | " << db(x.worstPsnr) << " | "
-        << f("%.2f", x.samplesPerPixel) << " | " << f("%.2f", x.takenPerNeeded) << " | " << (x.front ? "*" : "") << " |\n";
+        << f("%.2f", x.samplesPerPixel) << " | " << f("%.2f", x.takenPerNeeded) << " | " << (x.front ? "*" : "") << " | " << f("%.2f", x.floorMs) << " | "
+        << f("%.1f", x.floorMultiple) << " |\n";
     }
     o << "\n";
   }
@@ -165,6 +167,16 @@ void writeMarkdown(const BenchResults& r, const std::string& path) {
         << p.threads << " | " << f("%.2f", p.peerMedianMs) << " (" << f("%.2f", p.peerP90Ms) << ") | "
         << f("%.1f", p.peerPreprocessMs) << " | " << db(p.peerPsnr) << " | " << f("%.3f", p.peerMaxAbs) << " | " << p.oursConfig
         << " | " << f("%.2f", p.oursMedianMs) << " | " << db(p.oursPsnr) << " | " << f("%.2f", p.timeRatio) << " |\n";
+    o << "\n";
+  }
+  if (!r.floors.empty()) {
+    o << "## Floor\n\nThe least a needed sample costs on this CPU (bench/sample_floor.h): interpolate, classify, shade "
+         "(shaded rows), composite, with nothing else; a row's floor is its reference views' mean samples needed times the "
+         "SIMD cost / threads + its projection time.\n\n";
+    o << "| dataset | shading | scalar ns a sample | SIMD ns a sample (8 rays) |\n|---|---|---|---|\n";
+    for (auto& x : r.floors)
+      o << "| " << x.dataset << " | " << shadingName(x.shading) << " | " << f("%.2f", x.scalarNs) << " | " << f("%.2f", x.simdNs)
+        << " |\n";
     o << "\n";
   }
   if (!r.notes.empty()) {

@@ -24,6 +24,8 @@ struct Row {
   double samplesPerPixel = 0;  // samples taken / (W H), mean over the orbit
   double takenPerNeeded = 0;   // samples taken / samples needed, on the error views
   bool front = false;          // on the Pareto front of its (dataset, size, shading)
+  double floorMs = 0;          // the frame's floor (bench/sample_floor.h) on the error views
+  double floorMultiple = 0;    // medianMs / floorMs
 };
 
 struct ThreadRow {
@@ -49,11 +51,19 @@ struct PeerRow {
   int errorViews = 0;
 };
 
+// What a needed sample costs at the least (bench/sample_floor.h).
+struct FloorRow {
+  std::string dataset;
+  bool shading = false;
+  double scalarNs = 0, simdNs = 0;
+};
+
 struct BenchResults {
   BenchConfig config;
   std::vector<Row> rows;
   std::vector<ThreadRow> threadRows;
   std::vector<PeerRow> peerRows;
+  std::vector<FloorRow> floors;    // per (dataset, shading)
   std::vector<std::string> notes;  // skipped datasets, peers not run, reference renders
   std::string machine;             // CPU model and core count
   std::string environment;         // load average at start and end, OMP_WAIT_POLICY

@@ -22,6 +22,7 @@ add_executable(tcvol_tests
   test_lod_hierarchy.cpp
   test_lod_renderer.cpp
   test_needed_samples.cpp
+  test_sample_floor.cpp
   test_orbit.cpp
   test_pareto.cpp
   test_peers.cpp

@@ -42,6 +42,9 @@ TEST(BenchRunner, TinyRunMeasuresEveryConfiguration) {
   EXPECT_EQ(r.refMisses, 4);  // 2 views x 2 shadings
   ASSERT_EQ(r.notes.size(), 1u);
   EXPECT_NE(r.notes[0].find("skipped missing"), std::string::npos);
+  ASSERT_EQ(r.floors.size(), 2u);  // efield unshaded and shaded
+  for (auto& f : r.floors) EXPECT_TRUE(f.scalarNs > 0 && f.simdNs > 0) << f.dataset;
+  for (auto& x : r.rows) EXPECT_GT(x.floorMs, 0) << x.config;  // every row has its floor
   for (bool shading : {false, true}) {
     const Row* brute = find(r, "brute", shading);
     const Row* ert = find(r, "+ERT", shading);

@@ -1,0 +1,310 @@
+#include "bench/sample_floor.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "renderer/clock.h"
+
+namespace tcvol::bench {
+
+namespace {
+constexpr int kLanes = 8;
+constexpr float kStep = 0.4f;  // voxels, the default step on a 1-voxel L0
+constexpr float kErt = 0.99f;
+}  // namespace
+
+struct FloorScene {
+  const void* codes = nullptr;
+  bool u16 = false;
+  bool shading = false;
+  float scale = 1;
+  float gc[3] = {1, 1, 1};  // scale / (2 s_a)
+  float light[3] = {0, 0, 1};
+  std::size_t sy = 0, sz = 0;
+  const float* tf = nullptr;
+  // Corner differences (x, y, z, 0) of the block's voxels, block-local, x fastest.
+  std::vector<float> diff;
+  int lo[3] = {0, 0, 0};  // block origin in the grid
+  int side = 0;           // voxels a side of the block
+  std::size_t dy = 0, dz = 0;  // strides of `diff` in voxels
+  float dir[3] = {0, 0, 0};    // step in voxels
+  std::vector<float> start;    // rays x 3, grid voxel coordinates
+  int rays = 0, length = 0;
+};
+
+namespace {
+
+template <class T>
+inline float code(const FloorScene& s, std::size_t i) {
+  return static_cast<float>(static_cast<const T*>(s.codes)[i]);
+}
+
+// One sample of one ray: p in grid voxel coordinates, inside the block.
+template <class T>
+inline void sampleScalar(const FloorScene& s, float px, float py, float pz, float acc[4]) {
+  const int i = static_cast<int>(px), j = static_cast<int>(py), k = static_cast<int>(pz);
+  const float fx = px - static_cast<float>(i), fy = py - static_cast<float>(j), fz = pz - static_cast<float>(k);
+  const std::size_t b = static_cast<std::size_t>(i) + s.sy * j + s.sz * k;
+  auto lerp = [](float a, float c, float f) { return a + f * (c - a); };
+  const float c00 = lerp(code<T>(s, b), code<T>(s, b + 1), fx), c10 = lerp(code<T>(s, b + s.sy), code<T>(s, b + s.sy + 1), fx);
+  const float c01 = lerp(code<T>(s, b + s.sz), code<T>(s, b + s.sz + 1), fx);
+  const float c11 = lerp(code<T>(s, b + s.sz + s.sy), code<T>(s, b + s.sz + s.sy + 1), fx);
+  const float val = lerp(lerp(c00, c10, fy), lerp(c01, c11, fy), fz);
+  const float tv = std::min(std::max(val * s.scale, 0.f), 1.f) * static_cast<float>(TfTable::kBins);
+  const int bi = std::min(static_cast<int>(tv), TfTable::kBins - 1);
+  const float bf = tv - static_cast<float>(bi);
+  const float* e = s.tf + bi * 4;
+  float c[4];
+  for (int q = 0; q < 4; ++q) c[q] = lerp(e[q], e[q + 4], bf);
+  if (s.shading) {
+    const std::size_t d = static_cast<std::size_t>(i - s.lo[0]) + s.dy * (j - s.lo[1]) + s.dz * (k - s.lo[2]);
+    float g[3];
+    for (int a = 0; a < 3; ++a) {
+      auto at = [&](std::size_t o) { return s.diff[(d + o) * 4 + a]; };
+      const float g00 = lerp(at(0), at(1), fx), g10 = lerp(at(s.dy), at(s.dy + 1), fx);
+      const float g01 = lerp(at(s.dz), at(s.dz + 1), fx), g11 = lerp(at(s.dz + s.dy), at(s.dz + s.dy + 1), fx);
+      g[a] = lerp(lerp(g00, g10, fy), lerp(g01, g11, fy), fz) * s.gc[a];
+    }
+    const float len = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]) + 1e-30f;
+    const float ndl = std::abs(g[0] * s.light[0] + g[1] * s.light[1] + g[2] * s.light[2]) / len;
+    const float n2 = ndl * ndl, n4 = n2 * n2, n8 = n4 * n4, n16 = n8 * n8;
+    const float spec = 0.2f * (n16 * n4), diffuse = 0.3f + 0.7f * ndl;
+    for (int q = 0; q < 3; ++q) c[q] = c[q] * diffuse + spec;
+  }
+  const float w = (1.f - acc[3]) * c[3];
+  for (int q = 0; q < 3; ++q) acc[q] += w * c[q];
+  acc[3] += w;
+  if (acc[3] >= kErt)  // restart: every sample does the same work
+    for (int q = 0; q < 4; ++q) acc[q] = 0;
+}
+
+template <class T>
+void runScalarT(const FloorScene& s, float* out) {
+  for (int r = 0; r < s.rays; ++r) {
+    float acc[4] = {0, 0, 0, 0};
+    const float* o = &s.start[r * 3];
+    for (int n = 0; n < s.length; ++n) {
+      const float fn = static_cast<float>(n);
+      sampleScalar<T>(s, o[0] + fn * s.dir[0], o[1] + fn * s.dir[1], o[2] + fn * s.dir[2], acc);
+    }
+    std::copy(acc, acc + 4, out + r * 4);
+  }
+}
+
+typedef float v8f __attribute__((vector_size(32)));
+typedef int v8i __attribute__((vector_size(32)));
+
+// Always inlined into the kernel (also into its AVX2 clone), so no 32-byte vector crosses a
+// call: GCC's note on the ABI of such calls without AVX (-Wpsabi) does not apply and is off
+// for this file (bench/CMakeLists.txt).
+[[gnu::always_inline]] inline v8f lerp8(v8f a, v8f c, v8f f) { return a + f * (c - a); }
+
+// 8 rays a step: the lanes are rays; the loads are per lane (what gathers do), the arithmetic
+// is the scalar kernel's, lane by lane.
+template <class T>
+__attribute__((target_clones("avx2", "default"))) void runSimdT(const FloorScene& s, float* out) {
+  const T* v = static_cast<const T*>(s.codes);
+  for (int r0 = 0; r0 < s.rays; r0 += kLanes) {
+    v8f ox, oy, oz;
+    for (int l = 0; l < kLanes; ++l) {
+      const int r = std::min(r0 + l, s.rays - 1);
+      ox[l] = s.start[r * 3];
+      oy[l] = s.start[r * 3 + 1];
+      oz[l] = s.start[r * 3 + 2];
+    }
+    v8f aR = {}, aG = {}, aB = {}, aA = {};
+    for (int n = 0; n < s.length; ++n) {
+      const float fn = static_cast<float>(n);
+      const v8f px = ox + fn * s.dir[0], py = oy + fn * s.dir[1], pz = oz + fn * s.dir[2];
+      const v8i i = __builtin_convertvector(px, v8i), j = __builtin_convertvector(py, v8i), k = __builtin_convertvector(pz, v8i);
+      const v8f fx = px - __builtin_convertvector(i, v8f), fy = py - __builtin_convertvector(j, v8f),
+                fz = pz - __builtin_convertvector(k, v8f);
+      v8f c000, c100, c010, c110, c001, c101, c011, c111;
+      for (int l = 0; l < kLanes; ++l) {
+        const std::size_t b = static_cast<std::size_t>(i[l]) + s.sy * j[l] + s.sz * k[l];
+        c000[l] = v[b];
+        c100[l] = v[b + 1];
+        c010[l] = v[b + s.sy];
+        c110[l] = v[b + s.sy + 1];
+        c001[l] = v[b + s.sz];
+        c101[l] = v[b + s.sz + 1];
+        c011[l] = v[b + s.sz + s.sy];
+        c111[l] = v[b + s.sz + s.sy + 1];
+      }
+      const v8f val = lerp8(lerp8(lerp8(c000, c100, fx), lerp8(c010, c110, fx), fy),
+                            lerp8(lerp8(c001, c101, fx), lerp8(c011, c111, fx), fy), fz);
+      v8f tv = val * s.scale;
+      tv = tv < 0.f ? 0.f : tv;
+      tv = tv > 1.f ? 1.f : tv;
+      tv = tv * static_cast<float>(TfTable::kBins);
+      v8i bi = __builtin_convertvector(tv, v8i);
+      bi = bi > TfTable::kBins - 1 ? TfTable::kBins - 1 : bi;
+      const v8f bf = tv - __builtin_convertvector(bi, v8f);
+      v8f e[8];
+      for (int l = 0; l < kLanes; ++l) {
+        const float* t = s.tf + bi[l] * 4;
+        for (int q = 0; q < 8; ++q) e[q][l] = t[q];
+      }
+      v8f cR = lerp8(e[0], e[4], bf), cG = lerp8(e[1], e[5], bf), cB = lerp8(e[2], e[6], bf);
+      const v8f cA = lerp8(e[3], e[7], bf);
+      if (s.shading) {
+        v8f g[3];
+        for (int a = 0; a < 3; ++a) {
+          v8f q000, q100, q010, q110, q001, q101, q011, q111;
+          for (int l = 0; l < kLanes; ++l) {
+            const std::size_t d = static_cast<std::size_t>(i[l] - s.lo[0]) + s.dy * (j[l] - s.lo[1]) + s.dz * (k[l] - s.lo[2]);
+            const float* t = s.diff.data() + a;
+            q000[l] = t[d * 4];
+            q100[l] = t[(d + 1) * 4];
+            q010[l] = t[(d + s.dy) * 4];
+            q110[l] = t[(d + s.dy + 1) * 4];
+            q001[l] = t[(d + s.dz) * 4];
+            q101[l] = t[(d + s.dz + 1) * 4];
+            q011[l] = t[(d + s.dz + s.dy) * 4];
+            q111[l] = t[(d + s.dz + s.dy + 1) * 4];
+          }
+          g[a] = lerp8(lerp8(lerp8(q000, q100, fx), lerp8(q010, q110, fx), fy),
+                       lerp8(lerp8(q001, q101, fx), lerp8(q011, q111, fx), fy), fz) *
+                 s.gc[a];
+        }
+        v8f len = {};
+        const v8f sq = g[0] * g[0] + g[1] * g[1] + g[2] * g[2];
+        for (int l = 0; l < kLanes; ++l) len[l] = std::sqrt(sq[l]);
+        len = len + 1e-30f;
+        v8f dot = g[0] * s.light[0] + g[1] * s.light[1] + g[2] * s.light[2];
+        dot = dot < 0.f ? -dot : dot;
+        const v8f ndl = dot / len;
+        const v8f n2 = ndl * ndl, n4 = n2 * n2, n8 = n4 * n4, n16 = n8 * n8;
+        const v8f spec = 0.2f * (n16 * n4), diffuse = 0.3f + 0.7f * ndl;
+        cR = cR * diffuse + spec;
+        cG = cG * diffuse + spec;
+        cB = cB * diffuse + spec;
+      }
+      const v8f w = (1.f - aA) * cA;
+      aR += w * cR;
+      aG += w * cG;
+      aB += w * cB;
+      aA += w;
+      const v8i done = aA >= kErt;
+      aR = done ? 0.f : aR;
+      aG = done ? 0.f : aG;
+      aB = done ? 0.f : aB;
+      aA = done ? 0.f : aA;
+    }
+    for (int l = 0; l < kLanes && r0 + l < s.rays; ++l) {
+      float* o = out + (r0 + l) * 4;
+      o[0] = aR[l];
+      o[1] = aG[l];
+      o[2] = aB[l];
+      o[3] = aA[l];
+    }
+  }
+}
+
+}  // namespace
+
+SampleFloorKernels::SampleFloorKernels(const Grid& g, const TfTable& table, bool shading) : s_(new FloorScene) {
+  FloorScene& s = *s_;
+  if (g.empty() || std::min({g.nx, g.ny, g.nz}) < 8 || table.rgba.size() < (TfTable::kBins + 1) * 4u) return;
+  s.codes = g.code == VoxelCode::U8 ? static_cast<const void*>(g.u8()) : static_cast<const void*>(g.u16());
+  s.u16 = g.code == VoxelCode::U16;
+  s.shading = shading;
+  s.scale = g.scale;
+  for (int a = 0; a < 3; ++a) s.gc[a] = static_cast<float>(g.scale / (2 * g.spacing[a]));
+  const float l[3] = {0.3f, 0.5f, 0.81f};
+  const float ln = std::sqrt(l[0] * l[0] + l[1] * l[1] + l[2] * l[2]);
+  for (int a = 0; a < 3; ++a) s.light[a] = l[a] / ln;
+  s.sy = static_cast<std::size_t>(g.nx);
+  s.sz = s.sy * static_cast<std::size_t>(g.ny);
+  s.tf = table.rgba.data();
+  // The block: up to 32 voxels a side around the centre, one voxel inside the border.
+  const int n[3] = {g.nx, g.ny, g.nz};
+  s.side = std::min({32, g.nx - 2, g.ny - 2, g.nz - 2});
+  for (int a = 0; a < 3; ++a) s.lo[a] = std::max(1, (n[a] - s.side) / 2);
+  s.dy = static_cast<std::size_t>(s.side);
+  s.dz = s.dy * s.side;
+  s.diff.assign(s.dz * s.side * 4, 0.f);
+  for (int k = 0; k < s.side; ++k)
+    for (int j = 0; j < s.side; ++j)
+      for (int i = 0; i < s.side; ++i) {
+        const std::size_t gi = g.index(s.lo[0] + i, s.lo[1] + j, s.lo[2] + k);
+        float* d = &s.diff[(i + s.dy * j + s.dz * k) * 4];
+        d[0] = static_cast<float>(g.codeAt(gi + 1)) - static_cast<float>(g.codeAt(gi - 1));
+        d[1] = static_cast<float>(g.codeAt(gi + s.sy)) - static_cast<float>(g.codeAt(gi - s.sy));
+        d[2] = static_cast<float>(g.codeAt(gi + s.sz)) - static_cast<float>(g.codeAt(gi - s.sz));
+      }
+  // Rays along a fixed oblique direction, starts on a lattice in the block's lower corner
+  // region, each short enough to stay inside the block's cells.
+  const float w[3] = {0.36f, 0.48f, 0.8f};  // unit length
+  for (int a = 0; a < 3; ++a) s.dir[a] = kStep * w[a];
+  const float span = static_cast<float>(s.side - 1) * 0.5f;
+  s.length = std::max(1, static_cast<int>(span / kStep));
+  const int per = 16;
+  for (int b = 0; b < per; ++b)
+    for (int c = 0; c < per; ++c) {
+      const float u = 0.03f + (span - 0.06f) * (b + 0.37f) / per, t = 0.03f + (span - 0.06f) * (c + 0.61f) / per;
+      s.start.push_back(static_cast<float>(s.lo[0]) + u);
+      s.start.push_back(static_cast<float>(s.lo[1]) + t);
+      s.start.push_back(static_cast<float>(s.lo[2]) + 0.05f);
+    }
+  s.rays = per * per;
+}
+
+SampleFloorKernels::~SampleFloorKernels() { delete s_; }
+int SampleFloorKernels::rays() const { return s_->rays; }
+int SampleFloorKernels::length() const { return s_->length; }
+void SampleFloorKernels::ray(int r, float o[3], float step[3]) const {
+  for (int a = 0; a < 3; ++a) {
+    o[a] = s_->start[r * 3 + a];
+    step[a] = s_->dir[a];
+  }
+}
+const float* SampleFloorKernels::light() const { return s_->light; }
+
+void SampleFloorKernels::runScalar(std::vector<float>& out) const {
+  out.assign(static_cast<std::size_t>(s_->rays) * 4, 0.f);
+  if (!s_->rays) return;
+  if (s_->u16) runScalarT<std::uint16_t>(*s_, out.data());
+  else runScalarT<std::uint8_t>(*s_, out.data());
+}
+
+void SampleFloorKernels::runSimd(std::vector<float>& out) const {
+  out.assign(static_cast<std::size_t>(s_->rays) * 4, 0.f);
+  if (!s_->rays) return;
+  if (s_->u16) runSimdT<std::uint16_t>(*s_, out.data());
+  else runSimdT<std::uint8_t>(*s_, out.data());
+}
+
+SampleFloor measureSampleFloor(const Grid& g, const TfTable& table, bool shading, double minMs, int repeats) {
+  SampleFloor f;
+  SampleFloorKernels k(g, table, shading);
+  if (!k.rays()) return f;
+  f.samples = static_cast<std::uint64_t>(k.rays()) * k.length();
+  std::vector<float> out;
+  auto time = [&](bool simd) {
+    double best = std::numeric_limits<double>::infinity();
+    for (int r = 0; r < std::max(1, repeats); ++r) {
+      std::uint64_t passes = 0;
+      const auto t0 = Clock::now();
+      double ms = 0;
+      do {
+        if (simd) k.runSimd(out);
+        else k.runScalar(out);
+        ++passes;
+        ms = msSince(t0);
+      } while (ms < minMs);
+      best = std::min(best, ms * 1e6 / (static_cast<double>(passes) * f.samples));
+    }
+    return best;
+  };
+  f.scalarNs = time(false);
+  f.simdNs = time(true);
+  return f;
+}
+
+double frameFloorMs(double samples, double nsPerSample, int threads, double projectionMs) {
+  return samples * nsPerSample * 1e-6 / std::max(1, threads) + projectionMs;
+}
+
+}  // namespace tcvol::bench
