@@ -352,11 +352,15 @@ void castOptimal(const Frame& F, const glm::dvec3& o, double tLo, double tHi, Ac
   std::uint64_t taken = 0, needed = 0;
   // Layer interval k, sample r within it (n = k m + r).
   long k = 0, r = 0;
-  long layer = 0, lower = 0, layerCell = 0;  // voxel layer of interval k, its lower layer, the cell layer at r == 0
+  long layer = 0, lower = 0;  // voxel layer of interval k, its lower layer
+  std::size_t layerBlock = 0, lowerBlock = 0;  // empty-distance offsets of the cell layers at r == 0 and r > 0
   auto offsets = [&] {  // of interval k
     layer = up ? k : N - 1 - k;
     lower = up ? k : N - 2 - k;  // unused on the last layer
-    layerCell = std::min(layer, N - 2);
+    if constexpr (Skip) {
+      layerBlock = static_cast<std::size_t>(std::min(layer, N - 2) >> kBlockShift) * dA;
+      lowerBlock = static_cast<std::size_t>(lower >> kBlockShift) * dA;
+    }
   };
   auto enter = [&](long n) {  // at sample n: a division, only at the start and after a jump
     k = n / m;
@@ -398,8 +402,7 @@ void castOptimal(const Frame& F, const glm::dvec3& o, double tLo, double tHi, Ac
     cellOf(bu + fn * su, nU, iu, fu);
     cellOf(bv + fn * sv, nV, iv, fv);
     if constexpr (Skip) {
-      const long cellA = r == 0 ? layerCell : lower;
-      const int D = dist[static_cast<std::size_t>(cellA >> kBlockShift) * dA + static_cast<std::size_t>(iu >> kBlockShift) * dU +
+      const int D = dist[(r == 0 ? layerBlock : lowerBlock) + static_cast<std::size_t>(iu >> kBlockShift) * dU +
                          static_cast<std::size_t>(iv >> kBlockShift) * dV];
       if (D) {
         if (D >= 2) {
