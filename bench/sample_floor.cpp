@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include <immintrin.h>
+
 #include "renderer/clock.h"
 
 namespace tcvol::bench {
@@ -100,10 +102,10 @@ typedef int v8i __attribute__((vector_size(32)));
 // for this file (bench/CMakeLists.txt).
 [[gnu::always_inline]] inline v8f lerp8(v8f a, v8f c, v8f f) { return a + f * (c - a); }
 
-// 8 rays a step: the lanes are rays; the loads are per lane (what gathers do), the arithmetic
-// is the scalar kernel's, lane by lane.
+// 8 rays a step: the lanes are rays; the loads are per lane, the arithmetic is the scalar
+// kernel's, lane by lane. The kernel for CPUs without AVX2.
 template <class T>
-__attribute__((target_clones("avx2", "default"))) void runSimdT(const FloorScene& s, float* out) {
+void runSimdT(const FloorScene& s, float* out) {
   const T* v = static_cast<const T*>(s.codes);
   for (int r0 = 0; r0 < s.rays; r0 += kLanes) {
     v8f ox, oy, oz;
@@ -202,6 +204,135 @@ __attribute__((target_clones("avx2", "default"))) void runSimdT(const FloorScene
   }
 }
 
+// The same 8 rays with AVX2 gathers: the codes of two x-neighbours come in one 32-bit gather
+// (u8: the bytes at b - 2 .. b + 1, so nothing past the voxels is read), TF entries and corner
+// differences in 32-bit float gathers. The arithmetic is runSimdT's, operation for operation.
+// Compiled for AVX2 (the lambdas too), called only where the CPU has it.
+#pragma GCC push_options
+#pragma GCC target("avx2")
+template <class T>
+void runAvx2T(const FloorScene& s, float* out) {
+  const auto* bytes = static_cast<const unsigned char*>(s.codes);
+  const __m256 zero = _mm256_setzero_ps(), one = _mm256_set1_ps(1.f), bins = _mm256_set1_ps(static_cast<float>(TfTable::kBins));
+  const __m256i lastBin = _mm256_set1_epi32(TfTable::kBins - 1), byteMask = _mm256_set1_epi32(0xff),
+                halfMask = _mm256_set1_epi32(0xffff);
+  const __m256 signMask = _mm256_set1_ps(-0.f);
+  auto lerp = [](__m256 a, __m256 c, __m256 f) { return _mm256_add_ps(a, _mm256_mul_ps(f, _mm256_sub_ps(c, a))); };
+  // The codes at voxel indices idx and idx + 1, as floats.
+  auto pair = [&](__m256i idx, __m256& lo, __m256& hi) {
+    __m256i w;
+    if constexpr (sizeof(T) == 1) {
+      w = _mm256_i32gather_epi32(reinterpret_cast<const int*>(bytes - 2), idx, 1);
+      lo = _mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32(w, 16), byteMask));
+      hi = _mm256_cvtepi32_ps(_mm256_srli_epi32(w, 24));
+    } else {
+      w = _mm256_i32gather_epi32(reinterpret_cast<const int*>(bytes), idx, 2);
+      lo = _mm256_cvtepi32_ps(_mm256_and_si256(w, halfMask));
+      hi = _mm256_cvtepi32_ps(_mm256_srli_epi32(w, 16));
+    }
+  };
+  const __m256i sy = _mm256_set1_epi32(static_cast<int>(s.sy)), sz = _mm256_set1_epi32(static_cast<int>(s.sz));
+  const __m256i dy = _mm256_set1_epi32(static_cast<int>(s.dy)), dz = _mm256_set1_epi32(static_cast<int>(s.dz));
+  const __m256i lo0 = _mm256_set1_epi32(s.lo[0]), lo1 = _mm256_set1_epi32(s.lo[1]), lo2 = _mm256_set1_epi32(s.lo[2]);
+  for (int r0 = 0; r0 < s.rays; r0 += kLanes) {
+    alignas(32) float sx[kLanes], sy0[kLanes], sz0[kLanes];
+    for (int l = 0; l < kLanes; ++l) {
+      const int r = std::min(r0 + l, s.rays - 1);
+      sx[l] = s.start[r * 3];
+      sy0[l] = s.start[r * 3 + 1];
+      sz0[l] = s.start[r * 3 + 2];
+    }
+    const __m256 ox = _mm256_load_ps(sx), oy = _mm256_load_ps(sy0), oz = _mm256_load_ps(sz0);
+    __m256 aR = zero, aG = zero, aB = zero, aA = zero;
+    for (int n = 0; n < s.length; ++n) {
+      const float fn = static_cast<float>(n);
+      const __m256 px = _mm256_add_ps(ox, _mm256_set1_ps(fn * s.dir[0]));
+      const __m256 py = _mm256_add_ps(oy, _mm256_set1_ps(fn * s.dir[1]));
+      const __m256 pz = _mm256_add_ps(oz, _mm256_set1_ps(fn * s.dir[2]));
+      const __m256i i = _mm256_cvttps_epi32(px), j = _mm256_cvttps_epi32(py), k = _mm256_cvttps_epi32(pz);
+      const __m256 fx = _mm256_sub_ps(px, _mm256_cvtepi32_ps(i)), fy = _mm256_sub_ps(py, _mm256_cvtepi32_ps(j)),
+                   fz = _mm256_sub_ps(pz, _mm256_cvtepi32_ps(k));
+      const __m256i b = _mm256_add_epi32(i, _mm256_add_epi32(_mm256_mullo_epi32(j, sy), _mm256_mullo_epi32(k, sz)));
+      __m256 c000, c100, c010, c110, c001, c101, c011, c111;
+      pair(b, c000, c100);
+      pair(_mm256_add_epi32(b, sy), c010, c110);
+      pair(_mm256_add_epi32(b, sz), c001, c101);
+      pair(_mm256_add_epi32(b, _mm256_add_epi32(sy, sz)), c011, c111);
+      const __m256 val = lerp(lerp(lerp(c000, c100, fx), lerp(c010, c110, fx), fy), lerp(lerp(c001, c101, fx), lerp(c011, c111, fx), fy), fz);
+      __m256 tv = _mm256_mul_ps(val, _mm256_set1_ps(s.scale));
+      tv = _mm256_blendv_ps(tv, zero, _mm256_cmp_ps(tv, zero, _CMP_LT_OQ));
+      tv = _mm256_blendv_ps(tv, one, _mm256_cmp_ps(tv, one, _CMP_GT_OQ));
+      tv = _mm256_mul_ps(tv, bins);
+      __m256i bi = _mm256_cvttps_epi32(tv);
+      bi = _mm256_min_epi32(bi, lastBin);
+      const __m256 bf = _mm256_sub_ps(tv, _mm256_cvtepi32_ps(bi));
+      const __m256i e0 = _mm256_slli_epi32(bi, 2);
+      __m256 e[8];
+      for (int q = 0; q < 8; ++q) e[q] = _mm256_i32gather_ps(s.tf + q, e0, 4);
+      __m256 cR = lerp(e[0], e[4], bf), cG = lerp(e[1], e[5], bf), cB = lerp(e[2], e[6], bf);
+      const __m256 cA = lerp(e[3], e[7], bf);
+      if (s.shading) {
+        const __m256i d = _mm256_add_epi32(
+            _mm256_sub_epi32(i, lo0),
+            _mm256_add_epi32(_mm256_mullo_epi32(_mm256_sub_epi32(j, lo1), dy), _mm256_mullo_epi32(_mm256_sub_epi32(k, lo2), dz)));
+        const __m256i d4 = _mm256_slli_epi32(d, 2), one4 = _mm256_set1_epi32(4);
+        const __m256i dy4 = _mm256_slli_epi32(dy, 2), dz4 = _mm256_slli_epi32(dz, 2);
+        const __m256i o[8] = {d4,
+                              _mm256_add_epi32(d4, one4),
+                              _mm256_add_epi32(d4, dy4),
+                              _mm256_add_epi32(d4, _mm256_add_epi32(dy4, one4)),
+                              _mm256_add_epi32(d4, dz4),
+                              _mm256_add_epi32(d4, _mm256_add_epi32(dz4, one4)),
+                              _mm256_add_epi32(d4, _mm256_add_epi32(dz4, dy4)),
+                              _mm256_add_epi32(d4, _mm256_add_epi32(_mm256_add_epi32(dz4, dy4), one4))};
+        __m256 g[3];
+        for (int a = 0; a < 3; ++a) {
+          const float* t = s.diff.data() + a;
+          __m256 q[8];
+          for (int c = 0; c < 8; ++c) q[c] = _mm256_i32gather_ps(t, o[c], 4);
+          g[a] = _mm256_mul_ps(lerp(lerp(lerp(q[0], q[1], fx), lerp(q[2], q[3], fx), fy), lerp(lerp(q[4], q[5], fx), lerp(q[6], q[7], fx), fy), fz),
+                               _mm256_set1_ps(s.gc[a]));
+        }
+        const __m256 sq = _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(g[0], g[0]), _mm256_mul_ps(g[1], g[1])), _mm256_mul_ps(g[2], g[2]));
+        const __m256 len = _mm256_add_ps(_mm256_sqrt_ps(sq), _mm256_set1_ps(1e-30f));
+        __m256 dot = _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(g[0], _mm256_set1_ps(s.light[0])), _mm256_mul_ps(g[1], _mm256_set1_ps(s.light[1]))),
+                                   _mm256_mul_ps(g[2], _mm256_set1_ps(s.light[2])));
+        dot = _mm256_andnot_ps(signMask, dot);
+        const __m256 ndl = _mm256_div_ps(dot, len);
+        const __m256 n2 = _mm256_mul_ps(ndl, ndl), n4 = _mm256_mul_ps(n2, n2), n8 = _mm256_mul_ps(n4, n4), n16 = _mm256_mul_ps(n8, n8);
+        const __m256 spec = _mm256_mul_ps(_mm256_set1_ps(0.2f), _mm256_mul_ps(n16, n4));
+        const __m256 diffuse = _mm256_add_ps(_mm256_set1_ps(0.3f), _mm256_mul_ps(_mm256_set1_ps(0.7f), ndl));
+        cR = _mm256_add_ps(_mm256_mul_ps(cR, diffuse), spec);
+        cG = _mm256_add_ps(_mm256_mul_ps(cG, diffuse), spec);
+        cB = _mm256_add_ps(_mm256_mul_ps(cB, diffuse), spec);
+      }
+      const __m256 w = _mm256_mul_ps(_mm256_sub_ps(one, aA), cA);
+      aR = _mm256_add_ps(aR, _mm256_mul_ps(w, cR));
+      aG = _mm256_add_ps(aG, _mm256_mul_ps(w, cG));
+      aB = _mm256_add_ps(aB, _mm256_mul_ps(w, cB));
+      aA = _mm256_add_ps(aA, w);
+      const __m256 done = _mm256_cmp_ps(aA, _mm256_set1_ps(kErt), _CMP_GE_OQ);
+      aR = _mm256_andnot_ps(done, aR);
+      aG = _mm256_andnot_ps(done, aG);
+      aB = _mm256_andnot_ps(done, aB);
+      aA = _mm256_andnot_ps(done, aA);
+    }
+    alignas(32) float lr[kLanes], lg[kLanes], lb[kLanes], la[kLanes];
+    _mm256_store_ps(lr, aR);
+    _mm256_store_ps(lg, aG);
+    _mm256_store_ps(lb, aB);
+    _mm256_store_ps(la, aA);
+    for (int l = 0; l < kLanes && r0 + l < s.rays; ++l) {
+      float* q = out + (r0 + l) * 4;
+      q[0] = lr[l];
+      q[1] = lg[l];
+      q[2] = lb[l];
+      q[3] = la[l];
+    }
+  }
+}
+#pragma GCC pop_options
+
 }  // namespace
 
 SampleFloorKernels::SampleFloorKernels(const Grid& g, const TfTable& table, bool shading) : s_(new FloorScene) {
@@ -269,11 +400,14 @@ void SampleFloorKernels::runScalar(std::vector<float>& out) const {
   else runScalarT<std::uint8_t>(*s_, out.data());
 }
 
-void SampleFloorKernels::runSimd(std::vector<float>& out) const {
+bool SampleFloorKernels::hasAvx2() { return __builtin_cpu_supports("avx2"); }
+
+void SampleFloorKernels::runSimd(std::vector<float>& out, bool allowAvx2) const {
   out.assign(static_cast<std::size_t>(s_->rays) * 4, 0.f);
   if (!s_->rays) return;
-  if (s_->u16) runSimdT<std::uint16_t>(*s_, out.data());
-  else runSimdT<std::uint8_t>(*s_, out.data());
+  const bool avx2 = allowAvx2 && hasAvx2();
+  if (s_->u16) (avx2 ? runAvx2T<std::uint16_t> : runSimdT<std::uint16_t>)(*s_, out.data());
+  else (avx2 ? runAvx2T<std::uint8_t> : runSimdT<std::uint8_t>)(*s_, out.data());
 }
 
 SampleFloor measureSampleFloor(const Grid& g, const TfTable& table, bool shading, double minMs, int repeats) {

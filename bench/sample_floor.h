@@ -9,9 +9,10 @@
 // inside an interior block of the grid, with nothing else: no clamps, no empty space, no early
 // termination test that ends a ray, and the corner differences already computed (a perfect
 // cache: in the traversal they are shared by the samples of a cell and by neighbouring rays).
-// Scalar: one ray at a time. SIMD: 8 rays in the lanes of GCC vector extensions, built for
-// AVX2 and for baseline x86-64 (target_clones, chosen at run time); both do the same IEEE
-// operations per sample, so they give the same colours (tested).
+// Scalar: one ray at a time. SIMD: 8 rays in the lanes of a vector, with AVX2 gathers where
+// the CPU has AVX2 (chosen at run time; the build stays baseline x86-64), else a portable
+// kernel on GCC vector extensions. All three do the same IEEE operations per sample, so they
+// give the same colours (tested).
 //
 // A frame's floor: samples needed x SIMD cost / threads + the frame's projection time.
 #include <cstdint>
@@ -46,7 +47,9 @@ class SampleFloorKernels {
   // Composites every ray; out: rgba per ray (the last segment since its last reset: a ray's
   // accumulators restart once A >= 0.99, so every sample costs the same).
   void runScalar(std::vector<float>& out) const;
-  void runSimd(std::vector<float>& out) const;
+  // SIMD: with AVX2 gathers where the CPU has AVX2 and allowAvx2, else the portable kernel.
+  void runSimd(std::vector<float>& out, bool allowAvx2 = true) const;
+  static bool hasAvx2();
 
  private:
   FloorScene* s_;

@@ -86,11 +86,15 @@ TEST(SampleFloor, ScalarAndSimdKernelsGiveTheSameColours) {
       SampleFloorKernels k(g, t, shading);
       ASSERT_GT(k.rays(), 8);
       ASSERT_GT(k.length(), 10);
-      std::vector<float> a, b;
+      std::vector<float> a, b, c;
       k.runScalar(a);
-      k.runSimd(b);
+      k.runSimd(b, false);
       ASSERT_EQ(a.size(), static_cast<std::size_t>(k.rays()) * 4);
-      EXPECT_EQ(a, b) << "code " << static_cast<int>(code) << " shading " << shading;
+      EXPECT_EQ(a, b) << "portable, code " << static_cast<int>(code) << " shading " << shading;
+      if (SampleFloorKernels::hasAvx2()) {
+        k.runSimd(c);
+        EXPECT_EQ(a, c) << "AVX2, code " << static_cast<int>(code) << " shading " << shading;
+      }
       double sum = 0;
       for (float x : a) sum += x;
       EXPECT_GT(sum, 1.0);  // the rays composite something
