@@ -32,6 +32,9 @@ SampleLattice chooseLattice(const Camera& cam, const Grid& g, const Settings& s)
 
 namespace {
 
+typedef float v4 __attribute__((vector_size(16)));
+typedef int v4i __attribute__((vector_size(16)));
+
 struct Frame {
   const void* codes;  // voxel codes (T = u8 or u16), x fastest
   float scale;        // v = code * scale
@@ -41,6 +44,7 @@ struct Frame {
   std::size_t vs[3];  // voxel strides
   std::size_t ds[3];  // block strides of the empty distance
   float gc[3], g1[3];  // gradient factors: scale / (2 s_a) (central), scale / s_a (one-sided)
+  v4 gcv;              // gc[0..2], 0
   glm::dvec3 origin, invSpacing, halfExtent, w, dw;
   SampleLattice lat;
   float ert;
@@ -71,8 +75,6 @@ struct Counts {
   std::unique_ptr<FaceTable> faces;  // allocated by the first shaded ray
 };
 
-typedef float v4 __attribute__((vector_size(16)));
-typedef int v4i __attribute__((vector_size(16)));
 
 // Classify, shade and composite one sample; true once the ray is opaque enough to stop.
 // `val` is in code units; the gradient (world xyz, per unit length of v) is computed by
@@ -204,8 +206,7 @@ inline void interpCorners(const Frame& F, const CornerSet& cs, float fu, float f
     __builtin_memcpy(&a11, cs.d[3], 16);
     const v4 a = a00 + fu * (a10 - a00);
     const v4 b = a01 + fu * (a11 - a01);
-    const v4 k = {F.gc[0], F.gc[1], F.gc[2], 0.f};
-    const v4 r = (a + fv * (b - a)) * k;
+    const v4 r = (a + fv * (b - a)) * F.gcv;
     __builtin_memcpy(out, &r, 16);
   } else {
     for (int k = 0; k < 4; ++k) {
@@ -379,7 +380,7 @@ void castOptimal(const Frame& F, const glm::dvec3& o, double tLo, double tHi, Ac
   };
   FaceTable* faces = nullptr;
   if constexpr (Shade) {
-    if (!cnt.faces) cnt.faces = std::make_unique<FaceTable>();
+    if (!cnt.faces) cnt.faces.reset(new FaceTable);  // default-initialised: only the keys are written
     faces = cnt.faces.get();
   }
   auto gradAt = [&](std::size_t base, const int c[3], float gu, float gv, float* out) {
@@ -636,6 +637,7 @@ TraversalCounts traverseImage(const TraversalParams& p, const DepthBuffers* dept
     F.gc[a] = static_cast<float>(g.scale / (2 * g.spacing[a]));
     F.g1[a] = static_cast<float>(g.scale / g.spacing[a]);
   }
+  F.gcv = v4{F.gc[0], F.gc[1], F.gc[2], 0.f};
   F.tf = p.table->rgba.data();
   F.n[0] = g.nx;
   F.n[1] = g.ny;
