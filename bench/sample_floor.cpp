@@ -94,6 +94,17 @@ void runScalarT(const FloorScene& s, float* out) {
   }
 }
 
+// The 8 lanes' rgba as rays r0 .. r0 + 7 (those below `rays`).
+inline void storeRays(float* out, int r0, int rays, const float* r, const float* g, const float* b, const float* a) {
+  for (int l = 0; l < kLanes && r0 + l < rays; ++l) {
+    float* o = out + (r0 + l) * 4;
+    o[0] = r[l];
+    o[1] = g[l];
+    o[2] = b[l];
+    o[3] = a[l];
+  }
+}
+
 typedef float v8f __attribute__((vector_size(32)));
 typedef int v8i __attribute__((vector_size(32)));
 
@@ -194,13 +205,8 @@ void runSimdT(const FloorScene& s, float* out) {
       aB = done ? 0.f : aB;
       aA = done ? 0.f : aA;
     }
-    for (int l = 0; l < kLanes && r0 + l < s.rays; ++l) {
-      float* o = out + (r0 + l) * 4;
-      o[0] = aR[l];
-      o[1] = aG[l];
-      o[2] = aB[l];
-      o[3] = aA[l];
-    }
+    storeRays(out, r0, s.rays, reinterpret_cast<const float*>(&aR), reinterpret_cast<const float*>(&aG),
+              reinterpret_cast<const float*>(&aB), reinterpret_cast<const float*>(&aA));
   }
 }
 
@@ -322,13 +328,7 @@ void runAvx2T(const FloorScene& s, float* out) {
     _mm256_store_ps(lg, aG);
     _mm256_store_ps(lb, aB);
     _mm256_store_ps(la, aA);
-    for (int l = 0; l < kLanes && r0 + l < s.rays; ++l) {
-      float* q = out + (r0 + l) * 4;
-      q[0] = lr[l];
-      q[1] = lg[l];
-      q[2] = lb[l];
-      q[3] = la[l];
-    }
+    storeRays(out, r0, s.rays, lr, lg, lb, la);
   }
 }
 #pragma GCC pop_options
