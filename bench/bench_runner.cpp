@@ -259,7 +259,7 @@ class Runner {
     std::vector<double> ms;
     double samples = 0;
     std::uint64_t takenOnRef = 0, neededOnRef = 0;
-    double projectionOnRef = 0;
+    double projectionOnRef = std::numeric_limits<double>::infinity();  // the fastest view's: load only adds time
     ErrorAccum err;
     for (std::size_t i = 0; i < orbit.size(); ++i) {
       s.camera = orbit[i];
@@ -279,7 +279,7 @@ class Runner {
         err.add(img, it->second);
         takenOnRef += st.samples;
         neededOnRef += ev.needed.at(static_cast<int>(i));
-        projectionOnRef += st.projectionMs;
+        projectionOnRef = std::min(projectionOnRef, st.projectionMs);
       }
     }
     r.medianMs = median(ms);
@@ -295,9 +295,10 @@ class Runner {
     r.samplesPerPixel = samples / (static_cast<double>(W) * H * orbit.size());
     r.takenPerNeeded = neededOnRef ? static_cast<double>(takenOnRef) / neededOnRef : 0;
     if (err.views > 0) {
-      // The frame's floor on the reference views: their mean needed samples at the SIMD cost.
+      // The frame's floor on the reference views: their mean needed samples at the SIMD cost,
+      // plus the least projection time among them.
       r.floorMs = frameFloorMs(static_cast<double>(neededOnRef) / err.views, d.floor[shading ? 1 : 0].simdNs, threads,
-                               projectionOnRef / err.views);
+                               projectionOnRef);
       r.floorMultiple = r.floorMs > 0 ? r.medianMs / r.floorMs : 0;
     }
     return r;
