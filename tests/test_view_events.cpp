@@ -109,6 +109,26 @@ TEST(ViewEvents, ErrorsNameTheLine) {
 
 // Numbers from the file stop at the boundary: NaN, Inf and absurd values (a NaN wheel made
 // the pose NaN, a -1e8 horizontal wheel tripped an ImGui assertion).
+TEST(ViewEvents, WaitNamesAStateAndSteadyItsFrames) {
+  const ViewScript s = parse("3 wait levels\n4 wait idle\n5 wait steady 5\n");
+  ASSERT_EQ(s.events.size(), 3u);
+  EXPECT_EQ(s.events[0].kind, ViewEvent::Kind::Wait);
+  EXPECT_EQ(s.events[0].text, "levels");
+  EXPECT_EQ(s.events[1].text, "idle");
+  EXPECT_EQ(s.events[2].text, "steady");
+  EXPECT_EQ(s.events[2].count, 5);
+  EXPECT_EQ(s.events[2].frame, 5);
+  for (const char* bad : {"1 wait", "1 wait soon", "1 wait steady", "1 wait steady 0", "1 wait steady 1.5",
+                          "1 wait steady nan", "1 wait steady 1001", "1 wait idle 3"}) {
+    try {
+      parse(std::string("1 quit\n") + bad + "\n");
+      ADD_FAILURE() << "accepted '" << bad << "'";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("ev:2:"), std::string::npos) << bad << ": " << e.what();
+    }
+  }
+}
+
 TEST(ViewEvents, NonFiniteAndAbsurdNumbersAreRefused) {
   for (const char* bad : {"1 wheel nan", "1 wheel 1 nan", "1 wheel inf", "1 wheel 0 -1e8", "1 wheel 1000", "1 move nan 3",
                           "1 move 1e300 0", "1 move @view inf 0.5", "1 drag 0 0 nan 1", "nan quit", "inf quit",

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <tuple>
 #include <sstream>
 
 #include <glm/vec2.hpp>
@@ -156,40 +157,64 @@ TEST(ViewerScreenshot, BudgetSliderChangesTheShownBudget) {
   EXPECT_FALSE(test::identical(a, b)) << "the shown budget did not change";
 }
 
-// Every frame's level at budgets within [lo, hi] (frames of a moving camera only).
-std::vector<int> levelsAtBudget(const nlohmann::json& log, double lo, double hi) {
-  std::vector<int> out;
+// The controller's choices (level, step, image sampling) and their expected errors for the
+// interactive frames rendered at `budget`, in order.
+struct Choice {
+  int level;
+  double step, downsample, error;
+  auto key() const { return std::make_tuple(level, step, downsample); }
+};
+std::vector<Choice> choicesAtBudget(const nlohmann::json& log, double budget) {
+  std::vector<Choice> out;
   for (const auto& e : log)
-    if (e["kind"] == "interactive" && e["budget_ms"].get<double>() >= lo && e["budget_ms"].get<double>() <= hi)
-      out.push_back(e["level"].get<int>());
+    if (e["kind"] == "interactive" && e["budget_ms"].get<double>() == budget)
+      out.push_back({e["level"].get<int>(), e["step"].get<double>(), e["downsample"].get<double>(),
+                     e["expected_error"].get<double>()});
   return out;
 }
 
-// ch2 at 512x512 while the orbit path plays: at 500 ms the controller can afford level 0
-// (about 100 ms a frame here), at 1 ms nothing fits and it takes the coarse end of the
-// front. Asserts on the chosen levels only, never on timings.
+// ch2 at 512x512 while a camera path plays (every frame an interactive one): at 500 ms the
+// controller can afford a fine choice (level 0 at full image sampling takes about 100 ms a
+// frame here), at 1 ms nothing fits and it takes the coarse end of the front. The script
+// waits for states, not for a count of frames: the levels built, then the choice steady at
+// each budget (the same level, step and image sampling for 5 frames in a row), so a loaded
+// machine only makes the run longer. Asserts on the choices only, never on timings: the
+// small budget's has the larger expected error (the front's order, docs/lod.md).
 TEST(ViewerScreenshot, BudgetSliderChangesTheChosenLevel) {
   const fs::path ch2 = "/usr/share/mricron/templates/ch2.nii.gz";
   if (!fs::exists(ch2)) GTEST_SKIP() << ch2 << " is missing (Debian package mricron-data)";
-  const fs::path assets = TCVOL_ASSET_DIR;
+  // A path far longer than the waits take, so the view moves in every frame of the run.
+  const fs::path path = test::outputDir() / "view-budget-level.path";
+  {
+    std::ofstream p(path);
+    p << "# tcvol camera path: azimuth elevation roll zoom panX panY (degrees, pixels)\n";
+    for (int i = 0; i < 20000; ++i) p << (i * 5) % 360 << " 20 0 1 0 0\n";
+  }
   // The panel takes 290 of the 802 pixels: a 512x512 view.
-  const ViewRun r = runView("view-budget-level", "",
-                            "'" + ch2.string() + "' --budget 500 --frames 44 --play '" +
-                                (assets / "paths" / "orbit.path").string() + "' --events '" +
-                                (assets / "events" / "budget-drag.events").string() + "'",
-                            "802x512");
+  const std::string events =
+      "2 click @tab.budget 0.5 0.5\n"
+      "5 wait levels\n"
+      "5 wait steady 5\n"
+      "6 drag @budget.slider 0.5 0.5 -0.5 0.5 6\n"  // ends left of the slider: 1 ms
+      "15 wait steady 5\n"
+      "15 quit\n";
+  const ViewRun r = runView("view-budget-level", events,
+                            "'" + ch2.string() + "' --budget 500 --play '" + path.string() + "'", "802x512");
   ASSERT_EQ(r.rc, 0) << r.log;
   EXPECT_EQ(r.state["settings"]["width"], 512);
   EXPECT_EQ(r.state["settings"]["height"], 512);
   EXPECT_DOUBLE_EQ(r.state["settings"]["budget_ms"].get<double>(), 1);
-  const std::vector<int> large = levelsAtBudget(r.state["frame_log"], 400, 1000);
-  const std::vector<int> small = levelsAtBudget(r.state["frame_log"], 0, 2);
-  ASSERT_GE(large.size(), 10u) << r.state["frame_log"].dump();
-  ASSERT_GE(small.size(), 8u) << r.state["frame_log"].dump();
-  // The last frames of each phase, after the controller settled on a choice.
-  const int levelLarge = *std::max_element(large.end() - 5, large.end());
-  const int levelSmall = *std::min_element(small.end() - 5, small.end());
-  EXPECT_GT(levelSmall, levelLarge) << r.state["frame_log"].dump();
+  const std::vector<Choice> large = choicesAtBudget(r.state["frame_log"], 500);
+  const std::vector<Choice> small = choicesAtBudget(r.state["frame_log"], 1);
+  ASSERT_GE(large.size(), 5u) << r.state["frame_log"].dump();
+  ASSERT_GE(small.size(), 5u) << r.state["frame_log"].dump();
+  // The last 5 frames of each phase: the waits let the controller settle on one choice.
+  for (std::size_t i = 1; i <= 5; ++i) {
+    EXPECT_EQ(large.end()[-i].key(), large.back().key()) << r.state["frame_log"].dump();
+    EXPECT_EQ(small.end()[-i].key(), small.back().key()) << r.state["frame_log"].dump();
+  }
+  EXPECT_NE(small.back().key(), large.back().key()) << r.state["frame_log"].dump();
+  EXPECT_GT(small.back().error, large.back().error) << r.state["frame_log"].dump();
   // The budget panel shows the chosen level.
   EXPECT_TRUE(r.state["widgets"].contains("budget.choice"));
 }

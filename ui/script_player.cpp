@@ -6,13 +6,24 @@
 
 namespace tcvol::ui {
 
-ScriptPlayer::Actions ScriptPlayer::apply(ImGuiIO& io, int frame, const WidgetRects& rects) {
+ScriptPlayer::Actions ScriptPlayer::apply(ImGuiIO& io, int frame, const WidgetRects& rects, const StateCheck& holds) {
   Actions act;
   if (script_.events.empty()) return act;
-  for (; next_ < script_.events.size() && script_.events[next_].frame <= frame; ++next_) {
+  for (; next_ < script_.events.size() && script_.events[next_].frame <= frame - delay_; ++next_) {
     const ViewEvent& e = script_.events[next_];
     const std::string where = "events line " + std::to_string(e.line) + " (frame " + std::to_string(e.frame) + ")";
+    if (e.kind == ViewEvent::Kind::Wait) {
+      if (holds && holds(e)) {
+        waiting_ = 0;
+        continue;
+      }
+      if (++waiting_ > kMaxWaitFrames)
+        throw Error(where + ": 'wait " + e.text + "' did not come true in " + std::to_string(kMaxWaitFrames) + " frames");
+      ++delay_;
+      break;
+    }
     switch (e.kind) {
+      case ViewEvent::Kind::Wait: break;  // above
       case ViewEvent::Kind::Move:
         if (e.pos.widget.empty()) {
           mouseX_ = static_cast<float>(e.pos.x);

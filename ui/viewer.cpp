@@ -80,6 +80,7 @@ struct Session {
   ViewerApp app;
   ScriptPlayer script;
   int frames;  // 0: until closed
+  bool untilScriptEnds = false;  // headless without --frames: the script's end (its waits included)
 
   explicit Session(const ViewOptions& o) : opt(o), app(o), frames(o.frames) {
     if (!o.events.empty()) script = ScriptPlayer(ViewScript::load(o.events));
@@ -89,19 +90,21 @@ struct Session {
   // `shots`, a resize to `resize` (called before the frame is laid out).
   template <class Resize>
   std::vector<std::string> input(int f, Resize&& resize) {
-    ScriptPlayer::Actions act = script.apply(ImGui::GetIO(), f, app.rects());
+    ScriptPlayer::Actions act =
+        script.apply(ImGui::GetIO(), f, app.rects(), [this](const ViewEvent& e) { return app.reached(e.text, e.count); });
     if (act.quit) app.requestQuit();
     if (act.width > 0) resize(act.width, act.height);
     return act.screenshots;
   }
-  bool done(int f) const { return app.quitRequested() || (frames > 0 && f >= frames); }
+  int frameCount() const { return untilScriptEnds ? std::max(script.lastFrame() + 2, 2) : frames; }
+  bool done(int f) const { return app.quitRequested() || (frameCount() > 0 && f >= frameCount()); }
 
   // The last frame: the frame count's end or a scripted quit.
   void endFrame(int f, std::vector<std::string>& shots, int w, int h) {
     std::string key = app.takeScreenshotRequest();
     if (!key.empty()) shots.push_back(key);
     for (auto& s : shots) writeScreenshot(s, w, h);
-    const bool last = (frames > 0 && f + 1 == frames) || app.quitRequested();
+    const bool last = (frameCount() > 0 && f + 1 == frameCount()) || app.quitRequested();
     if (last && !opt.screenshot.empty() && !screenshotTaken) {
       outputs.add(opt.screenshot, encodePng(readFramebuffer(w, h)));
       screenshotTaken = true;
@@ -142,7 +145,7 @@ int runHeadless(const ViewOptions& opt) {
     if (!ImGui_ImplOpenGL3_Init("#version 330 core")) throw Error("the ImGui OpenGL 3 backend failed to start");
     try {
       Session s(opt);
-      if (s.frames == 0) s.frames = std::max(s.script.lastFrame() + 2, 2);
+      s.untilScriptEnds = s.frames == 0;
       for (; !s.done(f); ++f) {
         std::vector<std::string> shots = s.input(f, [&](int nw, int nh) {
           ctx.resize(nw, nh);

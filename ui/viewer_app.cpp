@@ -324,6 +324,22 @@ void ViewerApp::frame(int w, int h, bool sync) {
   }
 }
 
+bool ViewerApp::reached(const std::string& state, int frames) const {
+  const bool shown = report_ != nullptr;
+  if (state == "levels") return shown && !opening_ && scene_.openStage.empty();
+  if (state == "idle") return shown && scene_.idle;
+  if (state != "steady" || frames < 1 || frameLog_.size() < static_cast<std::size_t>(frames)) return false;
+  const double budget = budgetPanel_.timeCritical ? settings_.budgetMs : 0;
+  const nlohmann::json& last = frameLog_.back();
+  for (std::size_t i = frameLog_.size() - frames; i < frameLog_.size(); ++i) {
+    const nlohmann::json& e = frameLog_[i];
+    if (e["budget_ms"].get<double>() != budget || e["level"] != last["level"] || e["step"] != last["step"] ||
+        e["downsample"] != last["downsample"])
+      return false;
+  }
+  return true;
+}
+
 void ViewerApp::settle() {
   if (!worker_->waitSettled(60)) message_ = "render still running after 60 s";
   pollWorker();

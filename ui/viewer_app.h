@@ -37,6 +37,10 @@ class ViewerApp {
   // A screenshot asked for by a key or a button ("" if none); the loop writes it.
   std::string takeScreenshotRequest();
   void setMessage(const std::string& m) { message_ = m; }
+  // Whether the viewer is in a state an events file waits for (view/view_events.h):
+  // "levels", "idle" or "steady" with `frames` (the last `frames` frames shown rendered at
+  // the current budget with one choice: level, step and image sampling).
+  bool reached(const std::string& state, int frames) const;
   // Widget rectangles of the frame drawn last.
   const WidgetRects& rects() const { return rects_; }
   // Waits (up to a minute) until the worker has done what it was asked (an open in flight,

@@ -210,8 +210,20 @@ ViewScript ViewScript::parse(std::istream& input, const std::string& source) {
       e.height = static_cast<int>(h);
     } else if (action == "quit") {
       add(frame, ViewEvent::Kind::Quit);
+    } else if (action == "wait") {
+      const std::string state = r.word("a state (levels, idle, steady N)");
+      ViewEvent& e = add(frame, ViewEvent::Kind::Wait);
+      e.text = state;
+      if (state == "steady") {
+        const double n = r.number("N");
+        if (!(n >= 1 && n <= kMaxSteadyFrames) || n != std::floor(n))
+          r.fail("wait steady N needs an integer in [1, " + std::to_string(kMaxSteadyFrames) + "]");
+        e.count = static_cast<int>(n);
+      } else if (state != "levels" && state != "idle") {
+        r.fail("unknown state '" + escapeForMessage(state) + "' (levels, idle, steady N)");
+      }
     } else {
-      r.fail("unknown action '" + escapeForMessage(action) + "' (move down up click dclick drag wheel key type screenshot quit resize)");
+      r.fail("unknown action '" + escapeForMessage(action) + "' (move down up click dclick drag wheel key type screenshot quit resize wait)");
     }
     r.end();
   }

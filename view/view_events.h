@@ -8,12 +8,17 @@
 //   FRAME key [MOD+]NAME                 FRAME type "TEXT"
 //   FRAME screenshot FILE                FRAME quit
 //   FRAME resize W H                     (the window, or the offscreen buffer)
+//   FRAME wait levels|idle|steady N      (the script pauses until the viewer is in that state)
 // POS is `X Y` in window pixels (top left is 0 0) or `@WIDGET FX FY`, fractions of a named
 // widget's rectangle as drawn in the frame before (e.g. @tracker.pad 0.5 0.5); widgets are
 // known from frame 2 on (ImGui lays some out in its first frame).
 // A drag ends at TX TY in the coordinates of its start (pixels, or fractions of the same
 // widget). BUTTON is left (default), right or middle. Compound actions span several frames: click
 // moves at FRAME, presses at FRAME+1, releases at FRAME+2.
+// A wait holds the script (every later frame number moves on by the frames it waited) until
+// the viewer reaches a state: `levels` the volume is opened and its levels built, `idle` the
+// full-quality image is shown, `steady N` the last N frames shown were rendered at the
+// current budget with one choice (level, step, image sampling). Tests wait for states, never for a count of frames.
 #include <istream>
 #include <string>
 #include <vector>
@@ -26,7 +31,7 @@ struct ViewPos {
 };
 
 struct ViewEvent {
-  enum class Kind { Move, Down, Up, Wheel, KeyDown, KeyUp, Text, Screenshot, Quit, Resize };
+  enum class Kind { Move, Down, Up, Wheel, KeyDown, KeyUp, Text, Screenshot, Quit, Resize, Wait };
   int frame = 0;
   Kind kind = Kind::Move;
   ViewPos pos;                  // Move
@@ -35,12 +40,17 @@ struct ViewEvent {
   int width = 0, height = 0;    // Resize
   int key = 0;                  // KeyDown, KeyUp: a GLFW key code
   int mods = 0;                 // bit 0 shift, 1 ctrl, 2 alt (GLFW_MOD_*)
-  std::string text;             // Text: UTF-8 characters; Screenshot: the file
+  std::string text;             // Text: UTF-8 characters; Screenshot: the file; Wait: the state
+  int count = 0;                // Wait steady: the frames
   int line = 0;                 // in the events file, for messages
 };
 
 // The last frame an events file may name (a script of 10^6 frames runs for hours).
 constexpr int kMaxFrame = 1000000;
+// The most frames one wait may hold the script (then the run stops with an error) and the
+// most frames `steady N` may ask for.
+constexpr int kMaxWaitFrames = 100000;
+constexpr int kMaxSteadyFrames = 1000;
 
 struct ViewScript {
   std::vector<ViewEvent> events;  // sorted by frame, file order within a frame
