@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "renderer/parallel_guard.h"
+
 namespace tcvol::bench {
 
 SampleCount countNeededSamples(const Grid& g, const TransferFunction& tf, const Camera& cam, double stepL0, double ert,
@@ -17,8 +19,9 @@ SampleCount countNeededSamples(const Grid& g, const TransferFunction& tf, const 
   const std::size_t sy = static_cast<std::size_t>(g.nx), sz = sy * static_cast<std::size_t>(g.ny);
   const float* tfr = table.rgba.data();
   std::uint64_t needed = 0, lattice = 0;
+  ParallelGuard guard("bench.needed");  // renderer/parallel_guard.h
 #pragma omp parallel for num_threads(std::max(1, threads)) schedule(dynamic, 4) reduction(+ : needed, lattice)
-  for (int y = 0; y < cam.height; ++y)
+  for (int y = 0; y < cam.height; ++y) guard.run([&] {
     for (int x = 0; x < cam.width; ++x) {
       const glm::dvec3 o = cam.rayOrigin(x + 0.5, y + 0.5);
       double tIn, tOut;
@@ -53,6 +56,8 @@ SampleCount countNeededSamples(const Grid& g, const TransferFunction& tf, const 
         if (A >= ert) break;
       }
     }
+  });
+  guard.rethrow();
   total.needed = needed;
   total.lattice = lattice;
   return total;

@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <cstring>
 
+#include "renderer/parallel_guard.h"
+
 namespace tcvol {
 namespace {
 
@@ -93,15 +95,16 @@ Volume makePhantom(int n) {
   auto ramp = [edge](double d) { return std::clamp(d / edge + 0.5, 0.0, 1.0); };
   struct Tube { int axis; double a, b; };  // the two other coordinates, in units of h
   const Tube tubes[] = {{0, 0.10, 0.05}, {0, -0.30, 0.20}, {1, 0.25, -0.15}, {1, -0.20, 0.30}, {2, 0.05, -0.35}, {2, 0.35, 0.10}};
+  ParallelGuard guard("builtin.phantom");  // renderer/parallel_guard.h
 #pragma omp parallel for schedule(dynamic, 4) collapse(2)
   for (int k = 0; k < n; ++k)
-    for (int j = 0; j < n; ++j) {
+    for (int j = 0; j < n; ++j) guard.run([&] {
       std::uint8_t* row = out + (static_cast<std::size_t>(k) * n + j) * n;
       const double y = (j - h) / h, z = (k - h) / h;
       const double yz = (y / ay) * (y / ay) + (z / az) * (z / az);
       if (yz >= (1 + edge) * (1 + edge)) {
         std::memset(row, 0, static_cast<std::size_t>(n));
-        continue;
+        return;
       }
       for (int i = 0; i < n; ++i) {
         const double x = (i - h) / h;
@@ -126,7 +129,8 @@ Volume makePhantom(int n) {
         }
         row[i] = static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0, 255.0)));
       }
-    }
+    });
+  guard.rethrow();
   return vol;
 }
 

@@ -9,6 +9,7 @@
 #include <omp.h>
 
 #include "renderer/error.h"
+#include "renderer/parallel_guard.h"
 
 namespace tcvol {
 namespace {
@@ -100,12 +101,18 @@ std::size_t filterInto(const T* src, const LevelDims& din, const AxisTaps& tx, c
   const std::size_t srcPlane = static_cast<std::size_t>(din[0]) * din[1];
   const std::uint32_t maxCode = out.maxCode();
   std::size_t perThread = 0;
+  ParallelGuard guard("lod.filter");  // renderer/parallel_guard.h
 #pragma omp parallel
   {
     const int slots = tz.stride;
-    std::vector<std::vector<float>> cache(static_cast<std::size_t>(slots), std::vector<float>(plane));
-    std::vector<int> cached(static_cast<std::size_t>(slots), -1);
-    std::vector<float> rows, acc(plane);
+    std::vector<std::vector<float>> cache;
+    std::vector<int> cached;
+    std::vector<float> rows, acc;
+    guard.run([&] {  // a thread whose buffers fail skips its slices (the guard's failure)
+      cache.assign(static_cast<std::size_t>(slots), std::vector<float>(plane));
+      cached.assign(static_cast<std::size_t>(slots), -1);
+      acc.assign(plane, 0.f);
+    });
     int next = 0;
     auto sliceOf = [&](int s) -> const float* {
       for (int c = 0; c < slots; ++c)
@@ -117,7 +124,7 @@ std::size_t filterInto(const T* src, const LevelDims& din, const AxisTaps& tx, c
       return cache[c].data();
     };
 #pragma omp for schedule(static)
-    for (int o = 0; o < oz; ++o) {
+    for (int o = 0; o < oz; ++o) guard.run([&] {
       const int* idx = &tz.index[static_cast<std::size_t>(o) * tz.stride];
       const float* w = &tz.weight[static_cast<std::size_t>(o) * tz.stride];
       std::fill(acc.begin(), acc.end(), 0.f);
@@ -130,10 +137,11 @@ std::size_t filterInto(const T* src, const LevelDims& din, const AxisTaps& tx, c
         const float c = std::min(std::max(acc[i], 0.f), static_cast<float>(maxCode));
         out.setCode(base + i, static_cast<std::uint32_t>(std::lround(c)));
       }
-    }
+    });
 #pragma omp single
     perThread = (static_cast<std::size_t>(slots) + 1) * plane * sizeof(float) + rows.capacity() * sizeof(float);
   }
+  guard.rethrow();
   return perThread;
 }
 

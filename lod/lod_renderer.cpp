@@ -9,6 +9,7 @@
 
 #include "renderer/clock.h"
 #include "renderer/error.h"
+#include "renderer/parallel_guard.h"
 
 namespace tcvol {
 
@@ -43,8 +44,9 @@ void upscaleBilinear(const Image& small, double d, int width, int height, Image&
     x1[x] = std::min(i + 1, sw - 1);
     fx[x] = static_cast<float>(u - i);
   }
+  ParallelGuard guard("lod.upsample");  // renderer/parallel_guard.h
 #pragma omp parallel for schedule(static)
-  for (int y = 0; y < height; ++y) {
+  for (int y = 0; y < height; ++y) guard.run([&] {
     double v = std::clamp((y + 0.5) / d - 0.5, 0.0, static_cast<double>(sh - 1));
     int j = std::min(static_cast<int>(v), sh - 1), j1 = std::min(j + 1, sh - 1);
     float fy = static_cast<float>(v - j);
@@ -57,7 +59,8 @@ void upscaleBilinear(const Image& small, double d, int width, int height, Image&
         o[4 * x + ch] = top + fy * (bot - top);
       }
     }
-  }
+  });
+  guard.rethrow();
 }
 
 LodRenderer::LodRenderer(std::shared_ptr<const LodHierarchy> lod) : lod_(std::move(lod)) {

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "renderer/parallel_guard.h"
+
 namespace tcvol {
 
 namespace {
@@ -31,13 +33,15 @@ struct Classifier {
     const BrickRanges& r = g.bricks;
     state.resize(r.lo.size());
     const std::int64_t n = static_cast<std::int64_t>(state.size());
+    ParallelGuard guard("boundary.bricks");  // renderer/parallel_guard.h
 #pragma omp parallel for schedule(static)
-    for (std::int64_t i = 0; i < n; ++i) {
+    for (std::int64_t i = 0; i < n; ++i) guard.run([&] {
       const int lo = OpacityBins::entryLo(static_cast<float>(r.lo[i]) * g.scale);
       const int hi = OpacityBins::entryHi(static_cast<float>(r.hi[i]) * g.scale);
       const int opaque = bins.prefix[hi + 1] - bins.prefix[lo];
       state[i] = opaque == 0 ? kEmpty : (opaque == hi - lo + 1 ? kFull : kMixed);
-    }
+    });
+    guard.rethrow();
   }
   std::uint8_t brickOf(int i, int j, int k) const {
     const int B = BrickRanges::kBrickCells;
@@ -80,13 +84,19 @@ BoundaryCells buildWith(const Grid& g, const T* codes, const OpacityBins& bins) 
   std::vector<std::vector<CellRun>> rowRuns(static_cast<std::size_t>(rows));
   std::uint64_t nonEmpty = 0, boundary = 0;
 
+  ParallelGuard guard("boundary.cells");  // renderer/parallel_guard.h
 #pragma omp parallel reduction(+ : nonEmpty, boundary)
   {
     const int L = B + 2;
-    std::vector<std::uint8_t> local(static_cast<std::size_t>(L) * L * L), ex(local.size()), ey(local.size());
+    std::vector<std::uint8_t> local, ex, ey;
     std::vector<std::uint8_t> bnd;  // boundary flags of one brick row: (k, j, i) local rows
+    guard.run([&] {  // a thread whose buffers fail skips its rows (the guard's failure)
+      local.assign(static_cast<std::size_t>(L) * L * L, 0);
+      ex.assign(local.size(), 0);
+      ey.assign(local.size(), 0);
+    });
 #pragma omp for schedule(dynamic, 1)
-    for (int row = 0; row < rows; ++row) {
+    for (int row = 0; row < rows; ++row) guard.run([&] {
       const int bj = row % R.by, bk = row / R.by;
       const int j0 = bj * B, j1 = std::min(j0 + B, cy), k0 = bk * B, k1 = std::min(k0 + B, cz);
       const int nj = j1 - j0, nk = k1 - k0;
@@ -146,7 +156,7 @@ BoundaryCells buildWith(const Grid& g, const T* codes, const OpacityBins& bins) 
               }
             }
       }
-      if (!anyBoundary) continue;
+      if (!anyBoundary) return;
       std::vector<CellRun>& out = rowRuns[static_cast<std::size_t>(row)];
       for (int k = k0; k < k1; ++k)
         for (int j = j0; j < j1; ++j) {
@@ -163,8 +173,9 @@ BoundaryCells buildWith(const Grid& g, const T* codes, const OpacityBins& bins) 
             }
           }
         }
-    }
+    });
   }
+  guard.rethrow();
   std::size_t total = 0;
   for (auto& r : rowRuns) total += r.size();
   b.runs.reserve(total);

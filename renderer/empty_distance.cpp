@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "renderer/parallel_guard.h"
+
 namespace tcvol {
 
 namespace {
@@ -12,8 +14,9 @@ bool dilate(std::vector<std::uint8_t>& in, std::vector<std::uint8_t>& tmp, std::
             std::vector<std::uint8_t>& dist, int cx, int cy, int cz, std::uint8_t r) {
   const std::size_t sy = static_cast<std::size_t>(cx), sz = static_cast<std::size_t>(cx) * cy;
   // x: in -> tmp.
+  ParallelGuard guard("empty.dilate");  // renderer/parallel_guard.h
 #pragma omp parallel for schedule(static)
-  for (int k = 0; k < cz; ++k)
+  for (int k = 0; k < cz; ++k) guard.run([&] {
     for (int j = 0; j < cy; ++j) {
       const std::uint8_t* a = in.data() + j * sy + k * sz;
       std::uint8_t* o = tmp.data() + j * sy + k * sz;
@@ -21,9 +24,11 @@ bool dilate(std::vector<std::uint8_t>& in, std::vector<std::uint8_t>& tmp, std::
       for (int i = 1; i < cx - 1; ++i) o[i] = a[i - 1] | a[i] | a[i + 1];
       if (cx > 1) o[cx - 1] = a[cx - 2] | a[cx - 1];
     }
+  });
+  guard.rethrow();
   // y: tmp -> out.
 #pragma omp parallel for schedule(static)
-  for (int k = 0; k < cz; ++k)
+  for (int k = 0; k < cz; ++k) guard.run([&] {
     for (int j = 0; j < cy; ++j) {
       const std::uint8_t* b = tmp.data() + j * sy + k * sz;
       const std::uint8_t* lo = j > 0 ? b - sy : b;
@@ -31,10 +36,12 @@ bool dilate(std::vector<std::uint8_t>& in, std::vector<std::uint8_t>& tmp, std::
       std::uint8_t* o = out.data() + j * sy + k * sz;
       for (int i = 0; i < cx; ++i) o[i] = lo[i] | b[i] | hi[i];
     }
+  });
+  guard.rethrow();
   // z: out -> tmp, marking the cells reached now; tmp becomes the new `in`.
   int grew = 0;
 #pragma omp parallel for schedule(static) reduction(| : grew)
-  for (int k = 0; k < cz; ++k) {
+  for (int k = 0; k < cz; ++k) guard.run([&] {
     const std::uint8_t* b = out.data() + k * sz;
     const std::uint8_t* lo = k > 0 ? b - sz : b;
     const std::uint8_t* hi = k < cz - 1 ? b + sz : b;
@@ -50,7 +57,8 @@ bool dilate(std::vector<std::uint8_t>& in, std::vector<std::uint8_t>& tmp, std::
       g |= fresh;
     }
     grew |= g;
-  }
+  });
+  guard.rethrow();
   in.swap(tmp);
   return grew != 0;
 }

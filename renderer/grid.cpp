@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "renderer/error.h"
+#include "renderer/parallel_guard.h"
 
 namespace tcvol {
 
@@ -20,9 +21,10 @@ void summariseCodes(const T* v, Grid& g) {
   b.lo.assign(n, 0);
   b.hi.assign(n, 0);
   const std::size_t sy = static_cast<std::size_t>(g.nx), sz = sy * static_cast<std::size_t>(g.ny);
+  ParallelGuard guard("grid.bricks");  // renderer/parallel_guard.h
 #pragma omp parallel for schedule(dynamic, 1) collapse(2)
   for (int bk = 0; bk < b.bz; ++bk)
-    for (int bj = 0; bj < b.by; ++bj)
+    for (int bj = 0; bj < b.by; ++bj) guard.run([&] {
       for (int bi = 0; bi < b.bx; ++bi) {
         const int i0 = bi * B, j0 = bj * B, k0 = bk * B;
         const int i1 = std::min(i0 + B, g.nx - 1), j1 = std::min(j0 + B, g.ny - 1), k1 = std::min(k0 + B, g.nz - 1);
@@ -39,6 +41,8 @@ void summariseCodes(const T* v, Grid& g) {
         b.lo[idx] = mn;
         b.hi[idx] = mx;
       }
+    });
+  guard.rethrow();
 }
 }  // namespace
 
@@ -100,9 +104,11 @@ Grid normalisedGrid(const Volume& vol) {
   Grid g = Grid::zeros(nx, ny, nz, vol.spacing(), VoxelCode::U16);
   const std::int64_t n = static_cast<std::int64_t>(vol.voxelCount());
   std::uint16_t* out = static_cast<std::uint16_t*>(g.writable_);
+  ParallelGuard guard("grid.quantise");
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i)
-    out[i] = static_cast<std::uint16_t>(std::lround(vol.value(static_cast<std::size_t>(i)) * 65535.0));
+    guard.run([&] { out[i] = static_cast<std::uint16_t>(std::lround(vol.value(static_cast<std::size_t>(i)) * 65535.0)); });
+  guard.rethrow();
   g.summarise();
   return g;
 }

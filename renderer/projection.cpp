@@ -141,7 +141,7 @@ void projectBoundaryCells(const BoundaryCells& cells, const ProjectionTemplate& 
     }
   }
   std::vector<DepthBuffers> partial(threads - 1);
-  ParallelGuard guard;  // a failed allocation of a partial buffer: an Error after the region
+  ParallelGuard guard("projection");  // a failed allocation of a partial buffer: an Error after the region
 #pragma omp parallel for num_threads(threads) schedule(static, 1)
   for (int part = 0; part < threads; ++part)
     guard.run([&] {
@@ -156,12 +156,15 @@ void projectBoundaryCells(const BoundaryCells& cells, const ProjectionTemplate& 
   guard.rethrow();
   // Merge once, by min / max, in bands of pixels.
   const std::int64_t total = static_cast<std::int64_t>(W) * H;
+  ParallelGuard merge("projection.merge");
 #pragma omp parallel for num_threads(threads) schedule(static)
-  for (std::int64_t i = 0; i < total; ++i)
+  for (std::int64_t i = 0; i < total; ++i) merge.run([&] {
     for (auto& pb : partial) {
       depth.zn[i] = std::min(depth.zn[i], pb.zn[i]);
       depth.zf[i] = std::max(depth.zf[i], pb.zf[i]);
     }
+  });
+  merge.rethrow();
 }
 
 }  // namespace tcvol

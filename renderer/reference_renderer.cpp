@@ -8,6 +8,7 @@
 
 #include "renderer/fast_renderer.h"
 #include "renderer/gradient.h"
+#include "renderer/parallel_guard.h"
 
 namespace tcvol {
 
@@ -18,8 +19,10 @@ ReferenceRenderer::ReferenceRenderer(const Volume& vol) {
   spacing_ = vol.spacing();
   const std::int64_t n = static_cast<std::int64_t>(vol.voxelCount());
   v_.resize(static_cast<std::size_t>(n));
+  ParallelGuard guard("reference.copy");  // renderer/parallel_guard.h
 #pragma omp parallel for schedule(static)
-  for (std::int64_t i = 0; i < n; ++i) v_[i] = vol.value(static_cast<std::size_t>(i));
+  for (std::int64_t i = 0; i < n; ++i) guard.run([&] { v_[i] = vol.value(static_cast<std::size_t>(i)); });
+  guard.rethrow();
 }
 
 namespace {
@@ -73,8 +76,9 @@ FrameStats ReferenceRenderer::render(const Settings& s, const Camera& cam, const
   const glm::dvec3 light = -cam.w;
   const std::size_t sy = static_cast<std::size_t>(n_[0]), sz = sy * n_[1];
   std::uint64_t samples = 0, cast = 0;
+  ParallelGuard guard("reference.render");
 #pragma omp parallel for num_threads(resolveThreads(s.threads)) schedule(dynamic, 1) reduction(+ : samples, cast)
-  for (int y = 0; y < H; ++y)
+  for (int y = 0; y < H; ++y) guard.run([&] {
     for (int x = 0; x < W; ++x) {
       double C[3] = {0, 0, 0}, A = 0, tIn, tOut;
       const glm::dvec3 o = cam.rayOrigin(x + 0.5, y + 0.5);
@@ -110,6 +114,8 @@ FrameStats ReferenceRenderer::render(const Settings& s, const Camera& cam, const
       for (int k = 0; k < 3; ++k) q[k] = static_cast<float>(C[k] + (1 - A) * s.background[k]);
       q[3] = static_cast<float>(A);
     }
+  });
+  guard.rethrow();
   st.samples = samples;
   st.castPixels = cast;
   st.viablePixels = cast;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <vector>
 
+#include "renderer/parallel_guard.h"
+
 namespace tcvol {
 
 SampleLattice chooseLattice(const Camera& cam, const Grid& g, const Settings& s) {
@@ -557,25 +559,29 @@ Counts forRows(const std::vector<int>& rows, const DepthBuffers* depth, int W, i
   const int nRows = static_cast<int>(rows.size());
   if (sched == Schedule::Balanced && threads > 1) {
     std::vector<int> bounds = balancedBlocks(rows, depth, W, threads);
+    ParallelGuard guard("traversal.balanced");  // renderer/parallel_guard.h
 #pragma omp parallel for num_threads(threads) schedule(static, 1) reduction(+ : samples, needed, cast, viable)
-    for (int b = 0; b < threads; ++b) {
+    for (int b = 0; b < threads; ++b) guard.run([&] {
       Counts c;
       for (int r = bounds[b]; r < bounds[b + 1]; ++r) body(rows[r], c);
       samples += c.samples;
       needed += c.needed;
       cast += c.cast;
       viable += c.viable;
-    }
+    });
+    guard.rethrow();
   } else {
+    ParallelGuard guard("traversal.rows");
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 1) reduction(+ : samples, needed, cast, viable)
-    for (int r = 0; r < nRows; ++r) {
+    for (int r = 0; r < nRows; ++r) guard.run([&] {
       Counts c;
       body(rows[r], c);
       samples += c.samples;
       needed += c.needed;
       cast += c.cast;
       viable += c.viable;
-    }
+    });
+    guard.rethrow();
   }
   Counts out;
   out.samples = samples;

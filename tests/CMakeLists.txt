@@ -23,6 +23,7 @@ add_executable(tcvol_tests
   test_lod_renderer.cpp
   test_needed_samples.cpp
   test_orbit.cpp
+  test_parallel_guard.cpp
   test_pareto.cpp
   test_peers.cpp
   test_projection.cpp
