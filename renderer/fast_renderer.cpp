@@ -7,6 +7,7 @@
 #include <string>
 
 #include "renderer/error.h"
+#include "renderer/memory_budget.h"
 #include "renderer/traversal.h"
 
 namespace tcvol {
@@ -15,7 +16,11 @@ using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 }  // namespace
 
-int resolveThreads(int requested) { return requested > 0 ? requested : std::max(1, omp_get_num_procs()); }
+int resolveThreads(int requested) {
+  const int n = requested > 0 ? requested : std::max(1, omp_get_num_procs());
+  requireThreads(n);  // a count the system cannot start: tcvol's message, not the runtime's exit
+  return n;
+}
 
 FastRenderer::FastRenderer(std::shared_ptr<const Grid> grid) : grid_(std::move(grid)) {
   if (!grid_->summarised()) throw Error("internal: a grid whose brick ranges are not current (call Grid::summarise)");

@@ -4,9 +4,15 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
+#include <condition_variable>
 #include <cstdlib>
 #include <fstream>
+#include <mutex>
 #include <string>
+#include <system_error>
+#include <thread>
+#include <vector>
 
 #include "renderer/error.h"
 
@@ -65,6 +71,43 @@ void requireMemory(std::uint64_t bytes, const std::string& what) {
 std::uint64_t plannedFrameBytes(int width, int height, int threads) {
   const std::uint64_t pixels = static_cast<std::uint64_t>(std::max(width, 0)) * static_cast<std::uint64_t>(std::max(height, 0));
   return pixels * (4 * sizeof(float) + 2 * sizeof(float) * static_cast<std::uint64_t>(std::max(threads, 1)));
+}
+
+void requireThreads(int threads) {
+  static std::atomic<int> started{1};  // the calling thread
+  if (threads <= started.load()) return;
+  // threads - 1 helpers alive together (the calling thread is the team's first), with the
+  // default stack size the OpenMP runtime uses too; then released and joined.
+  std::mutex m;
+  std::condition_variable cv;
+  bool release = false;
+  std::vector<std::thread> helpers;
+  std::string why;
+  try {
+    helpers.reserve(static_cast<std::size_t>(threads - 1));
+    for (int i = 1; i < threads; ++i)
+      helpers.emplace_back([&] {
+        std::unique_lock lock(m);
+        cv.wait(lock, [&] { return release; });
+      });
+  } catch (const std::system_error& e) {
+    why = e.code().message();
+  } catch (const std::bad_alloc&) {
+    why = "out of memory";
+  }
+  {
+    std::lock_guard lock(m);
+    release = true;
+  }
+  cv.notify_all();
+  const int ran = static_cast<int>(helpers.size()) + 1;
+  for (auto& t : helpers) t.join();
+  if (!why.empty())
+    throw Error("cannot start " + std::to_string(threads) + " threads: only " + std::to_string(ran) + " could run at once (" +
+                why + "; ulimit -v and ulimit -u limit them): use fewer --threads");
+  int known = started.load();
+  while (known < threads && !started.compare_exchange_weak(known, threads)) {
+  }
 }
 
 }  // namespace tcvol

@@ -17,6 +17,12 @@ std::uint64_t memoryCeiling();
 // when `bytes` exceeds memoryCeiling().
 void requireMemory(std::uint64_t bytes, const std::string& what);
 
+// Throws Error("cannot start N threads ...") when `threads` threads cannot run at once (their
+// stacks do not fit the address-space limit, or the process limit is reached): it starts
+// them once and stops them again, so that the OpenMP runtime does not fail later with its
+// own message and exit. The largest count that started is remembered (cheap per frame).
+void requireThreads(int threads);
+
 // The frame buffers of the fast renderer at width x height with `threads` threads: the
 // float RGBA image and one pair of depth buffers a thread (renderer/projection.h).
 std::uint64_t plannedFrameBytes(int width, int height, int threads);

@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -156,6 +157,19 @@ TEST(HostileNumbers, APlanLargerThanMemoryIsOutOfMemory) {
   if (!kSanitized)
     EXPECT_TRUE(failsWith(tcvol(kRender.substr(0, kRender.find("--size")) + "--size 16384x16384", addressLimit(2000000)),
                           "out of memory"));
+}
+
+// Under an address-space limit 256 thread stacks do not fit: libgomp printed its own
+// "Thread creation failed" and exited; now tcvol says how many could start, in one line.
+TEST(HostileNumbers, ThreadsTheSystemCannotStartAreOneLine) {
+  if (kSanitized) GTEST_SKIP() << "ulimit -v is not usable under ASan";
+  const CliRun r = tcvol(kRender + "--threads 256 --pfm " + q(test::outputDir() / "threads-256.pfm"), addressLimit(1000000));
+  EXPECT_TRUE(failsWith(r, "cannot start 256 threads"));
+  EXPECT_EQ(r.out.find("libgomp"), std::string::npos) << r.out;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+  EXPECT_FALSE(fs::exists(test::outputDir() / "threads-256.pfm"));
+  // A count that fits still renders under the same limit.
+  EXPECT_EQ(tcvol(kRender + "--threads 8 --pfm " + q(test::outputDir() / "threads-8.pfm"), addressLimit(1000000)).rc, 0);
 }
 
 // A cell's footprint grows with the zoom; past the image's size every pixel is cast instead
