@@ -3,6 +3,7 @@
 
 #include "app/commands.h"
 #include "renderer/atomic_file.h"
+#include "view/session_state.h"
 #include "view/view_options.h"
 #ifdef TCVOL_HAVE_UI
 #include "ui/viewer.h"
@@ -13,7 +14,7 @@ namespace tcvol {
 Command addViewCommand(CLI::App& app) {
   struct State {
     ViewOptions view;
-    std::string file, size, mode, stereo = "off";
+    std::string file, size, mode, stereo = "off", restore;
   };
   auto st = std::make_shared<State>();
   auto* view = app.add_subcommand("view", "interactive viewer: window (GLFW) or --headless (OSMesa) with screenshots");
@@ -28,7 +29,10 @@ Command addViewCommand(CLI::App& app) {
   view->add_option("--frames", st->view.frames, "run N frames then exit (0: until closed)")->check(CLI::Range(0, 1000000));
   view->add_option("--screenshot", st->view.screenshot, "write a PNG of the window after the last frame");
   view->add_option("--events", st->view.events, "scripted input file (docs/viewer.md)");
-  view->add_option("--state", st->view.state, "write the final UI state as JSON");
+  view->add_option("--state", st->view.state, "write the final UI state as JSON (its \"session\" is what --restore reads)");
+  view->add_option("--restore", st->restore,
+                   "start from a state file's session (volume, TF, camera, tracker, settings, render scale, window); "
+                   "it replaces those flags");
   view->add_option("--play", st->view.play, "replay a camera path (assets/paths/*.path)");
   view->add_option("--record", st->view.record, "record the camera of every frame to a path file");
   view->add_option("--panel", st->view.panel, "panel shown first")
@@ -46,6 +50,18 @@ Command addViewCommand(CLI::App& app) {
             if (v.windowWidth < 64 || v.windowHeight < 64) throw Error("the window must be at least 64x64");
             if (view->get_option("--budget")->count() == 0) s.budgetMs = kViewerBudgetMs;
             s.stereo = parseStereoMode(st->stereo.c_str());
+            if (!st->restore.empty()) {  // view/session_state.h: every value checked there
+              const SessionState session = loadSessionState(st->restore);
+              v.scene.volume = session.volume;
+              v.scene.tf.clear();
+              v.settings = session.settings;
+              v.renderScale = session.renderScale;
+              v.windowWidth = session.windowWidth;
+              v.windowHeight = session.windowHeight;
+              v.tf = session.tf;
+              v.pose = session.pose;
+              v.timeCritical = session.timeCritical;
+            }
             for (const std::string* p : {&v.screenshot, &v.state, &v.record})  // before the session
               if (!p->empty()) checkWritable(*p);
 #ifdef TCVOL_HAVE_UI

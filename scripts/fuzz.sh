@@ -11,7 +11,7 @@ cd "$(dirname "$0")/.."
 secs=${1:-60}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(nrrd nifti nifti_gz den raw pfm tf events camera_path)
+[ ${#targets[@]} -gt 0 ] || targets=(nrrd nifti nifti_gz den raw pfm tf events camera_path state)
 command -v clang++ >/dev/null || { echo "fuzz: needs clang (Debian: clang libclang-rt-14-dev libomp-dev)" >&2; exit 2; }
 
 if [ ! -f build-fuzz/build.ninja ]; then

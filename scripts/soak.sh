@@ -8,6 +8,8 @@
 #
 #   scripts/soak.sh [EVENTS] [FRAMES] [TCVOL]   defaults: 10000 events, 5000 frames, build/app/tcvol
 #   TCVOL_SOAK_WINDOW=1 also runs the viewer in a real window under xvfb-run.
+#   TCVOL_SOAK_PARTS="viewer render" (default; "window" is added by TCVOL_SOAK_WINDOW=1) picks
+#   the parts, e.g. to run them side by side; TCVOL_SOAK_SIZE=WxH the viewer's window (640x480).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 events=${1:-10000}
@@ -37,7 +39,7 @@ gen() {  # gen COUNT WARMUP_ONLY
     for (t = 1; t <= ntabs; ++t) {
       tab = tabs[t]; line("click @tab." tab " 0.5 0.5", 4);
       m = split(w[tab], ws, " ");
-      for (i = 1; i <= m; ++i) { line("click @" ws[i] " 0.5 0.5", 4); line("drag @" ws[i] " 0.3 0.5 0.7 0.5 3", 7); }
+      for (i = 1; i <= m; ++i) { line("click @" ws[i] " 0.5 0.5", 4); closePopup(ws[i]); line("drag @" ws[i] " 0.3 0.5 0.7 0.5 3", 7); closePopup(ws[i]) }
       line("move @view 0.5 0.5", 1); line("wheel 1", 1); line("wheel -1", 1);
     }
     tab = "help"; line("click @tab.help 0.5 0.5", 4);
@@ -48,8 +50,8 @@ gen() {  # gen COUNT WARMUP_ONLY
       m = split(w[tab], ws, " ");
       wd = ws[1 + int(rand() * m)];
       x = sprintf("%.2f", rand()); y = sprintf("%.2f", rand());
-      if (r < 0.40) line("click @" wd " " x " " y, 4);
-      else if (r < 0.65) { s = 1 + int(rand() * 5); line(sprintf("drag @%s %s %s %.2f %.2f %d", wd, x, y, rand(), rand(), s), s + 4) }
+      if (r < 0.40) { line("click @" wd " " x " " y, 4); closePopup(wd) }
+      else if (r < 0.65) { s = 1 + int(rand() * 5); line(sprintf("drag @%s %s %s %.2f %.2f %d", wd, x, y, rand(), rand(), s), s + 4); closePopup(wd) }
       else if (r < 0.85) {  # over the view (zoom) or the pad (z): a wheel over a panel scrolls widgets away
         line("move @" (tab == "tracker" && rand() < 0.5 ? "tracker.pad" : "view") " " x " " y, 1);
         line(sprintf("wheel %d", int(rand() * 7) - 3), 1);
@@ -59,7 +61,9 @@ gen() {  # gen COUNT WARMUP_ONLY
     }
     print f + 2, "quit";
   }
-  function line(text, len) { print f, text; f += len; ++count }'
+  function line(text, len) { print f, text; f += len; ++count }
+  # A combo left open would take the next click (a tab click outside it only closes it).
+  function closePopup(wd) { if (wd == "view.stereo") { print f, "key escape"; f += 3 } }'
 }
 
 peak() { /usr/bin/time -f %M -o "$work/rss" "$@" > "$work/log" 2>&1 || { cat "$work/log" >&2; exit 1; }; cat "$work/rss"; }
@@ -74,21 +78,30 @@ check() {  # check NAME START_KB END_KB
 
 gen "$events" 1 > "$work/warmup.events"
 gen "$events" 0 > "$work/soak.events"
-view=(view --headless -v builtin:spheres --size 640x480 --render-scale 0.5)
-start=$(peak "$tcvol" "${view[@]}" --events "$work/warmup.events")
-end=$(peak "$tcvol" "${view[@]}" --events "$work/soak.events")
-check "viewer($(grep -vc quit "$work/soak.events") ev)" "$start" "$end"
+parts=" ${TCVOL_SOAK_PARTS:-viewer render} "
+[ "${TCVOL_SOAK_WINDOW:-0}" = 1 ] && parts+="window "
+size=${TCVOL_SOAK_SIZE:-640x480}
+nevents=$(grep -v quit "$work/soak.events" | grep -vc "key escape" || true)
 
-if [ "${TCVOL_SOAK_WINDOW:-0}" = 1 ]; then
-  win=(xvfb-run -a -s "-screen 0 800x600x24" "$tcvol" view -v builtin:spheres --size 640x480 --render-scale 0.5)
-  start=$(peak "${win[@]}" --events "$work/warmup.events")
-  end=$(peak "${win[@]}" --events "$work/soak.events")
-  check "window($(grep -vc quit "$work/soak.events") ev)" "$start" "$end"
+if [[ $parts == *" viewer "* ]]; then
+  view=(view --headless -v builtin:spheres --size "$size" --render-scale 0.5)
+  start=$(peak "$tcvol" "${view[@]}" --events "$work/warmup.events")
+  end=$(peak "$tcvol" "${view[@]}" --events "$work/soak.events")
+  check "viewer($nevents ev)" "$start" "$end"
 fi
 
-render=(render -v builtin:marschner-lobb --size 256x256 --budget 20)
-warm=$(( frames / 10 > 20 ? frames / 10 : 20 ))
-start=$(peak "$tcvol" "${render[@]}" --frames "$warm")
-end=$(peak "$tcvol" "${render[@]}" --frames "$frames")
-check "render($frames fr)" "$start" "$end"
+if [[ $parts == *" window "* ]]; then
+  win=(xvfb-run -a -s "-screen 0 1024x768x24" "$tcvol" view -v builtin:spheres --size "$size" --render-scale 0.5)
+  start=$(peak "${win[@]}" --events "$work/warmup.events")
+  end=$(peak "${win[@]}" --events "$work/soak.events")
+  check "window($nevents ev)" "$start" "$end"
+fi
+
+if [[ $parts == *" render "* ]]; then
+  render=(render -v builtin:marschner-lobb --size 256x256 --budget 20)
+  warm=$(( frames / 10 > 20 ? frames / 10 : 20 ))
+  start=$(peak "$tcvol" "${render[@]}" --frames "$warm")
+  end=$(peak "$tcvol" "${render[@]}" --frames "$frames")
+  check "render($frames fr)" "$start" "$end"
+fi
 exit $status

@@ -35,6 +35,7 @@ add_executable(tcvol_tests
   test_render_worker.cpp
   test_report.cpp
   test_sanitizer_defaults.cpp
+  test_session_state.cpp
   test_settings.cpp
   test_stability.cpp
   test_time_critical_controller.cpp

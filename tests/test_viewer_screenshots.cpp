@@ -335,6 +335,33 @@ TEST(ViewerScreenshot, StereoKeysSwitchTheMode) {
   EXPECT_NEAR(c.x, img.width / 2.0, img.width * 0.1);
 }
 
+// --restore: a session changed by the mouse and the panels (camera, zoom, TF point, shading,
+// a fixed level) starts again from its state file with the same session and the same image.
+TEST(ViewerScreenshot, RestoreStartsFromTheSavedSession) {
+  const ViewRun a = runView("view-restore-a",
+                            "2 click @tab.tf 0.5 0.5\n6 click @tf.canvas 0.55 0.1\n10 drag @view 0.5 0.5 0.6 0.45 4\n"
+                            "18 move @view 0.5 0.5\n19 wheel 2\n22 move 0 0\n",
+                            "-v builtin:spheres --shading --budget 0 --level 1");
+  ASSERT_EQ(a.rc, 0) << a.log;
+  const std::string saved = (test::outputDir() / "view-restore-a.json").string();
+  const ViewRun b = runView("view-restore-b", "", "--frames 3 --restore '" + saved + "'");
+  ASSERT_EQ(b.rc, 0) << b.log;
+  EXPECT_EQ(b.state["session"], a.state["session"]);
+  EXPECT_EQ(b.state["camera"], a.state["camera"]);
+  EXPECT_NE(a.state["session"]["settings"]["azimuth"], 0.0);  // the drag turned the base camera
+  EXPECT_EQ(b.state["time_critical"], false);
+  EXPECT_EQ(b.state["last_frame"]["level"], 1);
+  EXPECT_TRUE(test::identical(crop(a.shot, a.state["widgets"]["image"]), crop(b.shot, b.state["widgets"]["image"])));
+  // A malformed state file is one line and exit 1, before any window opens.
+  const fs::path bad = test::outputDir() / "restore-bad-input.json";
+  std::string text = readText(saved);
+  text.replace(text.find("\"render_scale\": 1.0", text.find("\"session\"")), 19, "\"render_scale\": 5");
+  std::ofstream(bad) << text;
+  const ViewRun r = runView("view-restore-bad", "", "--frames 3 --restore '" + bad.string() + "'");
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_NE(r.log.find("session.render_scale: must lie in [0.05, 1]"), std::string::npos) << r.log;
+}
+
 TEST(ViewerScreenshot, CameraPathPlaysAndRecords) {
   const fs::path rec = test::outputDir() / "view-played.path";
   fs::remove(rec);

@@ -14,6 +14,7 @@
 #include "io/settings_json.h"
 #include "renderer/atomic_file.h"
 #include "view/scene.h"
+#include "view/session_state.h"
 #include "view/view_events.h"
 #include "ui/help_panel.h"
 
@@ -33,14 +34,16 @@ constexpr int kTabCount = 6;
 
 ViewerApp::ViewerApp(const ViewOptions& opt) : opt_(opt), settings_(opt.settings), renderScale_(opt.renderScale) {
   Scene scene = loadScene(opt.scene);
+  if (opt.tf) scene.tf = TransferFunction(*opt.tf);  // a restored session's TF
   tf_ = scene.tf;
+  pose_ = sanitized(opt.pose);
   worker_ = std::make_unique<RenderWorker>(std::move(scene), opt.scene);
   scene_ = worker_->scene();
   sceneVersion_ = scene_.version;
   // Budget 0 on the command line: time-critical rendering off, at --level; the slider keeps
   // the viewer's default budget for when it is switched on.
-  budgetPanel_.timeCritical = settings_.budgetMs > 0;
-  if (!budgetPanel_.timeCritical) settings_.budgetMs = kViewerBudgetMs;
+  budgetPanel_.timeCritical = opt.timeCritical.value_or(settings_.budgetMs > 0);
+  if (settings_.budgetMs <= 0) settings_.budgetMs = kViewerBudgetMs;
   frameLog_ = nlohmann::json::array();
   for (int i = 0; i < kTabCount; ++i)
     if (opt.panel == kTabs[i]) selectTab_ = i;
@@ -354,6 +357,18 @@ std::string ViewerApp::recordedText() const {
 std::string ViewerApp::stateText(int frames) const {
   nlohmann::json j;
   j["frames"] = frames;
+  {  // what --restore reads back (view/session_state.h)
+    SessionState session;
+    session.volume = scene_.spec;
+    session.settings = settings_;
+    session.pose = pose_;
+    session.tf = tf_.points();
+    session.renderScale = renderScale_;
+    session.timeCritical = budgetPanel_.timeCritical;
+    session.windowWidth = windowW_;
+    session.windowHeight = windowH_;
+    j["session"] = sessionJson(session);
+  }
   j["window"] = {windowW_, windowH_};
   j["volume"] = scene_.spec;
   j["dims"] = {scene_.nx, scene_.ny, scene_.nz};

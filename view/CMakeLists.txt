@@ -6,6 +6,7 @@ add_library(tcvol_view STATIC
   options.cpp
   render_worker.cpp
   scene.cpp
+  session_state.cpp
   tracker.cpp
   view_events.cpp)
 tcvol_layer_headers(tcvol_view view)

@@ -1,10 +1,14 @@
 #pragma once
 // What `tcvol view` was asked for. The viewer itself lives in ui/ (library tcvol_ui), which
 // app/view_command.cpp calls when it is built (TCVOL_BUILD_UI).
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "view/options.h"
 #include "renderer/settings.h"
+#include "renderer/transfer_function.h"
+#include "view/tracker.h"
 
 namespace tcvol {
 
@@ -25,6 +29,11 @@ struct ViewOptions {
   std::string play, record;   // camera paths (io/camera_path.h)
   std::string panel = "tracker";  // the panel shown first
   bool sync = false;          // wait for each frame's render (headless always does)
+  // From a state file (--restore, view/session_state.h): the TF shown, the tracker's pose and
+  // the time-critical switch (settings.budgetMs keeps the slider's budget when it is off).
+  std::optional<std::vector<TfPoint>> tf;
+  TrackerPose pose;
+  std::optional<bool> timeCritical;
 };
 
 }  // namespace tcvol

@@ -80,3 +80,20 @@ put("camera_path", "small.path", "# azimuth elevation roll zoom panX panY\n0 20 
 put("events", "every-action.events",
     '2 move 10 20\n3 click right @view 0.5 0.5\n6 dclick 4 4\n9 drag middle @tracker.pad 0.1 0.2 0.9 0.8 3\n'
     '20 wheel -2 1\n21 key ctrl+shift+f5\n22 type "a # b"\n23 resize 128 96\n24 screenshot "x.png"\n25 quit\n')
+
+# The viewer's state file (view/session_state.h): a session with every key, as
+# `tcvol view --state` writes it (the rest of a state file is not read), and a small one.
+import json
+settings = {"adaptive_depth": True, "azimuth": 40.0, "background": [0.0, 0.25, 0.0], "budget_ms": 33.0,
+            "color_threshold": 0.03, "density_threshold": 0.02, "elevation": 10.0, "empty_skip": True, "ert": 0.99,
+            "eye_separation": 4.0, "height": 400, "image_region": 1, "level": 1, "lod_scale": 0.8, "mode": "fast",
+            "optimal_interpolation": True, "pan_x": 0.0, "pan_y": -3.5, "roll": 0.0, "schedule": "dynamic", "shading": True,
+            "simd": True, "step": 0.0, "stereo": "off", "threads": 0, "width": 640, "zoom": 1.21}
+session = {"version": 1, "volume": "builtin:spheres", "settings": settings,
+           "tracker": {"x": 0.1, "y": 0.0, "z": -0.2, "yaw": 15.0, "pitch": 0.0, "roll": 0.0},
+           "tf": [[0, 0, 0, 0, 0], [0.3, 0.2, 1, 0.3, 0.5], [1, 1, 1, 1, 1]],
+           "render_scale": 1.0, "time_critical": True, "window": [640, 400]}
+put("state", "session.json", json.dumps({"frames": 3, "session": session}, indent=2) + "\n")
+session2 = dict(session, volume="/tmp/head.nii.gz", time_critical=False, render_scale=0.5,
+                settings=dict(settings, mode="brute", schedule="balanced", stereo="anaglyph"))
+put("state", "compact.json", json.dumps({"session": session2}, separators=(",", ":")))
