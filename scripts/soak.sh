@@ -21,7 +21,7 @@ mkdir -p "$work"
 [ -x "$tcvol" ] || { echo "soak: no tcvol at $tcvol (build first)" >&2; exit 2; }
 [ -x /usr/bin/time ] || { echo "soak: needs GNU time (Debian: time)" >&2; exit 2; }
 
-# The events: every panel's widgets visited once (the warm-up), then random clicks, drags,
+# The events: every panel's widgets visited once, then random clicks, drags,
 # wheels, double clicks and keys on the widgets of the panel shown. No combo box (view.stereo:
 # an open combo takes the next click, so a tab click would only close it): stereo by its keys. Deterministic (awk's
 # srand with a fixed seed). Actions that write files, open volumes or record paths are left
@@ -47,7 +47,12 @@ gen() {  # gen COUNT WARMUP_ONLY
     # Every key of the random part once (a stereo mode allocates the second view).
     line("key 2", 3); line("key 3", 3); line("key 1", 3); line("key equal", 3); line("key minus", 3);
     tab = "help"; line("click @tab.help 0.5 0.5", 4);
-    if (warmOnly) { print f + 2, "quit"; exit }
+    # The warm-up run goes on through the first tenth of the random events (as the render
+    # part warms up on a tenth of its frames): what a long run allocates once (TF points,
+    # render sizes, stereo buffers, ImGui state) is in its peak, and the full run is the same
+    # script continued.
+    if (warmOnly) n = int(n / 10);
+    count = 0;
     while (count < n) {
       r = rand();
       if (r < 0.08) { tab = tabs[1 + int(rand() * ntabs)]; line("click @tab." tab " 0.5 0.5", 4); continue }
