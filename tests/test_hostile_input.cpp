@@ -22,23 +22,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int rc = -1;  // -1: killed by a signal
-  std::string out;  // stdout and stderr
-};
+using test::CliRun;
 
 // Runs `tcvol ARGS` through the shell (ARGS may hold redirections and quotes).
-CliRun tcvol(const std::string& args, const std::string& prefix = "") {
-  const std::string cmd = prefix + " '" + std::string(TCVOL_BINARY) + "' " + args + " 2>&1";
-  CliRun r;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) r.out.append(buf, n);
-  const int status = ::pclose(p);
-  r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+CliRun tcvol(const std::string& args, const std::string& prefix = "") { return test::runTcvol(args, prefix); }
 
 fs::path freshDir(const std::string& name) {
   const fs::path d = test::outputDir() / name;

@@ -3,8 +3,6 @@
 // one-line "out of memory" and exit 1, never std::terminate.
 #include "renderer/parallel_guard.h"
 
-#include <sys/wait.h>
-
 #include <atomic>
 #include <cstdio>
 #include <cstdlib>
@@ -18,6 +16,7 @@
 #include "renderer/camera.h"
 #include "renderer/grid.h"
 #include "renderer/transfer_function.h"
+#include "tests/test_util.h"
 
 namespace tcvol {
 namespace {
@@ -80,23 +79,6 @@ TEST(ParallelGuard, TheBenchRegionRethrows) {
   ::unsetenv("TCVOL_INJECT_BAD_ALLOC");
 }
 
-struct CliRun {
-  int rc = -1;  // -1: killed by a signal (std::terminate's SIGABRT)
-  std::string out;
-};
-
-CliRun tcvol(const std::string& env, const std::string& args) {
-  const std::string cmd = env + " '" + std::string(TCVOL_BINARY) + "' " + args + " 2>&1";
-  CliRun r;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) r.out.append(buf, n);
-  const int status = ::pclose(p);
-  r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
 // Every parallel region of the renderer, the LOD build and the built-in volumes, made to
 // fail as an allocation inside it would: the command says "out of memory" in one line and
 // exits 1 (an exception escaping the region was a SIGABRT). Each command first runs clean
@@ -125,9 +107,9 @@ TEST(ParallelGuard, EveryRegionsFailureIsOneLineAndExitOne) {
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.region);
-    const CliRun ok = tcvol("", c.args);
+    const test::CliRun ok = test::runTcvol(c.args);
     ASSERT_EQ(ok.rc, 0) << ok.out;
-    const CliRun r = tcvol(std::string("TCVOL_INJECT_BAD_ALLOC=") + c.region, c.args);
+    const test::CliRun r = test::runTcvol(c.args, std::string("TCVOL_INJECT_BAD_ALLOC=") + c.region);
     EXPECT_EQ(r.rc, 1) << r.out;
     EXPECT_EQ(r.out, "tcvol: error: out of memory\n");
   }

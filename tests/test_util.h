@@ -1,6 +1,10 @@
 #pragma once
 // Shared helpers for image tests: compare with a tolerance and, on failure, leave the
-// image, the reference and the diff in the test output folder.
+// image, the reference and the diff in the test output folder; and the tcvol binary run
+// through the shell.
+#include <sys/wait.h>
+
+#include <cstdio>
 #include <filesystem>
 #include <string>
 
@@ -42,5 +46,24 @@ inline std::vector<float> gridValues(const Grid& g) {
 }
 
 inline bool identical(const Image& a, const Image& b) { return a.width == b.width && a.height == b.height && a.rgba == b.rgba; }
+
+struct CliRun {
+  int rc = -1;      // -1: killed by a signal
+  std::string out;  // stdout and stderr
+};
+
+// Runs `PREFIX tcvol ARGS` through the shell (ARGS may hold redirections and quotes; PREFIX
+// e.g. environment variables or "ulimit -v N;").
+inline CliRun runTcvol(const std::string& args, const std::string& prefix = "") {
+  const std::string cmd = prefix + " '" + std::string(TCVOL_BINARY) + "' " + args + " 2>&1";
+  CliRun r;
+  FILE* p = ::popen(cmd.c_str(), "r");
+  if (!p) return r;
+  char buf[4096];
+  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) r.out.append(buf, n);
+  const int status = ::pclose(p);
+  r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
 
 }  // namespace tcvol::test
