@@ -25,6 +25,7 @@ add_executable(tcvol_tests
   test_sample_floor.cpp
   test_orbit.cpp
   test_orientation.cpp
+  test_parallel_guard.cpp
   test_pareto.cpp
   test_peers.cpp
   test_projection.cpp
@@ -36,6 +37,7 @@ add_executable(tcvol_tests
   test_render_worker.cpp
   test_report.cpp
   test_sanitizer_defaults.cpp
+  test_session_state.cpp
   test_settings.cpp
   test_stability.cpp
   test_time_critical_controller.cpp

@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -21,23 +22,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int rc = -1;  // -1: killed by a signal
-  std::string out;  // stdout and stderr
-};
+using test::CliRun;
 
 // Runs `tcvol ARGS` through the shell (ARGS may hold redirections and quotes).
-CliRun tcvol(const std::string& args, const std::string& prefix = "") {
-  const std::string cmd = prefix + " '" + std::string(TCVOL_BINARY) + "' " + args + " 2>&1";
-  CliRun r;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) r.out.append(buf, n);
-  const int status = ::pclose(p);
-  r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+CliRun tcvol(const std::string& args, const std::string& prefix = "") { return test::runTcvol(args, prefix); }
 
 fs::path freshDir(const std::string& name) {
   const fs::path d = test::outputDir() / name;
@@ -156,6 +144,19 @@ TEST(HostileNumbers, APlanLargerThanMemoryIsOutOfMemory) {
   if (!kSanitized)
     EXPECT_TRUE(failsWith(tcvol(kRender.substr(0, kRender.find("--size")) + "--size 16384x16384", addressLimit(2000000)),
                           "out of memory"));
+}
+
+// Under an address-space limit 256 thread stacks do not fit: libgomp printed its own
+// "Thread creation failed" and exited; now tcvol says how many could start, in one line.
+TEST(HostileNumbers, ThreadsTheSystemCannotStartAreOneLine) {
+  if (kSanitized) GTEST_SKIP() << "ulimit -v is not usable under ASan";
+  const CliRun r = tcvol(kRender + "--threads 256 --pfm " + q(test::outputDir() / "threads-256.pfm"), addressLimit(1000000));
+  EXPECT_TRUE(failsWith(r, "cannot start 256 threads"));
+  EXPECT_EQ(r.out.find("libgomp"), std::string::npos) << r.out;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+  EXPECT_FALSE(fs::exists(test::outputDir() / "threads-256.pfm"));
+  // A count that fits still renders under the same limit.
+  EXPECT_EQ(tcvol(kRender + "--threads 8 --pfm " + q(test::outputDir() / "threads-8.pfm"), addressLimit(1000000)).rc, 0);
 }
 
 // A cell's footprint grows with the zoom; past the image's size every pixel is cast instead

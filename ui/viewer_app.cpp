@@ -14,6 +14,7 @@
 #include "io/settings_json.h"
 #include "renderer/atomic_file.h"
 #include "view/scene.h"
+#include "view/session_state.h"
 #include "view/view_events.h"
 #include "ui/help_panel.h"
 #include "ui/overlays.h"
@@ -34,7 +35,9 @@ constexpr int kTabCount = 6;
 
 ViewerApp::ViewerApp(const ViewOptions& opt) : opt_(opt), settings_(opt.settings), renderScale_(opt.renderScale) {
   Scene scene = loadScene(opt.scene);
+  if (opt.tf) scene.tf = TransferFunction(*opt.tf);  // a restored session's TF
   tf_ = scene.tf;
+  pose_ = sanitized(opt.pose);
   worker_ = std::make_unique<RenderWorker>(std::move(scene), opt.scene);
   scene_ = worker_->scene();
   sceneVersion_ = scene_.version;
@@ -43,8 +46,8 @@ ViewerApp::ViewerApp(const ViewOptions& opt) : opt_(opt), settings_(opt.settings
   selectPreset(tfEditor_, scene_.defaultTfName);
   // Budget 0 on the command line: time-critical rendering off, at --level; the slider keeps
   // the viewer's default budget for when it is switched on.
-  budgetPanel_.timeCritical = settings_.budgetMs > 0;
-  if (!budgetPanel_.timeCritical) settings_.budgetMs = kViewerBudgetMs;
+  budgetPanel_.timeCritical = opt.timeCritical.value_or(settings_.budgetMs > 0);
+  if (settings_.budgetMs <= 0) settings_.budgetMs = kViewerBudgetMs;
   frameLog_ = nlohmann::json::array();
   for (int i = 0; i < kTabCount; ++i)
     if (opt.panel == kTabs[i]) selectTab_ = i;
@@ -416,6 +419,22 @@ std::string ViewerApp::nextScreenshotName() {
   return name;
 }
 
+bool ViewerApp::reached(const std::string& state, int frames) const {
+  const bool shown = report_ != nullptr;
+  if (state == "levels") return shown && !opening_ && scene_.openStage.empty();
+  if (state == "idle") return shown && scene_.idle;
+  if (state != "steady" || frames < 1 || frameLog_.size() < static_cast<std::size_t>(frames)) return false;
+  const double budget = budgetPanel_.timeCritical ? settings_.budgetMs : 0;
+  const nlohmann::json& last = frameLog_.back();
+  for (std::size_t i = frameLog_.size() - frames; i < frameLog_.size(); ++i) {
+    const nlohmann::json& e = frameLog_[i];
+    if (e["budget_ms"].get<double>() != budget || e["level"] != last["level"] || e["step"] != last["step"] ||
+        e["downsample"] != last["downsample"])
+      return false;
+  }
+  return true;
+}
+
 void ViewerApp::settle() {
   if (!worker_->waitSettled(60)) message_ = "render still running after 60 s";
   pollWorker();
@@ -430,6 +449,18 @@ std::string ViewerApp::recordedText() const {
 std::string ViewerApp::stateText(int frames) const {
   nlohmann::json j;
   j["frames"] = frames;
+  {  // what --restore reads back (view/session_state.h)
+    SessionState session;
+    session.volume = scene_.spec;
+    session.settings = settings_;
+    session.pose = pose_;
+    session.tf = tf_.points();
+    session.renderScale = renderScale_;
+    session.timeCritical = budgetPanel_.timeCritical;
+    session.windowWidth = windowW_;
+    session.windowHeight = windowH_;
+    j["session"] = sessionJson(session);
+  }
   j["window"] = {windowW_, windowH_};
   j["volume"] = scene_.spec;
   j["dims"] = {scene_.nx, scene_.ny, scene_.nz};

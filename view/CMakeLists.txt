@@ -7,6 +7,7 @@ add_library(tcvol_view STATIC
   orientation.cpp
   render_worker.cpp
   scene.cpp
+  session_state.cpp
   tracker.cpp
   undo_history.cpp
   view_events.cpp)
