@@ -1,58 +1,56 @@
 #include "renderer/empty_distance.h"
 
 #include <algorithm>
+#include <cstring>
 
 namespace tcvol {
 
 namespace {
 
-// One dilation of `in` by the 3x3x3 cube, as three 3-wide ORs (x, then y, then z), for a
-// cx x cy x cz byte grid; cells newly reached get distance r. Returns whether any was.
-bool dilate(std::vector<std::uint8_t>& in, std::vector<std::uint8_t>& tmp, std::vector<std::uint8_t>& out,
-            std::vector<std::uint8_t>& dist, int cx, int cy, int cz, std::uint8_t r) {
-  const std::size_t sy = static_cast<std::size_t>(cx), sz = static_cast<std::size_t>(cx) * cy;
-  // x: in -> tmp.
-#pragma omp parallel for schedule(static)
-  for (int k = 0; k < cz; ++k)
-    for (int j = 0; j < cy; ++j) {
-      const std::uint8_t* a = in.data() + j * sy + k * sz;
-      std::uint8_t* o = tmp.data() + j * sy + k * sz;
-      o[0] = a[0] | (cx > 1 ? a[1] : 0);
-      for (int i = 1; i < cx - 1; ++i) o[i] = a[i - 1] | a[i] | a[i + 1];
-      if (cx > 1) o[cx - 1] = a[cx - 2] | a[cx - 1];
-    }
-  // y: tmp -> out.
-#pragma omp parallel for schedule(static)
-  for (int k = 0; k < cz; ++k)
-    for (int j = 0; j < cy; ++j) {
-      const std::uint8_t* b = tmp.data() + j * sy + k * sz;
-      const std::uint8_t* lo = j > 0 ? b - sy : b;
-      const std::uint8_t* hi = j < cy - 1 ? b + sy : b;
-      std::uint8_t* o = out.data() + j * sy + k * sz;
-      for (int i = 0; i < cx; ++i) o[i] = lo[i] | b[i] | hi[i];
-    }
-  // z: out -> tmp, marking the cells reached now; tmp becomes the new `in`.
-  int grew = 0;
-#pragma omp parallel for schedule(static) reduction(| : grew)
-  for (int k = 0; k < cz; ++k) {
-    const std::uint8_t* b = out.data() + k * sz;
-    const std::uint8_t* lo = k > 0 ? b - sz : b;
-    const std::uint8_t* hi = k < cz - 1 ? b + sz : b;
-    const std::uint8_t* was = in.data() + k * sz;
-    std::uint8_t* o = tmp.data() + k * sz;
-    std::uint8_t* d = dist.data() + k * sz;
-    int g = 0;
-    for (std::size_t i = 0; i < sz; ++i) {
-      const std::uint8_t v = lo[i] | b[i] | hi[i];
-      const std::uint8_t fresh = v & static_cast<std::uint8_t>(was[i] ^ 1);
-      o[i] = v;
-      d[i] = fresh ? r : d[i];
-      g |= fresh;
-    }
-    grew |= g;
+// The blocks as bits, 64 along x a word, one row of `wx` words per (j, k).
+struct BitGrid {
+  int bx = 0, by = 0, bz = 0, wx = 0;
+  std::vector<std::uint64_t> w;
+  std::uint64_t lastMask = ~0ull;  // the valid bits of a row's last word
+  BitGrid(int x, int y, int z) : bx(x), by(y), bz(z), wx((x + 63) / 64), w(static_cast<std::size_t>(wx) * y * z, 0) {
+    if (x % 64) lastMask = (1ull << (x % 64)) - 1;
   }
-  in.swap(tmp);
-  return grew != 0;
+  std::uint64_t* row(int j, int k) { return w.data() + static_cast<std::size_t>(wx) * (static_cast<std::size_t>(j) + static_cast<std::size_t>(by) * k); }
+};
+
+// One dilation by the 3x3x3 cube, separably: x (shifts with the carry between words), then y,
+// then z (word ORs of neighbouring rows). in -> out; tmp is scratch of the same size.
+void dilate(BitGrid& in, BitGrid& tmp, BitGrid& out) {
+  const int wx = in.wx, by = in.by, bz = in.bz;
+  const std::uint64_t last = in.lastMask;
+#pragma omp parallel for schedule(static)
+  for (int k = 0; k < bz; ++k)
+    for (int j = 0; j < by; ++j) {
+      const std::uint64_t* a = in.row(j, k);
+      std::uint64_t* o = tmp.row(j, k);
+      for (int x = 0; x < wx; ++x) {
+        std::uint64_t v = a[x] | (a[x] << 1) | (a[x] >> 1);
+        if (x > 0) v |= a[x - 1] >> 63;
+        if (x + 1 < wx) v |= a[x + 1] << 63;
+        o[x] = x + 1 < wx ? v : v & last;
+      }
+    }
+#pragma omp parallel for schedule(static)
+  for (int k = 0; k < bz; ++k)
+    for (int j = 0; j < by; ++j) {
+      const std::uint64_t *m = tmp.row(j, k), *lo = j > 0 ? tmp.row(j - 1, k) : m, *hi = j + 1 < by ? tmp.row(j + 1, k) : m;
+      std::uint64_t* o = out.row(j, k);
+      for (int x = 0; x < wx; ++x) o[x] = lo[x] | m[x] | hi[x];
+    }
+  // z: out -> tmp, then swap so that `out` holds the result.
+#pragma omp parallel for schedule(static)
+  for (int k = 0; k < bz; ++k)
+    for (int j = 0; j < by; ++j) {
+      const std::uint64_t *m = out.row(j, k), *lo = k > 0 ? out.row(j, k - 1) : m, *hi = k + 1 < bz ? out.row(j, k + 1) : m;
+      std::uint64_t* o = tmp.row(j, k);
+      for (int x = 0; x < wx; ++x) o[x] = lo[x] | m[x] | hi[x];
+    }
+  std::swap(out.w, tmp.w);
 }
 
 }  // namespace
@@ -69,15 +67,42 @@ EmptyDistance EmptyDistance::build(const BoundaryCells& cells) {
     return e;
   }
   // reached = the non-empty blocks dilated r times by the 3x3x3 cube; a block first reached at
-  // step r is at Chebyshev distance r.
-  std::vector<std::uint8_t> reached(n), tmp(n), out(n);
+  // step r is at Chebyshev distance r. On bits (64 blocks a word); only the blocks reached
+  // anew in a step are written to the distances.
+  BitGrid reached(cx, cy, cz), tmp(cx, cy, cz), next(cx, cy, cz);
   e.d.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    reached[i] = cells.blockNonEmpty[i] ? 1 : 0;
-    e.d[i] = reached[i] ? 0 : static_cast<std::uint8_t>(kMax);
+#pragma omp parallel for schedule(static)
+  for (int k = 0; k < cz; ++k)
+    for (int j = 0; j < cy; ++j) {
+      const std::size_t base = static_cast<std::size_t>(cx) * (static_cast<std::size_t>(j) + static_cast<std::size_t>(cy) * k);
+      const std::uint8_t* f = cells.blockNonEmpty.data() + base;
+      std::uint8_t* d = e.d.data() + base;
+      std::uint64_t* r = reached.row(j, k);
+      for (int i = 0; i < cx; ++i) {
+        d[i] = f[i] ? 0 : static_cast<std::uint8_t>(kMax);
+        if (f[i]) r[i / 64] |= 1ull << (i % 64);
+      }
+    }
+  for (int r = 1; r < kMax; ++r) {
+    dilate(reached, tmp, next);
+    int grew = 0;
+#pragma omp parallel for schedule(static) reduction(| : grew)
+    for (int k = 0; k < cz; ++k)
+      for (int j = 0; j < cy; ++j) {
+        const std::uint64_t *now = next.row(j, k), *was = reached.row(j, k);
+        std::uint8_t* d = e.d.data() + static_cast<std::size_t>(cx) * (static_cast<std::size_t>(j) + static_cast<std::size_t>(cy) * k);
+        for (int x = 0; x < reached.wx; ++x) {
+          std::uint64_t fresh = now[x] & ~was[x];
+          if (fresh) grew = 1;
+          while (fresh) {
+            d[64 * x + __builtin_ctzll(fresh)] = static_cast<std::uint8_t>(r);
+            fresh &= fresh - 1;
+          }
+        }
+      }
+    std::swap(reached.w, next.w);
+    if (!grew) break;  // nothing left to reach
   }
-  for (int r = 1; r < kMax; ++r)
-    if (!dilate(reached, tmp, out, e.d, cx, cy, cz, static_cast<std::uint8_t>(r))) break;  // nothing left to reach
   return e;
 }
 
