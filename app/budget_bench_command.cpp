@@ -134,7 +134,7 @@ int runBudgetBench(BudgetBenchOptions o) {
       std::fflush(stdout);
     }));
     std::printf("\n");
-    LodRenderer renderer(lod);
+    LodRenderer renderer(lod, LodRenderer::Empty);
     const double tfMs = renderer.setTransferFunction(scene.tf);
     rusage ru{};
     getrusage(RUSAGE_SELF, &ru);

@@ -28,7 +28,7 @@ int runMemory(const SceneOptions& opt, bool shading) {
   LodOptions lo;
   auto lod = std::make_shared<LodHierarchy>(LodHierarchy::fromVolume(scene.volume, lo));
   const double levelsMs = msSince(t);
-  LodRenderer renderer(lod);
+  LodRenderer renderer(lod, LodRenderer::Empty);
   const double tfMs = renderer.setTransferFunction(scene.tf);
   LodFrame f;
   f.settings.shading = shading;

@@ -52,7 +52,10 @@ int runRender(const SceneOptions& opt, Settings s, int frames, double orbitDeg, 
   std::unique_ptr<LodSession> session;
   std::unique_ptr<FrameRenderer> renderer;
   if (s.level > 0 || s.budgetMs > 0) {
-    session = std::make_unique<LodSession>(scene.volume, scene.tf, s);
+    // Prepared in the background (lod/lod_session.h): a budget's frames come from the levels
+    // ready so far, a fixed level waits for its own.
+    session = std::make_unique<LodSession>(scene.volume, scene.tf, s, LodHierarchy::Progress{}, QualityFront{},
+                                           ControllerOptions{}, LodSession::Prepare::Background);
     if (s.budgetMs <= 0 && s.level >= session->hierarchy().levelCount())
       throw Error("--level " + std::to_string(s.level) + ": this volume has levels 0.." +
                   std::to_string(session->hierarchy().levelCount() - 1));

@@ -10,6 +10,9 @@ FrameStats LodFrames::render(const Settings& s, Image& out) {
   if (s.budgetMs > 0) return session_.frame(msSince(t0_), s, true, out).stats;
   LodFrame f;
   f.settings = s;
+  // A fixed level is a deterministic output: it waits for that level (with a budget,
+  // frames come from whatever is ready).
+  if (s.level >= 0 && s.level < session_.hierarchy().levelCount()) session_.waitReady(s.level);
   return session_.renderer().render(f, out);
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 // Level-of-detail frames through the renderer interface (renderer/frame_renderer.h): with a
 // budget (Settings.budgetMs > 0) the session's controller plans each frame, the camera
-// counting as moving; without one, Settings.level is rendered whole.
+// counting as moving; without one, Settings.level is rendered whole (waiting for it when the
+// session prepares in the background).
 #include "lod/lod_memory_report.h"
 #include "lod/lod_session.h"
 #include "renderer/clock.h"

@@ -202,30 +202,61 @@ Grid filterResample(const Grid& src, const LevelDims& dims, double sigmaFactor, 
   return g;
 }
 
-LodHierarchy::LodHierarchy(std::shared_ptr<const Grid> level0, const LodOptions& opt, const Progress& progress)
+LodHierarchy::LodHierarchy(std::shared_ptr<const Grid> level0, const LodOptions& opt, bool)
     : opt_(opt) {
   checkOptions(opt_);
   if (!level0 || level0->empty()) throw Error("LOD: empty level-0 grid");
-  const auto t0 = std::chrono::steady_clock::now();
-  const std::vector<LevelDims> dims = lodLevelDims({level0->nx, level0->ny, level0->nz}, opt_.scale, opt_.maxLevels);
-  const int count = static_cast<int>(dims.size());
-  double totalWork = 0, done = 0;
-  for (int l = 1; l < count; ++l) totalWork += static_cast<double>(dims[l][0]) * dims[l][1] * dims[l][2];
+  dims_ = lodLevelDims({level0->nx, level0->ny, level0->nz}, opt_.scale, opt_.maxLevels);
+  const LevelDims& din = dims_[0];
+  for (const LevelDims& d : dims_) {
+    glm::dvec3 sp;
+    for (int a = 0; a < 3; ++a) sp[a] = d[a] > 1 ? level0->spacing[a] * (din[a] - 1) / (d[a] - 1) : level0->spacing[a];
+    spacing_.push_back(sp);
+  }
+  levels_.resize(dims_.size());
+  built_ = std::make_unique<std::atomic<bool>[]>(dims_.size());
+  for (std::size_t l = 0; l < dims_.size(); ++l) built_[l].store(false);
+  buildPeakBytes_ = level0->voxelBytes() + level0->bricks.bytes();
+  levels_[0] = std::move(level0);
+  built_[0].store(true, std::memory_order_release);
+}
 
-  std::size_t held = level0->voxelBytes() + level0->bricks.bytes();
-  buildPeakBytes_ = held;
-  levels_.push_back(std::move(level0));
+LodHierarchy::LodHierarchy(std::shared_ptr<const Grid> level0, const LodOptions& opt, const Progress& progress)
+    : LodHierarchy(std::move(level0), opt, true) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const int count = levelCount();
+  double totalWork = 0, done = 0;
+  for (int l = 1; l < count; ++l) totalWork += static_cast<double>(dims_[l][0]) * dims_[l][1] * dims_[l][2];
   if (progress) progress(count == 1 ? 1.0 : 0.0, 1, count);
   for (int l = 1; l < count; ++l) {
-    std::size_t temp = 0;
-    auto g = std::make_shared<Grid>(filterResample(*levels_[0], dims[l], opt_.sigmaFactor, opt_.truncation, &temp));
-    buildPeakBytes_ = std::max(buildPeakBytes_, held + temp);
-    held += g->voxelBytes() + g->bricks.bytes();
-    levels_.push_back(std::move(g));
-    done += static_cast<double>(dims[l][0]) * dims[l][1] * dims[l][2];
+    buildLevel(l);
+    done += static_cast<double>(dims_[l][0]) * dims_[l][1] * dims_[l][2];
     if (progress) progress(done / totalWork, l + 1, count);
   }
   buildMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+std::shared_ptr<LodHierarchy> LodHierarchy::deferred(std::shared_ptr<const Grid> level0, const LodOptions& opt) {
+  return std::shared_ptr<LodHierarchy>(new LodHierarchy(std::move(level0), opt, true));
+}
+
+void LodHierarchy::buildLevel(int level) {
+  if (level < 0 || level >= levelCount()) throw Error("LOD: no level " + std::to_string(level));
+  if (built(level)) return;
+  const auto t0 = std::chrono::steady_clock::now();
+  std::size_t temp = 0;
+  auto g = std::make_shared<Grid>(filterResample(*levels_[0], dims_[static_cast<std::size_t>(level)], opt_.sigmaFactor,
+                                                 opt_.truncation, &temp));
+  buildPeakBytes_ = std::max(buildPeakBytes_, gridBytes() + temp);
+  levels_[static_cast<std::size_t>(level)] = std::move(g);
+  built_[static_cast<std::size_t>(level)].store(true, std::memory_order_release);
+  buildMs_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+std::shared_ptr<const Grid> LodHierarchy::gridPtr(int level) const {
+  if (level < 0 || level >= levelCount()) throw Error("LOD: no level " + std::to_string(level));
+  if (!built(level)) throw Error("internal: level " + std::to_string(level) + " is not built yet");
+  return levels_[static_cast<std::size_t>(level)];
 }
 
 LodHierarchy LodHierarchy::fromVolume(const Volume& vol, const LodOptions& opt, const Progress& progress) {
@@ -233,14 +264,15 @@ LodHierarchy LodHierarchy::fromVolume(const Volume& vol, const LodOptions& opt, 
 }
 
 double LodHierarchy::spacingRatio(int level) const {
-  const Grid& g = grid(level);
-  const Grid& g0 = *levels_[0];
-  return std::max({g.spacing.x / g0.spacing.x, g.spacing.y / g0.spacing.y, g.spacing.z / g0.spacing.z});
+  const glm::dvec3& s = spacing(level);
+  const glm::dvec3& s0 = spacing_[0];
+  return std::max({s.x / s0.x, s.y / s0.y, s.z / s0.z});
 }
 
 std::size_t LodHierarchy::gridBytes() const {
   std::size_t b = 0;
-  for (auto& g : levels_) b += g->voxelBytes() + g->bricks.bytes();
+  for (int l = 0; l < levelCount(); ++l)
+    if (built(l)) b += levels_[static_cast<std::size_t>(l)]->voxelBytes() + levels_[static_cast<std::size_t>(l)]->bricks.bytes();
   return b;
 }
 

@@ -6,6 +6,7 @@
 // the level's voxel centres. Every level spans the same world box (the voxel centres of the
 // corners coincide), so one camera serves all levels; the spacing grows as s (n-1) / (n'-1).
 #include <array>
+#include <atomic>
 #include <cstddef>
 #include <functional>
 #include <memory>
@@ -51,18 +52,30 @@ class LodHierarchy {
   // Builds every level from `level0` (which it keeps and shares). Throws Error on bad options.
   LodHierarchy(std::shared_ptr<const Grid> level0, const LodOptions& opt = {}, const Progress& progress = {});
   static LodHierarchy fromVolume(const Volume& vol, const LodOptions& opt = {}, const Progress& progress = {});
+  // Level 0 only: the other levels' dims and spacings are known, their grids are made later by
+  // buildLevel (the background preparation, lod/preparation.h).
+  static std::shared_ptr<LodHierarchy> deferred(std::shared_ptr<const Grid> level0, const LodOptions& opt = {});
+  LodHierarchy(LodHierarchy&&) = default;
 
-  int levelCount() const { return static_cast<int>(levels_.size()); }
-  const Grid& grid(int level) const { return *levels_.at(static_cast<std::size_t>(level)); }
-  std::shared_ptr<const Grid> gridPtr(int level) const { return levels_.at(static_cast<std::size_t>(level)); }
+  int levelCount() const { return static_cast<int>(dims_.size()); }
+  // Whether the level's grid exists. Safe to call from any thread while another builds levels.
+  bool built(int level) const { return built_[static_cast<std::size_t>(level)].load(std::memory_order_acquire); }
+  // Makes the level's grid (no-op when built). One thread at a time may build; other threads
+  // may meanwhile read the levels that built() says exist.
+  void buildLevel(int level);
+  // Throw Error for a level not built yet.
+  const Grid& grid(int level) const { return *gridPtr(level); }
+  std::shared_ptr<const Grid> gridPtr(int level) const;
   const LodOptions& options() const { return opt_; }
+  const LevelDims& dims(int level) const { return dims_.at(static_cast<std::size_t>(level)); }
+  const glm::dvec3& spacing(int level) const { return spacing_.at(static_cast<std::size_t>(level)); }
   // Largest per-axis spacing ratio of a level to level 0 (1 for level 0).
   double spacingRatio(int level) const;
   // The box spanned by the voxel centres: the same for every level.
   glm::dvec3 halfExtent() const { return levels_[0]->halfExtent(); }
 
-  // Bytes of the levels' voxel codes and brick ranges: all levels, and levels >= 1 only (what
-  // the hierarchy adds; level 0 may share the volume's own bytes).
+  // Bytes of the levels' voxel codes and brick ranges: all levels built, and levels >= 1 only
+  // (what the hierarchy adds; level 0 may share the volume's own bytes).
   std::size_t gridBytes() const;
   std::size_t addedGridBytes() const { return gridBytes() - levels_[0]->voxelBytes() - levels_[0]->bricks.bytes(); }
   // The most bytes held at once during the build: level 0, the levels built so far and the
@@ -71,8 +84,12 @@ class LodHierarchy {
   double buildMs() const { return buildMs_; }
 
  private:
+  LodHierarchy(std::shared_ptr<const Grid> level0, const LodOptions& opt, bool deferred);
   LodOptions opt_;
-  std::vector<std::shared_ptr<const Grid>> levels_;
+  std::vector<LevelDims> dims_;
+  std::vector<glm::dvec3> spacing_;
+  std::vector<std::shared_ptr<const Grid>> levels_;  // null until built
+  std::unique_ptr<std::atomic<bool>[]> built_;
   std::size_t buildPeakBytes_ = 0;
   double buildMs_ = 0;
 };

@@ -60,31 +60,56 @@ void upscaleBilinear(const Image& small, double d, int width, int height, Image&
   }
 }
 
-LodRenderer::LodRenderer(std::shared_ptr<const LodHierarchy> lod) : lod_(std::move(lod)) {
+LodRenderer::LodRenderer(std::shared_ptr<const LodHierarchy> lod, Start start) : lod_(std::move(lod)) {
   if (!lod_) throw Error("LodRenderer needs a hierarchy");
-  for (int l = 0; l < lod_->levelCount(); ++l) renderers_.push_back(std::make_unique<FastRenderer>(lod_->gridPtr(l)));
+  renderers_.resize(static_cast<std::size_t>(lod_->levelCount()));
+  levelVersion_.assign(renderers_.size(), 0);
+  if (start == DefaultTf) setTransferFunction(TransferFunction());
 }
 
 double LodRenderer::setTransferFunction(const TransferFunction& tf) {
-  double ms = 0;
-  for (auto& r : renderers_) ms += r->setTransferFunction(tf);
-  return ms;
+  const auto t0 = Clock::now();
+  const std::uint64_t v = newTransferFunction();
+  for (int l = 0; l < levelCount(); ++l)
+    if (lod_->built(l)) install(l, TfStructures::build(lod_->grid(l), tf), v);
+  return msSince(t0);
+}
+
+bool LodRenderer::install(int level, std::shared_ptr<const TfStructures> s, std::uint64_t version) {
+  if (level < 0 || level >= levelCount()) throw Error("install: no level " + std::to_string(level));
+  if (version != tfVersion_) return false;
+  auto& r = renderers_[static_cast<std::size_t>(level)];
+  if (r) r->install(std::move(s));
+  else r = std::make_unique<FastRenderer>(lod_->gridPtr(level), std::move(s));
+  levelVersion_[static_cast<std::size_t>(level)] = version;
+  return true;
+}
+
+bool LodRenderer::ready(int level) const {
+  return level >= 0 && level < levelCount() && renderers_[static_cast<std::size_t>(level)] &&
+         levelVersion_[static_cast<std::size_t>(level)] == tfVersion_;
+}
+
+std::shared_ptr<const TfStructures> LodRenderer::structures(int level) const {
+  const auto& r = renderers_.at(static_cast<std::size_t>(level));
+  return r ? r->structures() : nullptr;
 }
 
 std::vector<LevelInfo> LodRenderer::levelInfo() const {
   std::vector<LevelInfo> out;
   for (int l = 0; l < levelCount(); ++l) {
-    const Grid& g = lod_->grid(l);
+    const LevelDims& d = lod_->dims(l);
+    const glm::dvec3& sp = lod_->spacing(l), &s0 = lod_->spacing(0);
     LevelInfo li;
-    li.nx = g.nx;
-    li.ny = g.ny;
-    li.nz = g.nz;
+    li.nx = d[0];
+    li.ny = d[1];
+    li.nz = d[2];
     li.spacingRatio = lod_->spacingRatio(l);
-    li.l0 = std::min({g.spacing.x, g.spacing.y, g.spacing.z});
-    const Grid& g0 = lod_->grid(0);
-    li.l0Original = std::min({g0.spacing.x, g0.spacing.y, g0.spacing.z});
+    li.l0 = std::min({sp.x, sp.y, sp.z});
+    li.l0Original = std::min({s0.x, s0.y, s0.z});
     li.diagonal = 2 * std::sqrt(glm::dot(lod_->halfExtent(), lod_->halfExtent()));
-    li.boundaryCells = renderers_[static_cast<std::size_t>(l)]->boundaryCells().cellCount;
+    li.ready = ready(l);
+    li.boundaryCells = li.ready ? renderers_[static_cast<std::size_t>(l)]->boundaryCells().cellCount : 0;
     out.push_back(li);
   }
   return out;
@@ -99,6 +124,8 @@ FrameStats LodRenderer::render(const LodFrame& f, Image& out, int slot) {
   if (!(f.downsample >= 1 && f.downsample <= 64)) throw Error("downsample must be in [1, 64]");
   if (s.mode == RenderMode::Reference) throw Error("the LOD renderer runs the fast or brute-force path only");
   if (slot < 0 || slot >= kPieceSlots) throw Error("piece slot out of range");
+  if (!ready(s.level))
+    throw Error("internal: level " + std::to_string(s.level) + " is not ready (its structures are being prepared)");
   FastRenderer& r = *renderers_[static_cast<std::size_t>(s.level)];
   const Camera full = Camera::make(s.camera, lod_->halfExtent(), s.width, s.height);
   if (out.width != s.width || out.height != s.height) out = Image(s.width, s.height);
@@ -192,6 +219,7 @@ FrameStats LodRenderer::renderPiece(const LodFrame& f, const Camera& full, Piece
 FastRenderer::Memory LodRenderer::levelMemory() const {
   FastRenderer::Memory sum;
   for (auto& r : renderers_) {
+    if (!r) continue;
     const FastRenderer::Memory m = r->memory();
     sum.voxels += m.voxels;
     sum.bricks += m.bricks;

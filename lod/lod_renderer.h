@@ -39,17 +39,33 @@ struct LevelInfo {
   double l0 = 1;                    // the level's min spacing (world units)
   double diagonal = 1;              // of the box spanned by the voxel centres (every level's)
   double l0Original = 1;            // level 0's min spacing
-  std::uint64_t boundaryCells = 0;  // for the current TF
+  std::uint64_t boundaryCells = 0;  // for the current TF (0 while not ready)
+  // The level's grid and its structures for the current TF exist: it may be rendered. The
+  // controller offers only ready levels (lod/preparation.h builds them in the background).
+  bool ready = true;
 };
 
 class LodRenderer {
  public:
-  explicit LodRenderer(std::shared_ptr<const LodHierarchy> lod);
+  // With the default TF's structures on every built level; or (Empty) with none: no level is
+  // ready until a TF is set or structures are installed.
+  enum Start { DefaultTf, Empty };
+  explicit LodRenderer(std::shared_ptr<const LodHierarchy> lod, Start start = DefaultTf);
 
   const LodHierarchy& hierarchy() const { return *lod_; }
   int levelCount() const { return lod_->levelCount(); }
-  // Rebuilds the boundary cells of every level; returns the ms it took.
+  // Builds the TF structures of every level whose grid is built, here; returns the ms it took.
   double setTransferFunction(const TransferFunction& tf);
+  // For structures built elsewhere: a new TF is current (returns its version) and no level is
+  // ready until install() gives it that version's structures.
+  std::uint64_t newTransferFunction() { return ++tfVersion_; }
+  std::uint64_t tfVersion() const { return tfVersion_; }
+  // Uses `s` (built from the level's grid) for the level; ignored (false) when `version` is
+  // not the current TF's.
+  bool install(int level, std::shared_ptr<const TfStructures> s, std::uint64_t version);
+  bool ready(int level) const;
+  // The structures the level renders with (null before any was installed).
+  std::shared_ptr<const TfStructures> structures(int level) const;
   std::vector<LevelInfo> levelInfo() const;
 
   // Renders `f` into `out` (resized to settings.width x height when it is not that size).
@@ -57,7 +73,8 @@ class LodRenderer {
   // whole call (upscaling included); FrameStats.level is the level; a piece's boundaryCells
   // are those it projected. Throws Error for a level out of range, a bad downsample, or a
   // piece out of order or of another frame. `slot` in [0, kPieceSlots) picks the frame in
-  // pieces a piece belongs to (full frames ignore it).
+  // pieces a piece belongs to (full frames ignore it). A level that is not ready() is an Error:
+  // frames never wait for preparation.
   static constexpr int kPieceSlots = 2;
   FrameStats render(const LodFrame& f, Image& out, int slot = 0);
 
@@ -81,7 +98,9 @@ class LodRenderer {
   FrameStats renderPiece(const LodFrame& f, const Camera& full, PieceState& p, Image& out);
 
   std::shared_ptr<const LodHierarchy> lod_;
-  std::vector<std::unique_ptr<FastRenderer>> renderers_;
+  std::vector<std::unique_ptr<FastRenderer>> renderers_;  // null until the level has structures
+  std::vector<std::uint64_t> levelVersion_;               // the TF version of each level's structures
+  std::uint64_t tfVersion_ = 0;
   Image small_;  // the coarse image or the rows of a piece before they are placed
   PieceState pieces_[kPieceSlots];
   DepthBuffers rowDepth_;  // scratch: the depth buffers of a piece's rows

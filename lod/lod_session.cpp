@@ -8,31 +8,124 @@
 namespace tcvol {
 
 LodSession::LodSession(const Volume& vol, const TransferFunction& tf, const Settings& base,
-                       const LodHierarchy::Progress& progress, QualityFront front, ControllerOptions opt)
-    : volume_(vol) {
+                       const LodHierarchy::Progress& progress, QualityFront front, ControllerOptions opt, Prepare prepare,
+                       std::function<void()> onProgress)
+    : volume_(vol), front_(std::move(front)), opt_(opt) {
   if (base.mode == RenderMode::Reference) throw Error("level-of-detail rendering runs the fast or brute path, not the reference");
   LodOptions lo;
   lo.scale = base.lodScale;
   auto t0 = Clock::now();
-  lod_ = std::make_shared<LodHierarchy>(LodHierarchy::fromVolume(vol, lo, progress));
-  renderer_ = std::make_unique<LodRenderer>(lod_);
-  renderer_->setTransferFunction(tf);
-  buildMs_ = msSince(t0);
-  controller_ = std::make_unique<TimeCriticalController>(renderer_->levelInfo(), std::move(front), opt);
-  t0 = Clock::now();
-  if (base.budgetMs > 0) {
-    controller_->calibrate(base, [&](const LodFrame& f, Image& img) { return renderer_->render(f, img); });
+  if (prepare == Prepare::Before) {
+    lod_ = std::make_shared<LodHierarchy>(LodHierarchy::fromVolume(vol, lo, progress));
+    renderer_ = std::make_unique<LodRenderer>(lod_, LodRenderer::Empty);
+    renderer_->setTransferFunction(tf);
+    buildMs_ = msSince(t0);
+    controller_ = std::make_unique<TimeCriticalController>(renderer_->levelInfo(), front_, opt_);
+    t0 = Clock::now();
+    if (base.budgetMs > 0) {
+      controller_->calibrate(base, [&](const LodFrame& f, Image& img) { return renderer_->render(f, img); });
+    }
+    calibrateMs_ = msSince(t0);
+    return;
   }
+  lod_ = LodHierarchy::deferred(std::make_shared<Grid>(normalisedGrid(vol)), lo);
+  renderer_ = std::make_unique<LodRenderer>(lod_, LodRenderer::Empty);
+  const std::uint64_t version = renderer_->newTransferFunction();
+  Preparation::Options po;
+  po.onProgress = [progress, onProgress](int ready, int count) {
+    if (progress) progress(static_cast<double>(ready) / count, ready, count);
+    if (onProgress) onProgress();
+  };
+  if (base.budgetMs > 0) po.finally = [this, base](const Preparation& p) { calibrateInBackground(base, p); };
+  prep_ = std::make_unique<Preparation>(lod_, tf, version, std::move(po));
+  prep_->waitReady(0);  // the first frame needs one level: level 0's structures come first
+  controller_ = std::make_unique<TimeCriticalController>(renderer_->levelInfo(), front_, opt_);
+  update();
+  buildMs_ = msSince(t0);
+}
+
+LodSession::~LodSession() { prep_.reset(); }  // joins the worker before the renderer goes
+
+void LodSession::calibrateInBackground(const Settings& base, const Preparation& prep) {
+  // A renderer and controller of its own (the frames' renderer belongs to the render thread),
+  // sharing the grids and the TF structures the worker built.
+  const auto t0 = Clock::now();
+  LodRenderer r(lod_, LodRenderer::Empty);
+  const std::uint64_t v = r.newTransferFunction();
+  const auto latest = prep.latest();
+  for (int l = 0; l < lod_->levelCount(); ++l)
+    if (latest[static_cast<std::size_t>(l)]) r.install(l, latest[static_cast<std::size_t>(l)], v);
+  if (!r.ready(0)) return;  // a TF change came meanwhile: keep the online fit
+  TimeCriticalController cal(r.levelInfo(), front_, opt_);
+  struct Stopped {};
+  try {
+    cal.calibrate(base, [&](const LodFrame& f, Image& img) {
+      if (prep.stopping()) throw Stopped{};  // the session is closing: no need to finish
+      return r.render(f, img);
+    });
+  } catch (const Stopped&) {
+    return;
+  }
+  std::lock_guard lock(calMutex_);
+  calModel_ = cal.costModel();
+  calErrors_ = cal.front().errors;
+  calibrated_ = true;
   calibrateMs_ = msSince(t0);
 }
 
+bool LodSession::update() {
+  if (!prep_) return false;
+  bool changed = false;
+  for (Preparation::Result& r : prep_->take()) changed = renderer_->install(r.level, std::move(r.structures), r.version) || changed;
+  if (changed) controller_->updateReadiness(renderer_->levelInfo());
+  std::lock_guard lock(calMutex_);
+  if (calibrated_ && !calibrationTaken_) {
+    controller_->adoptCalibration(calModel_, calErrors_);
+    calibrationTaken_ = true;
+    changed = true;
+  }
+  return changed;
+}
+
+void LodSession::waitReady(int level) {
+  if (!prep_) return;
+  if (!renderer_->ready(level)) prep_->waitReady(level);
+  update();
+}
+
+void LodSession::waitAll() {
+  if (!prep_) return;
+  prep_->waitAll();
+  update();
+}
+
+int LodSession::readyLevels() const {
+  int n = 0;
+  for (int l = 0; l < lod_->levelCount(); ++l) n += renderer_->ready(l);
+  return n;
+}
+
 double LodSession::setTransferFunction(const TransferFunction& tf) {
-  const double ms = renderer_->setTransferFunction(tf);
+  if (!prep_) {
+    const double ms = renderer_->setTransferFunction(tf);
+    controller_->setLevels(renderer_->levelInfo());
+    return ms;
+  }
+  const auto t0 = Clock::now();
+  const std::uint64_t v = renderer_->newTransferFunction();
+  prep_->setTransferFunction(tf, v);
+  // The coarsest built level at once, so that a frame can come at once.
+  for (int l = lod_->levelCount() - 1; l >= 0; --l)
+    if (lod_->built(l)) {
+      renderer_->install(l, TfStructures::build(lod_->grid(l), tf), v);
+      break;
+    }
   controller_->setLevels(renderer_->levelInfo());
-  return ms;
+  return msSince(t0);
 }
 
 LodSession::Frame LodSession::frame(double nowMs, const Settings& s, bool moving, Image& image) {
+  update();
   Frame f;
   f.request = controller_->plan(nowMs, s, moving);
   if (f.request.kind == FrameKind::Idle) return f;

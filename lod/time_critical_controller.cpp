@@ -35,6 +35,30 @@ void TimeCriticalController::setLevels(std::vector<LevelInfo> levels) {
   rankedPixelVoxels_ = -1;  // the level contents changed: rank again
 }
 
+bool TimeCriticalController::updateReadiness(const std::vector<LevelInfo>& levels) {
+  if (levels.size() != levels_.size()) throw Error("updateReadiness: the level count changed");
+  bool changed = false;
+  for (std::size_t l = 0; l < levels.size(); ++l)
+    changed = changed || levels[l].ready != levels_[l].ready || levels[l].boundaryCells != levels_[l].boundaryCells;
+  if (changed) setLevels(levels);
+  return changed;
+}
+
+void TimeCriticalController::adoptCalibration(const CostModel& model, const MeasuredErrors& errors) {
+  model_ = model;
+  if (errors.valid) front_.errors = errors;
+  rankedPixelVoxels_ = -1;
+  invalid_ = true;
+}
+
+bool TimeCriticalController::ready(int level) const {
+  return level >= 0 && level < static_cast<int>(levels_.size()) && levels_[static_cast<std::size_t>(level)].ready;
+}
+
+bool TimeCriticalController::offered(const Candidate& c) const {
+  return ready(c.level) && std::isfinite(c.expectedError);
+}
+
 CostFeatures TimeCriticalController::features(const Candidate& c, const Settings& base, int rows) const {
   const LevelInfo& li = levels_[static_cast<std::size_t>(c.level)];
   CostFeatures f;
@@ -88,6 +112,7 @@ double TimeCriticalController::pixelVoxels(const Settings& base) const {
 
 void TimeCriticalController::calibrate(const Settings& base,
                                        const std::function<FrameStats(const LodFrame&, Image&)>& render) {
+  if (!ready(0)) throw Error("internal: calibration needs level 0 ready");
   // A spread of costs: level 0 and the levels nearest spacing ratios 1.5, 2.5 and 4 (those
   // with cells), each at full, 2.5x and 6x coarser image sampling, and level 0 at twice the
   // step. The first is the full-quality frame, the reference of the measured errors.
@@ -96,7 +121,7 @@ void TimeCriticalController::calibrate(const Settings& base,
   for (double want : {1.5, 2.5, 4.0}) {
     int best = -1;
     for (int l = 1; l < static_cast<int>(levels_.size()); ++l)
-      if (levels_[static_cast<std::size_t>(l)].boundaryCells > 0 &&
+      if (levels_[static_cast<std::size_t>(l)].ready && levels_[static_cast<std::size_t>(l)].boundaryCells > 0 &&
           (best < 0 || std::abs(levels_[static_cast<std::size_t>(l)].spacingRatio - want) <
                            std::abs(levels_[static_cast<std::size_t>(best)].spacingRatio - want)))
         best = l;
@@ -231,22 +256,30 @@ FrameRequest TimeCriticalController::interactive(const Settings& base) {
   int best = -1, cheapest = -1, up = -1, cur = -1;
   for (int i = 0; i < n; ++i) {
     const double p = pred[static_cast<std::size_t>(i)];
-    if (!std::isfinite(front_.candidates[static_cast<std::size_t>(i)].expectedError)) continue;  // shows nothing
+    if (!offered(front_.candidates[static_cast<std::size_t>(i)])) continue;  // not ready, or shows nothing
     if (cheapest < 0) cheapest = i;
     if (best < 0 && p <= T) best = i;
     if (up < 0 && p <= T * opt_.upMargin) up = i;
     if (p < pred[static_cast<std::size_t>(cheapest)]) cheapest = i;
     if (hasCurrent_ && cur < 0 && front_.candidates[static_cast<std::size_t>(i)].sameSettings(current_)) cur = i;
   }
-  if (cheapest < 0) cheapest = 0;  // every level empty: anything will do
+  if (cheapest < 0) {  // every ready level empty: any ready one will do
+    for (int i = 0; i < n && cheapest < 0; ++i)
+      if (ready(front_.candidates[static_cast<std::size_t>(i)].level)) cheapest = i;
+    if (cheapest < 0) {  // no level ready: nothing can be rendered (the session prevents this)
+      FrameRequest idle;
+      idle.kind = FrameKind::Idle;
+      pending_.valid = false;
+      return idle;
+    }
+  }
   if (best < 0) {
     // Nothing fits: the best of those about as cheap as the cheapest (when a constant cost
     // dominates, the coarsest settings save nothing), never no frame at all.
     const double nearCheapest = pred[static_cast<std::size_t>(cheapest)] * 1.25 + 0.05 * base.budgetMs;
     best = cheapest;
     for (int i = 0; i < n; ++i)
-      if (std::isfinite(front_.candidates[static_cast<std::size_t>(i)].expectedError) &&
-          pred[static_cast<std::size_t>(i)] <= nearCheapest) {
+      if (offered(front_.candidates[static_cast<std::size_t>(i)]) && pred[static_cast<std::size_t>(i)] <= nearCheapest) {
         best = i;
         break;
       }
@@ -284,17 +317,26 @@ FrameRequest TimeCriticalController::refinement(const Settings& base) {
     const double predFinal = predict(fin, base);
     pass_ = fin;
     passFinal_ = true;
-    if (predFinal > limit) {
+    bool found = ready(fin.level);
+    if (!found || predFinal > limit) {
       for (const Candidate& c : front_.candidates) {
         if (c.expectedError > opt_.passGain * shown_.expectedError || c.sameSettings(shown_)) break;  // sorted
-        if (c.sameSettings(fin)) continue;
+        if (c.sameSettings(fin) || !offered(c)) continue;
         const double p = predict(c, base);
         if (p <= limit && (p <= T || c.downsample == 1)) {
           pass_ = c;
           passFinal_ = false;
+          found = true;
           break;
         }
       }
+    }
+    if (!found) {  // the better levels are not ready yet: nothing to refine until they are
+      refining_ = false;
+      pending_.valid = false;
+      FrameRequest idle;
+      idle.kind = FrameKind::Idle;
+      return idle;
     }
     passActive_ = true;
     nextRow_ = 0;

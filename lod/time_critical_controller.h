@@ -46,8 +46,15 @@ class TimeCriticalController {
   // An empty front means QualityFront::defaultFront(levels).
   explicit TimeCriticalController(std::vector<LevelInfo> levels, QualityFront front = {}, ControllerOptions opt = {});
 
-  // New boundary-cell counts (after a TF change); restarts refinement.
+  // New boundary-cell counts (after a TF change) or readiness; restarts refinement.
   void setLevels(std::vector<LevelInfo> levels);
+  // setLevels when a level's readiness or boundary-cell count differs from the controller's
+  // (a level finished in the background): returns whether it did. Only ready levels
+  // (LevelInfo::ready) are ever planned; with none ready, plan() returns Idle.
+  bool updateReadiness(const std::vector<LevelInfo>& levels);
+  // A cost model and measured errors from a calibration run elsewhere (the background
+  // preparation calibrates a controller of its own): they replace this one's.
+  void adoptCalibration(const CostModel& model, const MeasuredErrors& errors);
   // The image must be redone (TF or settings changed outside plan's view): restarts refinement.
   void invalidate() { invalid_ = true; }
 
@@ -75,6 +82,8 @@ class TimeCriticalController {
 
  private:
   CostFeatures features(const Candidate& c, const Settings& base, int rows) const;
+  bool ready(int level) const;
+  bool offered(const Candidate& c) const;  // its level is ready and it shows something
   double pixelVoxels(const Settings& base) const;
   Candidate finalCandidate(const Settings& base) const;
   double target(const Settings& base) const;

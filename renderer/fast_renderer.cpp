@@ -17,21 +17,48 @@ double msSince(Clock::time_point t0) { return std::chrono::duration<double, std:
 
 int resolveThreads(int requested) { return requested > 0 ? requested : std::max(1, omp_get_num_procs()); }
 
-FastRenderer::FastRenderer(std::shared_ptr<const Grid> grid) : grid_(std::move(grid)) {
-  if (!grid_->summarised()) throw Error("internal: a grid whose brick ranges are not current (call Grid::summarise)");
-  if (grid_->cx() > kMaxCells || grid_->cy() > kMaxCells || grid_->cz() > kMaxCells)
+namespace {
+void checkGrid(const Grid& g) {
+  if (!g.summarised()) throw Error("internal: a grid whose brick ranges are not current (call Grid::summarise)");
+  if (g.cx() > kMaxCells || g.cy() > kMaxCells || g.cz() > kMaxCells)
     throw Error("volumes of more than " + std::to_string(kMaxCells + 1) + " voxels along an axis are not supported");
-  setTransferFunction(tf_);
+}
+}  // namespace
+
+std::shared_ptr<const TfStructures> TfStructures::build(const Grid& g, const TransferFunction& tf) {
+  checkGrid(g);
+  auto t0 = Clock::now();
+  auto s = std::make_shared<TfStructures>();
+  s->tf = tf;
+  s->bins.build(tf);
+  s->cells = BoundaryCells::build(g, s->bins);
+  s->empty = EmptyDistance::build(s->cells);
+  s->buildMs = msSince(t0);
+  return s;
+}
+
+FastRenderer::FastRenderer(std::shared_ptr<const Grid> grid) : grid_(std::move(grid)) {
+  checkGrid(*grid_);
+  setTransferFunction(TransferFunction());
+}
+
+FastRenderer::FastRenderer(std::shared_ptr<const Grid> grid, std::shared_ptr<const TfStructures> tf)
+    : grid_(std::move(grid)) {
+  checkGrid(*grid_);
+  install(std::move(tf));
 }
 
 double FastRenderer::setTransferFunction(const TransferFunction& tf) {
-  auto t0 = Clock::now();
-  tf_ = tf;
-  bins_.build(tf_);
-  cells_ = BoundaryCells::build(*grid_, bins_);
-  empty_ = EmptyDistance::build(cells_);
+  auto s = TfStructures::build(*grid_, tf);
+  const double ms = s->buildMs;
+  install(std::move(s));
+  return ms;
+}
+
+void FastRenderer::install(std::shared_ptr<const TfStructures> tf) {
+  if (!tf) throw Error("internal: no TF structures to install");
+  tfs_ = std::move(tf);
   table_.stepRatio = -1;  // force a rebuild at the next frame
-  return msSince(t0);
 }
 
 FrameStats FastRenderer::render(const Settings& s, const Camera& cam, Image& out) {
@@ -45,13 +72,13 @@ FrameStats FastRenderer::render(const Settings& s, const Camera& cam, Image& out
     auto tp = Clock::now();
     ProjectionTemplate tpl = ProjectionTemplate::build(cam, *grid_);
     depth_.reset(cam.width, cam.height);
-    projectBoundaryCells(cells_, tpl, depth_, resolveThreads(s.threads));
+    projectBoundaryCells(tfs_->cells, tpl, depth_, resolveThreads(s.threads));
     projectionMs = msSince(tp);
     depth = &depth_;
   }
   FrameStats st = traverse(s, cam, depth, out);
   st.projectionMs = projectionMs;
-  if (depth) st.boundaryCells = cells_.cellCount;
+  if (depth) st.boundaryCells = tfs_->cells.cellCount;
   st.ms = msSince(t0);
   return st;
 }
@@ -69,7 +96,7 @@ FrameStats FastRenderer::traverse(const Settings& s, const Camera& cam, const De
   const SampleLattice lattice = chooseLattice(cam, g, s);
   // Opacity correction is relative to the original L0 (an LOD level's L0 is larger).
   const double ratio = lattice.delta / (g.opacityLength > 0 ? g.opacityLength : L0);
-  if (table_.stepRatio != ratio) table_.build(tf_, ratio);
+  if (table_.stepRatio != ratio) table_.build(tfs_->tf, ratio);
 
   TraversalParams p;
   p.grid = &g;
@@ -84,7 +111,7 @@ FrameStats FastRenderer::traverse(const Settings& s, const Camera& cam, const De
   p.imageRegion = s.mode == RenderMode::Fast ? s.imageRegion : 1;
   p.colorThreshold = static_cast<float>(s.colorThreshold);
   p.schedule = s.schedule;
-  p.emptyDistance = s.mode == RenderMode::Fast && s.emptySkip ? &empty_ : nullptr;
+  p.emptyDistance = s.mode == RenderMode::Fast && s.emptySkip ? &tfs_->empty : nullptr;
   std::copy(s.background, s.background + 3, p.background);
 
   auto tt = Clock::now();
@@ -103,9 +130,9 @@ FastRenderer::Memory FastRenderer::memory() const {
   m.voxels = grid_->voxelBytes();
   m.voxelsShared = grid_->sharesVolumeBytes();
   m.bricks = grid_->bricks.bytes();
-  m.boundaryCells = cells_.bytes();
-  m.emptyDistance = empty_.bytes();
-  m.tfTable = table_.rgba.capacity() * sizeof(float) + bins_.prefix.capacity() * sizeof(int);
+  m.boundaryCells = tfs_->cells.bytes();
+  m.emptyDistance = tfs_->empty.bytes();
+  m.tfTable = table_.rgba.capacity() * sizeof(float) + tfs_->bins.prefix.capacity() * sizeof(int);
   m.depthBuffers = (depth_.zn.capacity() + depth_.zf.capacity()) * sizeof(depth_.zn[0]);
   return m;
 }

@@ -22,15 +22,34 @@ namespace tcvol {
 
 int resolveThreads(int requested);  // 0 -> every core
 
+// What a TF needs of one grid, beyond the grid itself: its opacity bins, boundary cells and
+// empty-space distances. Immutable once built, so one thread may build it (in the background)
+// while another renders with the previous one, and renderers of one grid may share it.
+struct TfStructures {
+  TransferFunction tf;
+  OpacityBins bins;
+  BoundaryCells cells;
+  EmptyDistance empty;
+  double buildMs = 0;
+  // Builds them from the grid's brick ranges (parallel, OpenMP, on the calling thread's team).
+  static std::shared_ptr<const TfStructures> build(const Grid& g, const TransferFunction& tf);
+};
+
 class FastRenderer {
  public:
+  // With the structures of the default TF (built here), or of the given ones.
   explicit FastRenderer(std::shared_ptr<const Grid> grid);
+  FastRenderer(std::shared_ptr<const Grid> grid, std::shared_ptr<const TfStructures> tf);
 
   const Grid& grid() const { return *grid_; }
-  // Rebuilds the boundary cells (cheap: the per-cell ranges are kept). Returns its ms.
+  std::shared_ptr<const Grid> gridPtr() const { return grid_; }
+  // Builds the TF's structures on this thread and uses them. Returns its ms.
   double setTransferFunction(const TransferFunction& tf);
-  const BoundaryCells& boundaryCells() const { return cells_; }
-  const TransferFunction& transferFunction() const { return tf_; }
+  // Uses structures built elsewhere (TfStructures::build of this renderer's grid).
+  void install(std::shared_ptr<const TfStructures> tf);
+  const std::shared_ptr<const TfStructures>& structures() const { return tfs_; }
+  const BoundaryCells& boundaryCells() const { return tfs_->cells; }
+  const TransferFunction& transferFunction() const { return tfs_->tf; }
 
   // Renders with `cam` (made from the original volume's extent, which every level shares).
   // Uses s.mode (Fast or Brute), s.effectiveStep(), s.ert, s.shading, s.threads.
@@ -55,11 +74,8 @@ class FastRenderer {
 
  private:
   std::shared_ptr<const Grid> grid_;
-  TransferFunction tf_;
-  OpacityBins bins_;
-  BoundaryCells cells_;
-  EmptyDistance empty_;  // for skipping inside [Zn, Zf]
-  TfTable table_;
+  std::shared_ptr<const TfStructures> tfs_;  // boundary cells, and empty distances for skipping inside [Zn, Zf]
+  TfTable table_;                            // of tfs_->tf at the last frame's step
   DepthBuffers depth_;
 };
 

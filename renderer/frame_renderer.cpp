@@ -5,10 +5,16 @@
 
 namespace tcvol {
 
-FastFrames::FastFrames(const Volume& vol, const TransferFunction& tf)
-    : fast_(std::make_shared<Grid>(normalisedGrid(vol))), halfExtent_(vol.halfExtent()), vol_(&vol) {
-  fast_.setTransferFunction(tf);
+namespace {
+// A renderer of `grid` with `tf`'s structures (no default TF's built first).
+FastRenderer withStructures(std::shared_ptr<const Grid> grid, const TransferFunction& tf) {
+  auto s = TfStructures::build(*grid, tf);
+  return FastRenderer(std::move(grid), std::move(s));
 }
+}  // namespace
+
+FastFrames::FastFrames(const Volume& vol, const TransferFunction& tf)
+    : fast_(withStructures(std::make_shared<Grid>(normalisedGrid(vol)), tf)), halfExtent_(vol.halfExtent()), vol_(&vol) {}
 
 FastFrames::FastFrames(std::shared_ptr<const Grid> grid, const glm::dvec3& halfExtent)
     : fast_(std::move(grid)), halfExtent_(halfExtent) {}
