@@ -37,6 +37,7 @@ add_executable(tcvol_tests
   test_settings.cpp
   test_stability.cpp
   test_time_critical_controller.cpp
+  test_preparation.cpp
   test_tracker.cpp
   test_transfer_function.cpp
   test_view_events.cpp

@@ -361,3 +361,80 @@ TEST(TimeCriticalController, RefinementEndsOnTheFullQualityImage) {
 }
 
 }  // namespace
+
+// Levels finish in the background, coarsest first (lod/preparation.h): the controller is told
+// of each as it becomes ready (updateReadiness) and must never plan a level that is not,
+// moving or refining; once a finer level is ready it is chosen. The states are stepped here
+// one by one: no waiting for time or a frame count.
+TEST(TimeCriticalController, OffersOnlyReadyLevelsAndTakesTheFinerOnceReady) {
+  SimRenderer sim;
+  const std::vector<LevelInfo> all = sim.levels;
+  auto readyFrom = [&](int first) {  // levels >= first ready, as LodRenderer::levelInfo says it
+    std::vector<LevelInfo> v = all;
+    for (int l = 0; l < first; ++l) {
+      v[static_cast<std::size_t>(l)].ready = false;
+      v[static_cast<std::size_t>(l)].boundaryCells = 0;
+    }
+    return v;
+  };
+  Settings s = baseSettings(50);
+  // Calibrated on every level (the calibration runs once everything is ready), so that the
+  // choice with every level ready is known: a fine level.
+  int finestWhenAllReady = 99;
+  {
+    TimeCriticalController c = calibrated(sim, s);
+    double now = 0;
+    Trace run;
+    drive(c, sim, s, now, 40, true, run);
+    finestWhenAllReady = *std::min_element(run.level.begin() + 20, run.level.end());
+  }
+  ASSERT_LT(finestWhenAllReady, 6) << "the test needs the budget to reach the levels made unready below";
+
+  // Calibrated with every level ready, then a TF change makes levels < 8 unready and they come
+  // back coarsest first, as the background preparation delivers them.
+  sim.levels = all;
+  TimeCriticalController c = calibrated(sim, s);
+  double now = 0;
+  auto checkReady = [&](const Trace& run, const std::vector<LevelInfo>& levels) {
+    for (const FrameRequest& r : run.requests)
+      if (r.kind != FrameKind::Idle)
+        ASSERT_TRUE(levels[static_cast<std::size_t>(r.frame.settings.level)].ready)
+            << "planned level " << r.frame.settings.level << ", which is not ready";
+  };
+  int previousFinest = 99;
+  for (int first = 8; first >= 0; --first) {  // level `first` becomes ready, then the next finer one ...
+    const std::vector<LevelInfo> levels = readyFrom(first);
+    sim.levels = levels;
+    c.updateReadiness(levels);
+    Trace run;
+    drive(c, sim, s, now, 25, true, run);
+    checkReady(run, levels);
+    const int finest = *std::min_element(run.level.begin(), run.level.end());
+    EXPECT_GE(finest, first);
+    // The finer level is taken once it is ready (while it clearly fits: coarser than the
+    // all-ready choice).
+    if (first > finestWhenAllReady) EXPECT_EQ(run.level.back(), first) << "level " << first << " ready";
+    EXPECT_LE(finest, previousFinest);
+    previousFinest = finest;
+    // Still: refinement plans only ready levels too; with level 0 not ready it stops short of
+    // the full-quality frame and idles.
+    Trace still;
+    drive(c, sim, s, now, 80, false, still);
+    checkReady(still, levels);
+    const bool finalShown = std::any_of(still.requests.begin(), still.requests.end(), [](const FrameRequest& r) { return r.final; });
+    EXPECT_EQ(finalShown, first == 0) << "level " << first << " ready";
+    EXPECT_EQ(still.requests.back().kind, FrameKind::Idle);
+  }
+}
+
+// No level ready at all (cannot happen in a session, which readies one before the first
+// frame): the controller plans nothing rather than an unready level.
+TEST(TimeCriticalController, NoReadyLevelPlansNothing) {
+  SimRenderer sim;
+  for (auto& l : sim.levels) {
+    l.ready = false;
+    l.boundaryCells = 0;
+  }
+  TimeCriticalController c(sim.levels);
+  EXPECT_EQ(c.plan(0, baseSettings(33), true).kind, FrameKind::Idle);
+}
