@@ -36,6 +36,7 @@ LodSession::LodSession(const Volume& vol, const TransferFunction& tf, const Sett
     if (progress) progress(static_cast<double>(ready) / count, ready, count);
     if (onProgress) onProgress();
   };
+  calibrationWanted_ = base.budgetMs > 0;
   if (base.budgetMs > 0) po.finally = [this, base](const Preparation& p) { calibrateInBackground(base, p); };
   prep_ = std::make_unique<Preparation>(lod_, tf, version, std::move(po));
   prep_->waitReady(0);  // the first frame needs one level: level 0's structures come first
@@ -55,7 +56,11 @@ void LodSession::calibrateInBackground(const Settings& base, const Preparation& 
   const auto latest = prep.latest();
   for (int l = 0; l < lod_->levelCount(); ++l)
     if (latest[static_cast<std::size_t>(l)]) r.install(l, latest[static_cast<std::size_t>(l)], v);
-  if (!r.ready(0)) return;  // a TF change came meanwhile: keep the online fit
+  if (!r.ready(0)) {  // a TF change came meanwhile: keep the online fit
+    std::lock_guard lock(calMutex_);
+    calibrationWanted_ = false;
+    return;
+  }
   TimeCriticalController cal(r.levelInfo(), front_, opt_);
   struct Stopped {};
   try {
@@ -64,6 +69,8 @@ void LodSession::calibrateInBackground(const Settings& base, const Preparation& 
       return r.render(f, img);
     });
   } catch (const Stopped&) {
+    std::lock_guard lock(calMutex_);
+    calibrationWanted_ = false;
     return;
   }
   std::lock_guard lock(calMutex_);
@@ -97,6 +104,13 @@ void LodSession::waitAll() {
   if (!prep_) return;
   prep_->waitAll();
   update();
+}
+
+bool LodSession::prepared() const {
+  if (!prep_) return true;
+  if (!allReady()) return false;
+  std::lock_guard lock(calMutex_);
+  return calibrationTaken_ || !calibrationWanted_;
 }
 
 int LodSession::readyLevels() const {

@@ -57,6 +57,8 @@ class LodSession {
   // Levels ready for the current TF, and whether every level is.
   int readyLevels() const;
   bool allReady() const { return readyLevels() == lod_->levelCount(); }
+  // Every level ready and installed, and the calibration (if any) adopted: nothing left.
+  bool prepared() const;
 
   struct Frame {
     FrameRequest request;
@@ -77,8 +79,8 @@ class LodSession {
   double buildMs_ = 0, calibrateMs_ = 0;
   // Background preparation: the worker, and the calibration it hands over.
   std::unique_ptr<Preparation> prep_;
-  std::mutex calMutex_;
-  bool calibrated_ = false, calibrationTaken_ = false;
+  mutable std::mutex calMutex_;
+  bool calibrationWanted_ = false, calibrated_ = false, calibrationTaken_ = false;
   CostModel calModel_;
   MeasuredErrors calErrors_;
 };

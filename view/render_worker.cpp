@@ -130,12 +130,15 @@ void RenderWorker::run() {
     bool fresh = false;
     {
       std::unique_lock lock(m_);
-      if (!pending_ && !more) {
+      // Settled: nothing to render and nothing being prepared in the background (a level or
+      // the calibration finishing wakes this loop: the image may improve).
+      if (!pending_ && !more && !preparing_) {
         settled_ = true;
         cv_.notify_all();
       }
-      cv_.wait(lock, [&] { return quit_ || pending_.has_value() || more; });
+      cv_.wait(lock, [&] { return quit_ || pending_.has_value() || more || prepared_; });
       if (quit_) return;
+      prepared_ = false;
       if (pending_) {
         job = std::move(*pending_);
         pending_.reset();
@@ -143,6 +146,10 @@ void RenderWorker::run() {
       }
     }
     more = process(job, fresh);
+    {
+      std::lock_guard lock(m_);
+      preparing_ = session_ && session_->background() && !session_->prepared();
+    }
     if (fresh) {
       std::lock_guard lock(m_);
       finishedJob_ = job.id;
@@ -169,11 +176,19 @@ std::unique_ptr<LodSession> RenderWorker::buildSession(const Volume& vol, const 
   Settings cal = eyeViews(base)[0];
   cal.camera = base.camera;
   if (cal.budgetMs <= 0) cal.budgetMs = kViewerBudgetMs;
-  setStage("building levels", 0);
-  auto progress = [this](double fraction, int, int) {
-    setStage(fraction < 1 ? "building levels" : "boundary cells and calibration", fraction);
+  setStage("preparing level 0", 0);
+  // Prepared in the background (lod/lod_session.h): the first frame comes once level 0's TF
+  // structures exist; each level finished later wakes this thread (frames never wait for one).
+  auto wake = [this] {
+    {
+      std::lock_guard lock(m_);
+      prepared_ = true;
+    }
+    cv_.notify_all();
   };
-  auto session = std::make_unique<LodSession>(vol, tf, cal, progress);
+  // (The progress bar covers the open only: what follows in the background is not waited on.)
+  auto session = std::make_unique<LodSession>(vol, tf, cal, LodHierarchy::Progress{}, QualityFront{}, ControllerOptions{},
+                                              LodSession::Prepare::Background, wake);
   lastImage_.reset();
   fixedShown_ = false;
   return session;
@@ -245,6 +260,7 @@ bool RenderWorker::process(const RenderJob& job, bool fresh) {
   try {
     const bool tfOrVolume = fresh && prepare(job, s);
     if (!session_) return false;
+    session_->update();  // levels finished in the background since the last frame
     const bool changed = tfOrVolume || !lastImage_ || !sameImage(s, *lastImage_);
     lastImage_ = s;
     if (s.budgetMs > 0) {

@@ -130,6 +130,8 @@ class RenderWorker {
   RenderedFrame finished_;
   std::uint64_t finishedJob_ = 0;
   bool settled_ = false;
+  bool prepared_ = false;   // the session's background preparation finished a job
+  bool preparing_ = false;  // ... and has more to do
   SceneInfo scene_;
   bool quit_ = false;
   std::thread thread_;
