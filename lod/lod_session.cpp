@@ -37,7 +37,7 @@ LodSession::LodSession(const Volume& vol, const TransferFunction& tf, const Sett
     if (onProgress) onProgress();
   };
   calibrationWanted_ = base.budgetMs > 0;
-  if (base.budgetMs > 0) po.finally = [this, base](const Preparation& p) { calibrateInBackground(base, p); };
+  if (base.budgetMs > 0) po.finally = [this, base](const Preparation& p) { return calibrateInBackground(base, p); };
   prep_ = std::make_unique<Preparation>(lod_, tf, version, std::move(po));
   prep_->waitReady(0);  // the first frame needs one level: level 0's structures come first
   controller_ = std::make_unique<TimeCriticalController>(renderer_->levelInfo(), front_, opt_);
@@ -47,37 +47,33 @@ LodSession::LodSession(const Volume& vol, const TransferFunction& tf, const Sett
 
 LodSession::~LodSession() { prep_.reset(); }  // joins the worker before the renderer goes
 
-void LodSession::calibrateInBackground(const Settings& base, const Preparation& prep) {
+bool LodSession::calibrateInBackground(const Settings& base, const Preparation& prep) {
   // A renderer and controller of its own (the frames' renderer belongs to the render thread),
   // sharing the grids and the TF structures the worker built.
   const auto t0 = Clock::now();
+  const std::uint64_t version = prep.version();
   LodRenderer r(lod_, LodRenderer::Empty);
   const std::uint64_t v = r.newTransferFunction();
   const auto latest = prep.latest();
   for (int l = 0; l < lod_->levelCount(); ++l)
     if (latest[static_cast<std::size_t>(l)]) r.install(l, latest[static_cast<std::size_t>(l)], v);
-  if (!r.ready(0)) {  // a TF change came meanwhile: keep the online fit
-    std::lock_guard lock(calMutex_);
-    calibrationWanted_ = false;
-    return;
-  }
+  if (!r.ready(0) || prep.superseded(version)) return false;  // a TF change came meanwhile: again later
   TimeCriticalController cal(r.levelInfo(), front_, opt_);
   struct Stopped {};
   try {
     cal.calibrate(base, [&](const LodFrame& f, Image& img) {
-      if (prep.stopping()) throw Stopped{};  // the session is closing: no need to finish
+      if (prep.superseded(version)) throw Stopped{};  // closing, or a new TF to prepare first: give up
       return r.render(f, img);
     });
   } catch (const Stopped&) {
-    std::lock_guard lock(calMutex_);
-    calibrationWanted_ = false;
-    return;
+    return false;
   }
   std::lock_guard lock(calMutex_);
   calModel_ = cal.costModel();
   calErrors_ = cal.front().errors;
   calibrated_ = true;
   calibrateMs_ = msSince(t0);
+  return true;
 }
 
 bool LodSession::update() {
@@ -125,17 +121,10 @@ double LodSession::setTransferFunction(const TransferFunction& tf) {
     controller_->setLevels(renderer_->levelInfo());
     return ms;
   }
-  const auto t0 = Clock::now();
   const std::uint64_t v = renderer_->newTransferFunction();
-  prep_->setTransferFunction(tf, v);
-  // The coarsest built level at once, so that a frame can come at once.
-  for (int l = lod_->levelCount() - 1; l >= 0; --l)
-    if (lod_->built(l)) {
-      renderer_->install(l, TfStructures::build(lod_->grid(l), tf), v);
-      break;
-    }
+  prep_->setTransferFunction(tf, v);  // the coarsest level first: ready within a millisecond
   controller_->setLevels(renderer_->levelInfo());
-  return msSince(t0);
+  return 0;  // nothing built on this thread
 }
 
 LodSession::Frame LodSession::frame(double nowMs, const Settings& s, bool moving, Image& image) {

@@ -10,10 +10,10 @@
 // - Prepare::Background: the constructor returns once one level is ready (level 0's TF
 //   structures; its grid is the volume's); the other levels, their structures and the
 //   calibration are built on a worker thread (lod/preparation.h) while frames come from the
-//   levels already ready: the controller offers only those. setTransferFunction builds the
-//   coarsest built level's structures at once (microseconds once the levels exist) and the
-//   rest in the background, coarse to fine. update(), called before each plan, installs what
-//   the worker finished; frame() calls it.
+//   levels already ready: the controller offers only those. setTransferFunction only hands
+//   the TF to the worker, which prepares the built levels coarse to fine (the coarsest within
+//   a millisecond); until one is ready, frame() plans nothing (Idle). update(), called before
+//   each plan, installs what the worker finished; frame() calls it.
 #include <memory>
 #include <vector>
 
@@ -43,8 +43,8 @@ class LodSession {
   double calibrateMs() const { return calibrateMs_; }
   bool background() const { return prep_ != nullptr; }
 
-  // A new TF. Before: rebuilds every level's structures, returns the ms. Background: the
-  // coarsest built level's structures now (returns their ms), the others in the background.
+  // A new TF. Before: rebuilds every level's structures, returns the ms. Background: no level
+  // is ready for it until the worker delivers (coarsest first); returns 0 (nothing built here).
   double setTransferFunction(const TransferFunction& tf);
 
   // Background: installs the levels the worker finished, and its calibration once done, and
@@ -68,7 +68,7 @@ class LodSession {
   Frame frame(double nowMs, const Settings& s, bool moving, Image& image);
 
  private:
-  void calibrateInBackground(const Settings& base, const Preparation& prep);
+  bool calibrateInBackground(const Settings& base, const Preparation& prep);
 
   Volume volume_;
   std::shared_ptr<LodHierarchy> lod_;

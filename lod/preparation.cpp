@@ -73,9 +73,9 @@ void Preparation::run(const Job& j) {
     } else if (j.kind == Job::Grid) {
       lod_->buildLevel(j.level);
     } else if (j.kind == Job::Finally) {
-      opt_.finally(*this);
+      const bool done = opt_.finally(*this);
       std::lock_guard lock(m_);
-      finallyDone_ = true;
+      finallyDone_ = done;
     }
   } catch (...) {
     std::lock_guard lock(m_);
@@ -174,6 +174,16 @@ int Preparation::readyCount() const {
 bool Preparation::stopping() const {
   std::lock_guard lock(m_);
   return quit_;
+}
+
+bool Preparation::superseded(std::uint64_t version) const {
+  std::lock_guard lock(m_);
+  return quit_ || version != version_;
+}
+
+std::uint64_t Preparation::version() const {
+  std::lock_guard lock(m_);
+  return version_;
 }
 
 std::vector<std::shared_ptr<const TfStructures>> Preparation::latest() const {

@@ -39,8 +39,10 @@ class Preparation {
     // Called on the worker after each finished job with the levels ready for the current TF
     // (the viewer's progress, and a wake-up for its render thread).
     std::function<void(int readyLevels, int levelCount)> onProgress;
-    // Run once on the worker when every level is ready for the current TF.
-    std::function<void(const Preparation&)> finally;
+    // Run on the worker when every level is ready for the current TF, until it returns true
+    // (false: it gave up because the TF changed meanwhile; it runs again once the new TF's
+    // levels are ready).
+    std::function<bool(const Preparation&)> finally;
   };
   // Starts preparing `lod` for `tf`, whose version (LodRenderer::newTransferFunction) is `version`.
   Preparation(std::shared_ptr<LodHierarchy> lod, const TransferFunction& tf, std::uint64_t version, Options opt);
@@ -72,8 +74,11 @@ class Preparation {
   // The latest structures of each level for the current TF (null where not finished).
   std::vector<std::shared_ptr<const TfStructures>> latest() const;
   const LodHierarchy& hierarchy() const { return *lod_; }
-  // The preparation is being destroyed: a long `finally` job should give up.
+  // The preparation is being destroyed, or the TF is no longer `version`: a long `finally`
+  // job should give up.
   bool stopping() const;
+  bool superseded(std::uint64_t version) const;
+  std::uint64_t version() const;
 
  private:
   struct Job {

@@ -6,7 +6,8 @@ namespace tcvol {
 
 struct FrameStats {
   double ms = 0;            // wall time of the whole frame
-  double classifyMs = 0;    // boundary-cell rebuild, when the TF changed (else 0)
+  double classifyMs = 0;    // TF structures built on the frame's thread before it, when the TF
+                            // changed (0 when they are prepared in the background: lod/preparation.h)
   double projectionMs = 0;  // boundary cells -> Zn / Zf
   double traversalMs = 0;   // ray casting of viable pixels
   double predictedMs = 0;   // what the controller expected (0 without one)

@@ -42,6 +42,7 @@ add_executable(tcvol_tests
   test_transfer_function.cpp
   test_view_events.cpp
   test_viewer_hostile.cpp
+  test_viewer_preparation.cpp
   test_viewer_screenshots.cpp
   test_volpack_renderer.cpp
   test_volume.cpp)

@@ -36,6 +36,7 @@ TEST(Preparation, LevelZeroFirstThenCoarsestFirstAndStaleResultsDropped) {
   po.finally = [&](const Preparation& p) {
     ++finallyRuns;
     EXPECT_TRUE(p.allReady());
+    return true;
   };
   Preparation prep(lod, TransferFunction::fromSpec("efield"), 1, po);
   EXPECT_EQ(prep.readyCount(), 0);
@@ -102,15 +103,25 @@ TEST(LodSession, BackgroundRendersOnlyReadyLevelsAndEndsWithTheSameImages) {
   }
   bg.waitAll();
   EXPECT_TRUE(bg.allReady());
-  // A TF change: a level is ready at once (the coarsest), frames go on, the rest follows.
+  // A TF change: nothing is built on this thread and no level is ready for the new TF until
+  // the worker delivers (a frame then plans nothing); the coarsest level comes first.
   const TransferFunction tf2 = TransferFunction::fromSpec("efield");
-  bg.setTransferFunction(tf2);
-  EXPECT_GE(bg.readyLevels(), 1);
-  EXPECT_TRUE(bg.renderer().ready(bg.hierarchy().levelCount() - 1));
+  EXPECT_EQ(bg.setTransferFunction(tf2), 0.0);
+  const int coarsest = bg.hierarchy().levelCount() - 1;
   for (int f = 0; f < 5; ++f) {
     s.camera.azimuth += 3;
     LodSession::Frame fr = bg.frame(now, s, true, img);
-    ASSERT_NE(fr.request.kind, FrameKind::Idle);
+    if (fr.request.kind != FrameKind::Idle) {
+      EXPECT_TRUE(bg.renderer().ready(fr.request.frame.settings.level));
+    }
+    EXPECT_EQ(fr.stats.classifyMs, 0.0);
+    now += 33;
+  }
+  bg.waitReady(coarsest);
+  for (int f = 0; f < 5; ++f) {
+    s.camera.azimuth += 3;
+    LodSession::Frame fr = bg.frame(now, s, true, img);
+    ASSERT_NE(fr.request.kind, FrameKind::Idle);  // a ready level now: frames come
     EXPECT_TRUE(bg.renderer().ready(fr.request.frame.settings.level));
     now += 33;
   }

@@ -396,10 +396,12 @@ TEST(TimeCriticalController, OffersOnlyReadyLevelsAndTakesTheFinerOnceReady) {
   TimeCriticalController c = calibrated(sim, s);
   double now = 0;
   auto checkReady = [&](const Trace& run, const std::vector<LevelInfo>& levels) {
-    for (const FrameRequest& r : run.requests)
-      if (r.kind != FrameKind::Idle)
+    for (const FrameRequest& r : run.requests) {
+      if (r.kind != FrameKind::Idle) {
         ASSERT_TRUE(levels[static_cast<std::size_t>(r.frame.settings.level)].ready)
             << "planned level " << r.frame.settings.level << ", which is not ready";
+      }
+    }
   };
   int previousFinest = 99;
   for (int first = 8; first >= 0; --first) {  // level `first` becomes ready, then the next finer one ...
@@ -413,7 +415,9 @@ TEST(TimeCriticalController, OffersOnlyReadyLevelsAndTakesTheFinerOnceReady) {
     EXPECT_GE(finest, first);
     // The finer level is taken once it is ready (while it clearly fits: coarser than the
     // all-ready choice).
-    if (first > finestWhenAllReady) EXPECT_EQ(run.level.back(), first) << "level " << first << " ready";
+    if (first > finestWhenAllReady) {
+      EXPECT_EQ(run.level.back(), first) << "level " << first << " ready";
+    }
     EXPECT_LE(finest, previousFinest);
     previousFinest = finest;
     // Still: refinement plans only ready levels too; with level 0 not ready it stops short of
