@@ -6,6 +6,8 @@
 #include <fstream>
 #include <memory>
 
+#include <unistd.h>
+
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
@@ -44,8 +46,16 @@ int runRender(const SceneOptions& opt, Settings s, int frames, double orbitDeg, 
   const int threads = resolveThreads(s.threads);
   requireMemory(plannedFrameBytes(s.width, s.height, threads),
                 "a " + std::to_string(s.width) + "x" + std::to_string(s.height) + " frame on " + std::to_string(threads) + " threads");
+  // On a terminal, one line per phase on stderr (reading, preparing, the first frame), so an
+  // open that takes seconds says what it is doing; never when stderr is a file or a pipe.
+  const bool tty = ::isatty(2) == 1;
+  auto phase = [&](const char* what) {
+    if (tty) std::fprintf(stderr, "%s (%.1f s)\n", what, msSince(tStart) / 1000);
+  };
+  phase(("reading " + opt.volume).c_str());
   Scene scene = loadScene(opt);
   const double readMs = msSince(tStart);
+  phase("preparing");
   double firstImageMs = 0;
   // --level L > 0 or --budget MS > 0: through the levels of detail, at the fixed level or
   // planned by the controller (lod/lod_frames.h); else the fast renderer or the reference.
@@ -70,6 +80,7 @@ int runRender(const SceneOptions& opt, Settings s, int frames, double orbitDeg, 
   for (int f = 0; f < frames; ++f) {
     Settings fs = s;
     fs.camera = orbitView(s.camera, orbitDeg, f, 1);
+    if (f == 0) phase("rendering");
     stats.push_back(renderer->render(fs, img));
     if (f == 0) {
       first = img;
