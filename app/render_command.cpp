@@ -87,6 +87,10 @@ int runRender(const SceneOptions& opt, Settings s, int frames, double orbitDeg, 
       firstImageMs = msSince(tStart);
     }
   }
+  // The frames never waited for the background preparation; the outputs do, so that the
+  // memory report (and the process's peak) covers every level and structure whatever the
+  // frame count.
+  if (session) session->waitAll();
   std::vector<double> ms;
   for (auto& st : stats) ms.push_back(st.ms);
   const double median = tcvol::median(ms);
