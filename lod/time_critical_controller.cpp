@@ -46,6 +46,7 @@ bool TimeCriticalController::updateReadiness(const std::vector<LevelInfo>& level
 
 void TimeCriticalController::adoptCalibration(const CostModel& model, const MeasuredErrors& errors) {
   model_ = model;
+  calibrated_ = true;
   if (errors.valid) front_.errors = errors;
   rankedPixelVoxels_ = -1;
   invalid_ = true;
@@ -148,6 +149,7 @@ void TimeCriticalController::calibrate(const Settings& base,
   }
   model_.commitPrior();
   invalid_ = true;
+  calibrated_ = true;
 
   // Measured errors, when the images came back.
   const Image& ref = images[0];
@@ -273,7 +275,9 @@ FrameRequest TimeCriticalController::interactive(const Settings& base) {
       return idle;
     }
   }
-  if (best < 0) {
+  if (best < 0 && !calibrated_) {
+    best = cheapest;  // an uncalibrated model (a few frames fitted) cannot tell costs apart: the cheapest
+  } else if (best < 0) {
     // Nothing fits: the best of those about as cheap as the cheapest (when a constant cost
     // dominates, the coarsest settings save nothing), never no frame at all.
     const double nearCheapest = pred[static_cast<std::size_t>(cheapest)] * 1.25 + 0.05 * base.budgetMs;

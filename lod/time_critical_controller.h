@@ -100,6 +100,7 @@ class TimeCriticalController {
   QualityFront front_;
   ControllerOptions opt_;
   CostModel model_;
+  bool calibrated_ = false;  // calibrate() or adoptCalibration() ran
   double rankedPixelVoxels_ = -1;
 
   // Sampled world length per pixel (samples * world step / pixels), and per-level factors.
