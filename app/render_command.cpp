@@ -6,6 +6,8 @@
 #include <fstream>
 #include <memory>
 
+#include <unistd.h>
+
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
@@ -44,15 +46,26 @@ int runRender(const SceneOptions& opt, Settings s, int frames, double orbitDeg, 
   const int threads = resolveThreads(s.threads);
   requireMemory(plannedFrameBytes(s.width, s.height, threads),
                 "a " + std::to_string(s.width) + "x" + std::to_string(s.height) + " frame on " + std::to_string(threads) + " threads");
+  // On a terminal, one line per phase on stderr (reading, preparing, the first frame), so an
+  // open that takes seconds says what it is doing; never when stderr is a file or a pipe.
+  const bool tty = ::isatty(2) == 1;
+  auto phase = [&](const char* what) {
+    if (tty) std::fprintf(stderr, "%s (%.1f s)\n", what, msSince(tStart) / 1000);
+  };
+  phase(("reading " + opt.volume).c_str());
   Scene scene = loadScene(opt);
   const double readMs = msSince(tStart);
+  phase("preparing");
   double firstImageMs = 0;
   // --level L > 0 or --budget MS > 0: through the levels of detail, at the fixed level or
   // planned by the controller (lod/lod_frames.h); else the fast renderer or the reference.
   std::unique_ptr<LodSession> session;
   std::unique_ptr<FrameRenderer> renderer;
   if (s.level > 0 || s.budgetMs > 0) {
-    session = std::make_unique<LodSession>(scene.volume, scene.tf, s);
+    // Prepared in the background (lod/lod_session.h): a budget's frames come from the levels
+    // ready so far, a fixed level waits for its own.
+    session = std::make_unique<LodSession>(scene.volume, scene.tf, s, LodHierarchy::Progress{}, QualityFront{},
+                                           ControllerOptions{}, LodSession::Prepare::Background);
     if (s.budgetMs <= 0 && s.level >= session->hierarchy().levelCount())
       throw Error("--level " + std::to_string(s.level) + ": this volume has levels 0.." +
                   std::to_string(session->hierarchy().levelCount() - 1));
@@ -67,12 +80,17 @@ int runRender(const SceneOptions& opt, Settings s, int frames, double orbitDeg, 
   for (int f = 0; f < frames; ++f) {
     Settings fs = s;
     fs.camera = orbitView(s.camera, orbitDeg, f, 1);
+    if (f == 0) phase("rendering");
     stats.push_back(renderer->render(fs, img));
     if (f == 0) {
       first = img;
       firstImageMs = msSince(tStart);
     }
   }
+  // The frames never waited for the background preparation; the outputs do, so that the
+  // memory report (and the process's peak) covers every level and structure whatever the
+  // frame count.
+  if (session) session->waitAll();
   std::vector<double> ms;
   for (auto& st : stats) ms.push_back(st.ms);
   const double median = tcvol::median(ms);

@@ -41,6 +41,7 @@ add_executable(tcvol_tests
   test_settings.cpp
   test_stability.cpp
   test_time_critical_controller.cpp
+  test_preparation.cpp
   test_tracker.cpp
   test_transfer_function.cpp
   test_undo_history.cpp
@@ -50,6 +51,7 @@ add_executable(tcvol_tests
   test_viewer_hostile.cpp
   test_viewer_idle.cpp
   test_viewer_still.cpp
+  test_viewer_preparation.cpp
   test_viewer_screenshots.cpp
   test_volpack_renderer.cpp
   test_volume.cpp)
