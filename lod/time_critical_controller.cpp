@@ -37,11 +37,20 @@ void TimeCriticalController::setLevels(std::vector<LevelInfo> levels) {
 
 bool TimeCriticalController::updateReadiness(const std::vector<LevelInfo>& levels) {
   if (levels.size() != levels_.size()) throw Error("updateReadiness: the level count changed");
-  bool changed = false;
-  for (std::size_t l = 0; l < levels.size(); ++l)
+  bool changed = false, onlyNewlyReady = true;
+  for (std::size_t l = 0; l < levels.size(); ++l) {
     changed = changed || levels[l].ready != levels_[l].ready || levels[l].boundaryCells != levels_[l].boundaryCells;
-  if (changed) setLevels(levels);
-  return changed;
+    // A level that was ready and is no longer (or has other structures: a new TF) changes
+    // what is shown; a level that only became ready adds a choice.
+    if (levels_[l].ready && (!levels[l].ready || levels[l].boundaryCells != levels_[l].boundaryCells)) onlyNewlyReady = false;
+  }
+  if (!changed) return false;
+  // The full-quality image on screen stays right when levels only became ready: nothing to
+  // render again.
+  const bool finalStands = shownFinal_ && !lastMoving_ && onlyNewlyReady;
+  setLevels(levels);
+  if (finalStands) invalid_ = false;
+  return true;
 }
 
 void TimeCriticalController::adoptCalibration(const CostModel& model, const MeasuredErrors& errors) {
@@ -49,7 +58,9 @@ void TimeCriticalController::adoptCalibration(const CostModel& model, const Meas
   calibrated_ = true;
   if (errors.valid) front_.errors = errors;
   rankedPixelVoxels_ = -1;
-  invalid_ = true;
+  // New predictions change what the next frame is planned at, not the full-quality image
+  // already shown.
+  if (!(shownFinal_ && !lastMoving_)) invalid_ = true;
 }
 
 bool TimeCriticalController::ready(int level) const {

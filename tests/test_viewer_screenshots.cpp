@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <tuple>
 #include <sstream>
 
@@ -113,6 +114,17 @@ std::vector<Choice> choicesAtBudget(const nlohmann::json& log, double budget) {
   return out;
 }
 
+// The choice of the last run of `n` frames in a row with one choice (what `wait steady n`
+// waited for; frames after it may already differ, the path keeps playing), or nothing.
+std::optional<Choice> lastSteady(const std::vector<Choice>& c, std::size_t n) {
+  for (std::size_t end = c.size(); end >= n; --end) {
+    bool same = true;
+    for (std::size_t i = end - n; i < end && same; ++i) same = c[i].key() == c[end - 1].key();
+    if (same) return c[end - 1];
+  }
+  return std::nullopt;
+}
+
 // ch2 at 512x512 while a camera path plays (every frame an interactive one), unshaded (the costs this was measured at): at 500 ms the
 // controller can afford a fine choice (level 0 at full image sampling takes about 100 ms a
 // frame here), at 1 ms nothing fits and it takes the coarse end of the front. The script
@@ -148,13 +160,11 @@ TEST(ViewerScreenshot, BudgetSliderChangesTheChosenLevel) {
   const std::vector<Choice> small = choicesAtBudget(r.state["frame_log"], 1);
   ASSERT_GE(large.size(), 5u) << r.state["frame_log"].dump();
   ASSERT_GE(small.size(), 5u) << r.state["frame_log"].dump();
-  // The last 5 frames of each phase: the waits let the controller settle on one choice.
-  for (std::size_t i = 1; i <= 5; ++i) {
-    EXPECT_EQ(large.end()[-i].key(), large.back().key()) << r.state["frame_log"].dump();
-    EXPECT_EQ(small.end()[-i].key(), small.back().key()) << r.state["frame_log"].dump();
-  }
-  EXPECT_NE(small.back().key(), large.back().key()) << r.state["frame_log"].dump();
-  EXPECT_GT(small.back().error, large.back().error) << r.state["frame_log"].dump();
+  // Each phase settled on one choice for 5 frames (the waits); those are compared.
+  const std::optional<Choice> l = lastSteady(large, 5), sm = lastSteady(small, 5);
+  ASSERT_TRUE(l && sm) << r.state["frame_log"].dump();
+  EXPECT_NE(sm->key(), l->key()) << r.state["frame_log"].dump();
+  EXPECT_GT(sm->error, l->error) << r.state["frame_log"].dump();
   // The budget panel shows the chosen level.
   EXPECT_TRUE(r.state["widgets"].contains("budget.choice"));
 }

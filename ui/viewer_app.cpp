@@ -421,7 +421,7 @@ std::string ViewerApp::nextScreenshotName() {
 
 bool ViewerApp::reached(const std::string& state, int frames) const {
   const bool shown = report_ != nullptr;
-  if (state == "levels") return shown && !opening_ && scene_.openStage.empty();
+  if (state == "levels") return shown && !opening_ && scene_.openStage.empty() && scene_.prepared;
   if (state == "idle") return shown && scene_.idle;
   if (state != "steady" || frames < 1 || frameLog_.size() < static_cast<std::size_t>(frames)) return false;
   const double budget = budgetPanel_.timeCritical ? settings_.budgetMs : 0;

@@ -184,6 +184,7 @@ void RenderWorker::run() {
     {
       std::lock_guard lock(m_);
       preparing_ = session_ && session_->background() && !session_->prepared();
+      scene_.prepared = session_ && !preparing_;
     }
     if (fresh) {
       std::lock_guard lock(m_);

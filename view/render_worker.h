@@ -88,6 +88,9 @@ struct SceneInfo {
   std::string openStage;
   double openProgress = 0;
   bool idle = false;  // the full-quality image (or the fixed level) is shown: nothing to do
+  // The session's background preparation is done: every level and its TF structures are
+  // ready and the calibration adopted (lod/lod_session.h prepared()).
+  bool prepared = false;
   // A refinement pass in row pieces under way (shown once complete): the share of its rows
   // done; 0 when none is.
   double refineProgress = 0;
