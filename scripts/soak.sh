@@ -41,7 +41,13 @@ gen() {  # gen COUNT WARMUP_ONLY
     for (t = 1; t <= ntabs; ++t) {
       tab = tabs[t]; line("click @tab." tab " 0.5 0.5", 4);
       m = split(w[tab], ws, " ");
-      for (i = 1; i <= m; ++i) { line("click @" ws[i] " 0.5 0.5", 4); line("drag @" ws[i] " 0.3 0.5 0.7 0.5 3", 7); }
+      # Sliders to both ends and back: the largest render size, zoom and budget the random
+      # part can reach (the depth buffers and images follow the render size) are in the peak.
+      for (i = 1; i <= m; ++i) {
+        line("click @" ws[i] " 0.5 0.5", 4); line("drag @" ws[i] " 0.3 0.5 0.7 0.5 3", 7);
+        line("drag @" ws[i] " 0.5 0.5 1 1 3", 7); line("drag @" ws[i] " 0.5 0.5 0 0 3", 7);
+        line("drag @" ws[i] " 0.5 0.5 0.5 0.5 3", 7);
+      }
       line("move @view 0.5 0.5", 1); line("wheel 1", 1); line("wheel -1", 1);
     }
     # Every key of the random part once (a stereo mode allocates the second view).
