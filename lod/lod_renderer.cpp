@@ -32,7 +32,7 @@ Camera rowRangeCamera(const Camera& full, int y0, int y1) {
 }
 
 void upscaleBilinear(const Image& small, double d, int width, int height, Image& out) {
-  if (out.width != width || out.height != height) out = Image(width, height);
+  out.reshape(width, height);
   const int sw = small.width, sh = small.height;
   // Per column: the two source columns and the weight, once.
   std::vector<int> x0(width), x1(width);
@@ -131,14 +131,14 @@ FrameStats LodRenderer::render(const LodFrame& f, Image& out, int slot) {
     throw Error("internal: level " + std::to_string(s.level) + " is not ready (its structures are being prepared)");
   FastRenderer& r = *renderers_[static_cast<std::size_t>(s.level)];
   const Camera full = Camera::make(s.camera, lod_->halfExtent(), s.width, s.height);
-  if (out.width != s.width || out.height != s.height) out = Image(s.width, s.height);
+  out.reshape(s.width, s.height);
   FrameStats st;
   if (f.piece) {
     st = renderPiece(f, full, pieces_[slot], out);
   } else if (f.downsample == 1) {
-    st = r.render(s, full, out);
+    st = r.render(s, full, out, depth_);
   } else {
-    st = r.render(s, downsampledCamera(full, f.downsample), small_);
+    st = r.render(s, downsampledCamera(full, f.downsample), small_, depth_);
     upscaleBilinear(small_, f.downsample, s.width, s.height, out);
   }
   if (!f.piece) st.boundaryCells = r.boundaryCells().cellCount;
@@ -235,7 +235,9 @@ FastRenderer::Memory LodRenderer::levelMemory() const {
 }
 
 std::size_t LodRenderer::scratchBytes() const {
-  std::size_t b = (small_.rgba.capacity() + rowDepth_.zn.capacity() + rowDepth_.zf.capacity()) * sizeof(float);
+  std::size_t b = (small_.rgba.capacity() + rowDepth_.zn.capacity() + rowDepth_.zf.capacity() + depth_.zn.capacity() +
+                   depth_.zf.capacity()) *
+                  sizeof(float);
   for (const PieceState& p : pieces_) b += (p.depth.zn.capacity() + p.depth.zf.capacity()) * sizeof(float);
   return b;
 }

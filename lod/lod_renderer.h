@@ -104,6 +104,7 @@ class LodRenderer {
   Image small_;  // the coarse image or the rows of a piece before they are placed
   PieceState pieces_[kPieceSlots];
   DepthBuffers rowDepth_;  // scratch: the depth buffers of a piece's rows
+  DepthBuffers depth_;     // the depth buffers of whole frames, shared by every level
 };
 
 // The camera of the coarse image for `d` >= 1: ceil(W/d) x ceil(H/d) pixels, d times larger,

@@ -45,11 +45,15 @@ bool TimeCriticalController::updateReadiness(const std::vector<LevelInfo>& level
     if (levels_[l].ready && (!levels[l].ready || levels[l].boundaryCells != levels_[l].boundaryCells)) onlyNewlyReady = false;
   }
   if (!changed) return false;
-  // The full-quality image on screen stays right when levels only became ready: nothing to
-  // render again.
-  const bool finalStands = shownFinal_ && !lastMoving_ && onlyNewlyReady;
-  setLevels(levels);
-  if (finalStands) invalid_ = false;
+  if (!onlyNewlyReady) {
+    setLevels(levels);  // the image shown may be of structures that are gone: render anew
+    return true;
+  }
+  // A new choice changes only what the next frame is planned at: the image shown and a
+  // refinement in progress stay (a refinement waiting for a finer level takes it at the next
+  // plan; docs/lod.md, section 1b).
+  levels_ = levels;
+  rankedPixelVoxels_ = -1;
   return true;
 }
 
@@ -58,9 +62,8 @@ void TimeCriticalController::adoptCalibration(const CostModel& model, const Meas
   calibrated_ = true;
   if (errors.valid) front_.errors = errors;
   rankedPixelVoxels_ = -1;
-  // New predictions change what the next frame is planned at, not the full-quality image
-  // already shown.
-  if (!(shownFinal_ && !lastMoving_)) invalid_ = true;
+  // New predictions change what the next frame is planned at, never the image shown or a
+  // refinement in progress.
 }
 
 bool TimeCriticalController::ready(int level) const {

@@ -66,7 +66,9 @@ void FastRenderer::install(std::shared_ptr<const TfStructures> tf) {
   table_.stepRatio = -1;  // force a rebuild at the next frame
 }
 
-FrameStats FastRenderer::render(const Settings& s, const Camera& cam, Image& out) {
+FrameStats FastRenderer::render(const Settings& s, const Camera& cam, Image& out) { return render(s, cam, out, depth_); }
+
+FrameStats FastRenderer::render(const Settings& s, const Camera& cam, Image& out, DepthBuffers& buffers) {
   auto t0 = Clock::now();
   const DepthBuffers* depth = nullptr;
   double projectionMs = 0;
@@ -76,10 +78,10 @@ FrameStats FastRenderer::render(const Settings& s, const Camera& cam, Image& out
   if (s.mode == RenderMode::Fast && project) {
     auto tp = Clock::now();
     ProjectionTemplate tpl = ProjectionTemplate::build(cam, *grid_);
-    depth_.reset(cam.width, cam.height);
-    projectBoundaryCells(tfs_->cells, tpl, depth_, resolveThreads(s.threads));
+    buffers.reset(cam.width, cam.height);
+    projectBoundaryCells(tfs_->cells, tpl, buffers, resolveThreads(s.threads));
     projectionMs = msSince(tp);
-    depth = &depth_;
+    depth = &buffers;
   }
   FrameStats st = traverse(s, cam, depth, out);
   st.projectionMs = projectionMs;

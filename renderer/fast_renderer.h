@@ -54,6 +54,9 @@ class FastRenderer {
   // Renders with `cam` (made from the original volume's extent, which every level shares).
   // Uses s.mode (Fast or Brute), s.effectiveStep(), s.ert, s.shading, s.threads.
   FrameStats render(const Settings& s, const Camera& cam, Image& out);
+  // The same with the caller's depth buffers (the LOD renderer's levels share one pair, so
+  // that their memory follows the image once, not once per level).
+  FrameStats render(const Settings& s, const Camera& cam, Image& out, DepthBuffers& depth);
   // The traversal half of render(), through caller-made depth buffers of cam's size (nullptr:
   // every pixel, brute force). For frames cut into pieces: project the boundary cells once
   // (in parts if need be: projectBoundaryCells accumulates by min / max), then traverse row

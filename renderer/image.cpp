@@ -101,16 +101,28 @@ Image readPfm(const std::string& path) {
 }
 
 Image sideBySide(const Image& l, const Image& r) {
-  Image out(l.width + r.width, std::max(l.height, r.height));
+  Image out;
+  sideBySide(l, r, out);
+  return out;
+}
+
+void sideBySide(const Image& l, const Image& r, Image& out) {
+  out.reshape(l.width + r.width, std::max(l.height, r.height));
+  std::fill(out.rgba.begin(), out.rgba.end(), 0.f);
   for (int y = 0; y < out.height; ++y) {
     for (int x = 0; x < l.width && y < l.height; ++x) std::memcpy(out.pixel(x, y), l.pixel(x, y), 16);
     for (int x = 0; x < r.width && y < r.height; ++x) std::memcpy(out.pixel(l.width + x, y), r.pixel(x, y), 16);
   }
-  return out;
 }
 
 Image anaglyph(const Image& l, const Image& r) {
-  Image out(l.width, l.height);
+  Image out;
+  anaglyph(l, r, out);
+  return out;
+}
+
+void anaglyph(const Image& l, const Image& r, Image& out) {
+  out.reshape(l.width, l.height);
   for (int y = 0; y < l.height; ++y)
     for (int x = 0; x < l.width; ++x) {
       const float* a = l.pixel(x, y);
@@ -123,7 +135,6 @@ Image anaglyph(const Image& l, const Image& r) {
       o[2] = lb;
       o[3] = 1;
     }
-  return out;
 }
 
 Image diffImage(const Image& a, const Image& b, float gain) {

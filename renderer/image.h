@@ -11,6 +11,16 @@ struct Image {
 
   Image() = default;
   Image(int w, int h) : width(w), height(h), rgba(static_cast<std::size_t>(w) * h * 4, 0.f) {}
+  // Makes this a w x h image of zeros unless it already is w x h (then its pixels are kept).
+  // Keeps the allocation when the new size fits it: images redrawn every frame at changing
+  // sizes then allocate only when they grow, so the heap does not fragment around them
+  // (docs/architecture.md, "Memory that stays flat").
+  void reshape(int w, int h) {
+    if (w == width && h == height) return;
+    width = w;
+    height = h;
+    rgba.assign(static_cast<std::size_t>(w) * h * 4, 0.f);
+  }
   float* pixel(int x, int y) { return &rgba[(static_cast<std::size_t>(y) * width + x) * 4]; }
   const float* pixel(int x, int y) const { return &rgba[(static_cast<std::size_t>(y) * width + x) * 4]; }
 };
@@ -28,6 +38,9 @@ Image readPfm(const std::string& path);
 // Side by side / red-cyan compositions for stereo and for test diffs.
 Image sideBySide(const Image& left, const Image& right);
 Image anaglyph(const Image& left, const Image& right);
+// The same into `out`, reusing its allocation (out must not be left or right).
+void sideBySide(const Image& left, const Image& right, Image& out);
+void anaglyph(const Image& left, const Image& right, Image& out);
 // |a - b| per channel, scaled by `gain`, for writing diff images.
 Image diffImage(const Image& a, const Image& b, float gain = 10.f);
 

@@ -140,7 +140,13 @@ void projectBoundaryCells(const BoundaryCells& cells, const ProjectionTemplate& 
       if (acc * threads >= cells.cellCount * part) bounds[part++] = r + 1;
     }
   }
-  std::vector<DepthBuffers> partial(threads - 1);
+  // The partial buffers are kept per calling thread from frame to frame: allocated anew each
+  // frame at changing image sizes they fragment the heap (docs/architecture.md, "Memory that
+  // stays flat").
+  // (A reference, so that the region's threads all use the calling thread's buffers.)
+  thread_local std::vector<DepthBuffers> kept;
+  std::vector<DepthBuffers>& partial = kept;
+  if (partial.size() != static_cast<std::size_t>(threads - 1)) partial.resize(static_cast<std::size_t>(threads - 1));
   ParallelGuard guard("projection");  // a failed allocation of a partial buffer: an Error after the region
 #pragma omp parallel for num_threads(threads) schedule(static, 1)
   for (int part = 0; part < threads; ++part)

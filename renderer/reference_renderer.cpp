@@ -62,7 +62,7 @@ FrameStats ReferenceRenderer::render(const Settings& s, const Camera& cam, const
   auto t0 = std::chrono::steady_clock::now();
   FrameStats st;
   const int W = cam.width, H = cam.height;
-  if (out.width != W || out.height != H) out = Image(W, H);
+  out.reshape(W, H);
   const bool hasCells = n_[0] > 1 && n_[1] > 1 && n_[2] > 1;
   if (s.shading && grad_.empty() && hasCells) {
     grad_ = centralDifferences(v_, n_, spacing_);

@@ -625,7 +625,7 @@ bool similar(const float* const* corners, int count, float threshold) {
 TraversalCounts traverseImage(const TraversalParams& p, const DepthBuffers* depth, Image& out, int threads) {
   const Grid& g = *p.grid;
   const int W = p.camera.width, H = p.camera.height;
-  if (out.width != W || out.height != H) out = Image(W, H);
+  out.reshape(W, H);
   threads = std::max(1, threads);
   Frame F;
   F.codes = g.code == VoxelCode::U8 ? static_cast<const void*>(g.u8()) : static_cast<const void*>(g.u16());

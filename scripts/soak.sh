@@ -37,7 +37,10 @@ gen() {  # gen COUNT WARMUP_ONLY
     w["help"] = "view";
     w["data"] = "data.current view";
     f = 2; count = 0;
-    # Warm-up: each panel, each of its widgets clicked and dragged once.
+    # Warm-up: each panel, each of its widgets clicked and dragged once, in anaglyph stereo
+    # (its two full-size eyes, their refinement buffers and the composed image are the most
+    # the worker holds at one render size).
+    line("key 2", 3);
     for (t = 1; t <= ntabs; ++t) {
       tab = tabs[t]; line("click @tab." tab " 0.5 0.5", 4);
       m = split(w[tab], ws, " ");

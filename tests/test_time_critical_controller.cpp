@@ -431,6 +431,58 @@ TEST(TimeCriticalController, OffersOnlyReadyLevelsAndTakesTheFinerOnceReady) {
   }
 }
 
+// A level finished in the background, or a calibration adopted, while the image refines:
+// only the next plan changes. The pass in progress goes on where it was (no interactive frame,
+// no second pass from the top) and the full-quality frame is shown once.
+TEST(TimeCriticalController, ALevelOrCalibrationLandingMidRefinementKeepsThePass) {
+  SimRenderer sim;
+  const std::vector<LevelInfo> all = sim.levels;
+  Settings s = baseSettings(5);  // small: the full-quality frame refines in many row pieces
+  for (int variant = 0; variant < 2; ++variant) {
+    sim.levels = all;
+    sim.levels[3].ready = false;  // one level still being prepared
+    sim.levels[3].boundaryCells = 0;
+    TimeCriticalController c = calibrated(sim, s);
+    TimeCriticalController other = calibrated(sim, s);  // a calibration made elsewhere
+    c.updateReadiness(sim.levels);
+    double now = 0;
+    Trace moving;
+    drive(c, sim, s, now, 20, true, moving);
+    // Still: refine until a pass in row pieces is under way.
+    Trace still;
+    int guard = 0;
+    bool inPieces = false;
+    while (!inPieces && guard++ < 200) {
+      drive(c, sim, s, now, 1, false, still);
+      const FrameRequest& r = still.requests.back();
+      inPieces = r.kind == FrameKind::Refine && r.frame.piece && r.frame.rowEnd > r.frame.rowBegin &&
+                 r.frame.rowEnd < s.height;
+      ASSERT_NE(r.kind, FrameKind::Idle) << "idle before a pass in pieces began";
+    }
+    ASSERT_TRUE(inPieces) << "the test needs a pass cut into row pieces";
+    const int row = still.requests.back().frame.rowEnd;
+    const int level = still.requests.back().frame.settings.level;
+    if (variant == 0) {
+      sim.levels = all;
+      EXPECT_TRUE(c.updateReadiness(sim.levels));
+    } else {
+      c.adoptCalibration(other.costModel(), other.front().errors);
+    }
+    Trace after;
+    drive(c, sim, s, now, 1, false, after);
+    const FrameRequest& next = after.requests.back();
+    EXPECT_EQ(next.kind, FrameKind::Refine) << "variant " << variant;
+    EXPECT_TRUE(next.frame.piece) << "variant " << variant;
+    EXPECT_EQ(next.frame.rowBegin, row) << "variant " << variant << ": the pass restarted";
+    EXPECT_EQ(next.frame.settings.level, level) << "variant " << variant;
+    drive(c, sim, s, now, 400, false, after);
+    int finals = 0;
+    for (const FrameRequest& r : after.requests) finals += r.final;
+    EXPECT_EQ(finals, 1) << "variant " << variant;
+    EXPECT_EQ(after.requests.back().kind, FrameKind::Idle) << "variant " << variant;
+  }
+}
+
 // No level ready at all (cannot happen in a session, which readies one before the first
 // frame): the controller plans nothing rather than an unready level.
 TEST(TimeCriticalController, NoReadyLevelPlansNothing) {

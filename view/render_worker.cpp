@@ -123,7 +123,9 @@ void RenderWorker::submit(RenderJob job) {
 bool RenderWorker::takeFrame(RenderedFrame& out) {
   std::lock_guard lock(m_);
   if (finished_.seq <= out.seq || finished_.rgba8.empty()) return false;
-  out = std::move(finished_);
+  // A swap: the caller's previous pixels come back here, and their allocation is reused by
+  // the next publish (docs/architecture.md, "Memory that stays flat").
+  std::swap(out, finished_);
   finished_.rgba8.clear();
   return true;
 }
@@ -356,7 +358,8 @@ FrameStats RenderWorker::renderViews(const LodFrame& f, const std::vector<Settin
 // The image shown of the views just rendered into eye_: one view, or the stereo pair.
 const Image* RenderWorker::composeViews(const std::vector<Settings>& views) {
   if (views.size() != 2) return &eye_[0];
-  image_ = views[0].stereo == StereoMode::Anaglyph ? anaglyph(eye_[0], eye_[1]) : sideBySide(eye_[0], eye_[1]);
+  if (views[0].stereo == StereoMode::Anaglyph) anaglyph(eye_[0], eye_[1], image_);
+  else sideBySide(eye_[0], eye_[1], image_);
   return &image_;
 }
 
@@ -453,12 +456,16 @@ void RenderWorker::publish(const RenderJob& job, const Settings& s, FrameStats s
   frame.pieces = pieces;
   frame.width = img.width;
   frame.height = img.height;
+  frame.rgba8.swap(spare_);
   toRgba8(img, frame.rgba8);
   if (observer_) observer_(frame);
-  std::lock_guard lock(m_);
-  finished_ = std::move(frame);
-  scene_.idle = false;
-  scene_.refineProgress = 0;
+  {
+    std::lock_guard lock(m_);
+    std::swap(finished_, frame);
+    scene_.idle = false;
+    scene_.refineProgress = 0;
+  }
+  spare_.swap(frame.rgba8);  // the frame not taken, or the pixels the caller gave back
 }
 
 }  // namespace tcvol::ui

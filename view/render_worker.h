@@ -157,6 +157,7 @@ class RenderWorker {
   double passMs_ = 0, passPredictedMs_ = 0;  // of the pieces of that pass so far
   int passPieces_ = 0;
   std::uint64_t seq_ = 0;
+  std::vector<std::uint8_t> spare_;  // pixels for the next published frame (their allocation)
   Clock::time_point start_ = Clock::now();
 
   mutable std::mutex m_;
