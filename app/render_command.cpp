@@ -133,6 +133,7 @@ Command addRenderCommand(CLI::App& app) {
     SceneOptions scene;
     Settings settings;
     std::string size, mode, png, pfm, stats;
+    ClipText clip;
     int frames = 1;
     double orbit = 10;
   };
@@ -140,6 +141,7 @@ Command addRenderCommand(CLI::App& app) {
   auto* render = app.add_subcommand("render", "render images to PNG / PFM with frame statistics");
   addSceneOptions(*render, st->scene, true);
   addSettingsOptions(*render, st->settings, st->size, st->mode);
+  addClipOptions(*render, st->clip);
   render->add_option("--frames", st->frames, "number of frames (azimuth advances by --orbit per frame)")->check(CLI::Range(1, 100000));
   render->add_option("--orbit", st->orbit, "azimuth step per frame, degrees")->default_val(10);
   render->add_option("--out", st->png, "PNG of the first frame");
@@ -147,6 +149,7 @@ Command addRenderCommand(CLI::App& app) {
   render->add_option("--stats", st->stats, "frame statistics as JSON");
   return {render, [st] {
             applySettingsText(st->settings, st->size, st->mode);
+            applyClipText(st->settings, st->clip);
             return runRender(st->scene, st->settings, st->frames, st->orbit, st->png, st->pfm, st->stats);
           }};
 }

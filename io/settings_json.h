@@ -13,4 +13,11 @@ namespace tcvol {
 nlohmann::json settingsJson(const Settings& s);
 nlohmann::json frameJson(const FrameStats& f);
 
+// A clip region as {"lo": [x, y, z], "hi": [x, y, z], "planes": [[nx, ny, nz, d], ...]}
+// (renderer/clip_region.h: lo, hi fractions of the volume's extent, planes in world units),
+// and back: every value checked, normals made unit length; throws Error (the message names
+// the part, not the key it is under).
+nlohmann::json clipRegionJson(const ClipRegion& r);
+ClipRegion parseClipRegionJson(const nlohmann::json& j);
+
 }  // namespace tcvol

@@ -4,6 +4,7 @@ add_library(tcvol_renderer STATIC
   atomic_file.cpp
   boundary_cells.cpp
   camera.cpp
+  clip_region.cpp
   empty_distance.cpp
   fast_renderer.cpp
   frame_renderer.cpp

@@ -118,6 +118,7 @@ FrameStats FastRenderer::traverse(const Settings& s, const Camera& cam, const De
   p.schedule = s.schedule;
   p.emptyDistance = s.mode == RenderMode::Fast && s.emptySkip ? &tfs_->empty : nullptr;
   std::copy(s.background, s.background + 3, p.background);
+  p.clip = s.clip;
 
   auto tt = Clock::now();
   TraversalCounts c = traverseImage(p, depth, out, threads);

@@ -85,8 +85,9 @@ FrameStats ReferenceRenderer::render(const Settings& s, const Camera& cam, const
       if (hasCells && intersectBox(o, cam.w, h, tIn, tOut)) {
         ++cast;
         const double anchor = tIn + 0.5 * delta;
-        const long nEnd = static_cast<long>(std::floor((tOut - anchor) / delta));
-        for (long n = 0; n <= nEnd; ++n) {
+        SampleSpan span{0, static_cast<long>(std::floor((tOut - anchor) / delta))};
+        if (!s.clip.clipsNothing()) span = keptSamples(s.clip, h, o, cam.w, anchor, delta, span);
+        for (long n = span.first; n <= span.last; ++n) {
           const glm::dvec3 p = (o + (anchor + n * delta) * cam.w - origin) * inv;
           const Corner c = locate(n_, p);
           const double v = trilinear(v_.data(), sy, sz, 1, c);

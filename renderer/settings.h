@@ -2,6 +2,7 @@
 // The one settings struct: everything a user can set, shared by the CLI, the viewer and the
 // bench, each with its one default. The renderer receives a copy once per frame.
 #include "renderer/camera.h"
+#include "renderer/clip_region.h"
 
 namespace tcvol {
 
@@ -24,6 +25,7 @@ struct Settings {
   CameraParams camera;
   bool shading = false;
   float background[3] = {0, 0, 0};
+  ClipRegion clip;  // default: nothing clipped (renderer/clip_region.h)
 
   // Sampling. step is in units of L0 = min spacing; 0 picks the mode's default (fast and
   // brute 0.5: half a voxel, the rate at which thin TF features stay above 35 dB; reference 1/16).
@@ -95,6 +97,7 @@ void forEachSettingsField(S& a, S& b, F&& f) {
   f("pan_y", a.camera.panY, b.camera.panY, kRoleGeometry);
   f("shading", a.shading, b.shading, kRoleShading);
   f("background", a.background, b.background, kRoleShading);
+  f("clip", a.clip, b.clip, kRoleShading);
   f("mode", a.mode, b.mode, kRoleGeometry | kRoleShading);
   f("step", a.step, b.step, kRoleShading);
   f("ert", a.ert, b.ert, kRoleShading);

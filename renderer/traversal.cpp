@@ -54,6 +54,7 @@ struct Frame {
   bool adaptive;
   float dens;  // density threshold in code units
   bool simd;
+  const ClipRegion* clip;  // null: nothing clipped
 };
 
 constexpr int kBlockShift = 1;  // BoundaryCells::kBlockCells == 2
@@ -266,11 +267,17 @@ void castPlain(const Frame& F, const glm::dvec3& o, double tLo, double tHi, doub
   const double anchor = tIn + 0.5 * d;
   const double nLo = std::ceil((tLo - anchor) / d), nHi = std::floor((tHi - anchor) / d);
   if (nHi < nLo) return;
+  long n0 = static_cast<long>(nLo), n1 = static_cast<long>(nHi);
+  if (F.clip) {
+    const SampleSpan kept = keptSamples(*F.clip, F.halfExtent, o, F.w, anchor, d, {n0, n1});
+    if (kept.empty()) return;
+    n0 = kept.first;
+    n1 = kept.last;
+  }
   const glm::dvec3 b = (o + anchor * F.w - F.origin) * F.invSpacing;
   const glm::dvec3 s = d * F.dw;
   const float bx = static_cast<float>(b.x), by = static_cast<float>(b.y), bz = static_cast<float>(b.z);
   const float sx = static_cast<float>(s.x), sy = static_cast<float>(s.y), sz = static_cast<float>(s.z);
-  const long n0 = static_cast<long>(nLo), n1 = static_cast<long>(nHi);
   std::uint64_t taken = 0, needed = 0;
   for (long n = n0; n <= n1; ++n) {
     const float fn = static_cast<float>(n);
@@ -333,9 +340,19 @@ void castOptimal(const Frame& F, const glm::dvec3& o, double tLo, double tHi, Ac
   const double c0 = up ? 0.0 : N - 1.0;
   const double tA = (c0 - p0[A]) / F.dw[A];
   const long nMax = m * (N - 1);
-  const long n0 = std::max(0L, static_cast<long>(std::ceil((tLo - tA) / d)));
-  const long n1 = std::min(nMax, static_cast<long>(std::floor((tHi - tA) / d)));
-  if (n1 < n0) return;
+  const long nFirst = std::max(0L, static_cast<long>(std::ceil((tLo - tA) / d)));
+  const long nLast = std::min(nMax, static_cast<long>(std::floor((tHi - tA) / d)));
+  if (nLast < nFirst) return;
+  // The clip region narrows the samples cast to [n0, n1]; adaptive depth still decides as on
+  // the whole ray [nFirst, nLast], so the kept samples are bitwise those of the unclipped ray
+  // (without early termination).
+  long n0 = nFirst, n1 = nLast;
+  if (F.clip) {
+    const SampleSpan kept = keptSamples(*F.clip, F.halfExtent, o, F.w, tA, d, {nFirst, nLast});
+    if (kept.empty()) return;
+    n0 = kept.first;
+    n1 = kept.last;
+  }
   const float bu = static_cast<float>(p0[U] + tA * F.dw[U]), bv = static_cast<float>(p0[V] + tA * F.dw[V]);
   const float su = static_cast<float>(d * F.dw[U]), sv = static_cast<float>(d * F.dw[V]);
   const std::size_t vA = F.vs[A], vU = F.vs[U], vV = F.vs[V];
@@ -393,6 +410,28 @@ void castOptimal(const Frame& F, const glm::dvec3& o, double tLo, double tHi, Ac
     ls.hasGrad = true;
   };
   enter(n0);
+  if constexpr (Adaptive) {
+    // A ray cut inside a layer interval: the unclipped ray took that interval's layer sample
+    // when it was on the ray and in a non-empty block (skipping steps over empty blocks only),
+    // and decides the samples after it from it: so does this one.
+    const long L = n0 - r;
+    if (r != 0 && L >= nFirst) {
+      const float fl = static_cast<float>(L);
+      int iu, iv;
+      float fu, fv;
+      cellOf(bu + fl * su, nU, iu, fu);
+      cellOf(bv + fl * sv, nV, iv, fv);
+      bool empty = false;
+      if constexpr (Skip)
+        empty = dist[layerBlock + static_cast<std::size_t>(iu >> kBlockShift) * dU +
+                     static_cast<std::size_t>(iv >> kBlockShift) * dV] != 0;
+      if (!empty) {
+        ++taken;
+        layerSample(left, layer, iu, iv, fu, fv);
+        leftN = L;
+      }
+    }
+  }
   for (long n = n0; n <= n1; ++n, ++r) {
     if (r == m) {
       ++k;
@@ -442,7 +481,7 @@ void castOptimal(const Frame& F, const glm::dvec3& o, double tLo, double tHi, Ac
       rightN = nextLayer;
       ++taken;
     };
-    if (Adaptive && leftN == n - r && nextLayer <= n1) {
+    if (Adaptive && leftN == n - r && nextLayer <= nLast) {
       ensureRight();
       if (std::abs(right.val - left.val) < dens) {
         // Adaptive depth: value and gradient are the lerp of the two layer samples.
@@ -661,6 +700,7 @@ TraversalCounts traverseImage(const TraversalParams& p, const DepthBuffers* dept
   F.light = glm::vec3(-p.camera.w);
   F.adaptive = p.adaptiveDepth && p.lattice.optimal;
   F.dens = p.densityThreshold / g.scale;  // in code units, like the interpolated values
+  F.clip = p.clip.clipsNothing() ? nullptr : &p.clip;
 
   const int step = p.imageRegion > 1 ? p.imageRegion - 1 : 1;
   // Full regions cover x, y in [0, lastX], [0, lastY]; pixels beyond are cast directly.

@@ -7,6 +7,7 @@
 #include <cstdint>
 
 #include "renderer/camera.h"
+#include "renderer/clip_region.h"
 #include "renderer/empty_distance.h"
 #include "renderer/grid.h"
 #include "renderer/image.h"
@@ -45,6 +46,8 @@ struct TraversalParams {
   float colorThreshold = 0;
   Schedule schedule = Schedule::Dynamic;
   float background[3] = {0, 0, 0};
+  // Samples outside it are dropped (renderer/clip_region.h); the lattice stays the whole box's.
+  ClipRegion clip;
 };
 
 struct TraversalCounts {

@@ -9,6 +9,7 @@ add_executable(tcvol_tests
   test_budget_bench.cpp
   test_camera.cpp
   test_camera_path.cpp
+  test_clip_region.cpp
   test_clock.cpp
   test_compact_storage.cpp
   test_cost_model.cpp

@@ -45,6 +45,14 @@ expect_failure(bad-mode render -v builtin:efield --mode fastest --out ${WORK}/ou
 expect_failure(bad-ert render -v builtin:efield --ert 2 --out ${WORK}/out.png)
 expect_failure(bad-window render -v builtin:efield --window 5,5 --out ${WORK}/out.png)
 expect_failure(nan-angle render -v builtin:efield --azimuth nan --out ${WORK}/out.png)
+foreach(crop "0.5:0.5,0:1,0:1" "0:1,0:1" "0:1.5,0:1,0:1" "-0.1:1,0:1,0:1" "a:b,0:1,0:1" "0:1,0:1,0:1,0:1" "0:nan,0:1,0:1" "0:1:2,0:1,0:1")
+  expect_failure(bad-crop-${crop} render -v builtin:efield --crop ${crop} --out ${WORK}/out.png)
+endforeach()
+foreach(plane "0,0,0,1" "1,0,0" "1,0,0,inf" "1,0,0,x" "1,,0,0")
+  expect_failure(bad-clip-plane-${plane} render -v builtin:efield --clip-plane ${plane} --out ${WORK}/out.png)
+endforeach()
+expect_failure(seven-clip-planes render -v builtin:efield --clip-plane 1,0,0,1 --clip-plane 1,0,0,1 --clip-plane 1,0,0,1
+               --clip-plane 1,0,0,1 --clip-plane 1,0,0,1 --clip-plane 1,0,0,1 --clip-plane 1,0,0,1 --out ${WORK}/out.png)
 expect_failure(unknown-flag render -v builtin:efield --frobnicate --out ${WORK}/out.png)
 expect_failure(unwritable-output render -v builtin:efield --size 8x8 --out /nonexistent-dir/x.png)
 

@@ -23,10 +23,10 @@ constexpr int aggregateArity() {
 // When one of these fails, a field was added: list it in forEachSettingsField (with its
 // roles), then update the counts here and kSettingsFields.
 static_assert(aggregateArity<CameraParams>() == 6, "CameraParams changed: update forEachSettingsField");
-static_assert(aggregateArity<Settings>() == 24, "Settings changed: update forEachSettingsField");
-// What forEachSettingsField visits: Settings' 24 initialisers with the camera's 6 fields
+static_assert(aggregateArity<Settings>() == 25, "Settings changed: update forEachSettingsField");
+// What forEachSettingsField visits: Settings' 25 initialisers with the camera's 6 fields
 // one by one (+5) and background[3] as one (-2).
-constexpr int kSettingsFields = 27;
+constexpr int kSettingsFields = 28;
 
 template <class T>
 void bump(T& v) {
@@ -35,6 +35,7 @@ void bump(T& v) {
   else if constexpr (std::is_integral_v<T>) v += 1;
   else if constexpr (std::is_floating_point_v<T>) v = v / 2 + 0.25;  // differs from every default here
   else if constexpr (std::is_array_v<T>) bump(v[0]);
+  else if constexpr (std::is_same_v<T, ClipRegion>) v.lo.x = v.lo.x / 2 + 0.25;
   else static_assert(!sizeof(T), "a Settings field of a new type: say how to change it");
 }
 

@@ -2,6 +2,7 @@
 // equal; every malformed value is a one-line Error naming its key.
 #include "view/session_state.h"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -32,6 +33,11 @@ SessionState unusual() {
   s.settings.lodScale = 0.7;
   s.settings.stereo = StereoMode::Anaglyph;
   s.settings.eyeSeparation = 6;
+  s.settings.clip.lo = {0.1, 0, 0.25};
+  s.settings.clip.hi = {1, 0.7, 0.9};
+  s.settings.clip.planeCount = 2;
+  s.settings.clip.planes[0] = {glm::dvec3(0.6, 0, -0.8), 3.5};
+  s.settings.clip.planes[1] = {glm::dvec3(0.1, 0.7, 0.1) / std::sqrt(0.51), -1.25};  // a normal that is not a round number
   s.pose = {0.1, -0.2, 0.3, 10, -20, 30};
   s.tf = {{0, 0, 0, 0, 0}, {0.3, 0.1, 0.2, 0.3, 0.1}, {0.3, 0.9, 0.8, 0.7, 0.6}, {1, 1, 1, 1, 1}};
   s.renderScale = 0.5;
@@ -96,6 +102,15 @@ TEST(SessionState, AbsurdValuesNameTheirKey) {
   expectRefused("/settings/shading", 1, "shading");
   expectRefused("/settings/zoom", "1", "zoom");
   expectRefused("/settings/typo", 1, "typo");
+  expectRefused("/settings/clip", 5, "clip");
+  expectRefused("/settings/clip/lo", {0.5, 0.8, 0}, "clip");  // lo.y above hi.y
+  expectRefused("/settings/clip/hi", {1, 0.7, 0.1}, "clip");   // hi.z below lo.z
+  expectRefused("/settings/clip/lo", {0, -0.1, 0}, "clip");
+  expectRefused("/settings/clip/hi", {1, 2, 1}, "clip");
+  expectRefused("/settings/clip/planes", {{0, 0, 0, 1}}, "clip");
+  expectRefused("/settings/clip/planes", {{1, 0, 0}}, "clip");
+  expectRefused("/settings/clip/planes", nlohmann::json::array({{1, 0, 0, 0}, {1, 0, 0, 0}, {1, 0, 0, 0}, {1, 0, 0, 0}, {1, 0, 0, 0}, {1, 0, 0, 0}, {1, 0, 0, 0}}), "clip");
+  expectRefused("/settings/clip/more", 1, "clip");
   expectRefused("/tracker/x", 5, "tracker.x");
   expectRefused("/tracker/yaw", 1e7, "tracker.yaw");
   expectRefused("/tf", nlohmann::json::array(), "tf");
@@ -112,6 +127,14 @@ TEST(SessionState, AbsurdValuesNameTheirKey) {
   expectRefused("/version", 2, "version");
   expectRefused("/extra", true, "extra");
   expectRefused("/settings", nlohmann::json::value_t::discarded, "settings");  // missing
+}
+
+// A state file written before clipping existed has no "clip": nothing is clipped.
+TEST(SessionState, AFileWithoutAClipRegionClipsNothing) {
+  nlohmann::json j = nlohmann::json::parse(stateText(unusual()));
+  j["session"]["settings"].erase("clip");
+  const SessionState back = parseSessionState(j.dump(), "t");
+  EXPECT_TRUE(back.settings.clip.clipsNothing());
 }
 
 TEST(SessionState, NotAStateFileSaysSo) {

@@ -1,5 +1,7 @@
 #include "view/options.h"
 
+#include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -89,6 +91,71 @@ void applySettingsText(Settings& s, const std::string& sizeText, const std::stri
   inRange("--lod-scale", s.lodScale, 0.05, 0.95);
   inRange("--eye-separation", s.eyeSeparation, -90, 90);
   inRange("--threads", s.threads, 0, kMaxThreads);
+}
+
+namespace {
+
+// Numbers separated by `sep`, each finite, every one of them; false otherwise.
+bool parseNumbers(const std::string& text, char sep, std::vector<double>& out) {
+  out.clear();
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t end = std::min(text.find(sep, start), text.size());
+    const char* b = text.data() + start;
+    const char* e = text.data() + end;
+    double v = 0;
+    auto [ptr, ec] = std::from_chars(b, e, v);
+    if (b == e || ec != std::errc() || ptr != e || !std::isfinite(v)) return false;
+    out.push_back(v);
+    if (end == text.size()) return true;
+    start = end + 1;
+  }
+}
+
+}  // namespace
+
+void addClipOptions(CLI::App& app, ClipText& text) {
+  app.add_option("--crop", text.crop,
+                 "crop box X0:X1,Y0:Y1,Z0:Z1, fractions 0..1 of the volume's extent per axis (docs/rendering-model.md section 8)");
+  app.add_option("--clip-plane", text.planes,
+                 "clip plane NX,NY,NZ,D keeping dot(n, p) + D >= 0: normal in world axes, D in world units (mm) from the "
+                 "volume's centre; repeatable, up to 6");
+}
+
+void applyClipText(Settings& s, const ClipText& text) {
+  ClipRegion r;
+  if (!text.crop.empty()) {
+    const std::string bad = "--crop must be X0:X1,Y0:Y1,Z0:Z1 with 0 <= X0 < X1 <= 1 on each axis (fractions of the volume's extent), got '" +
+                            escapeForMessage(text.crop) + "'";
+    std::vector<double> axes;
+    std::size_t start = 0;
+    for (int a = 0; a < 3; ++a) {
+      const std::size_t end = a < 2 ? text.crop.find(',', start) : text.crop.size();
+      if (end == std::string::npos) throw Error(bad);
+      std::vector<double> v;
+      if (!parseNumbers(text.crop.substr(start, end - start), ':', v) || v.size() != 2 || !(v[0] >= 0 && v[0] < v[1] && v[1] <= 1))
+        throw Error(bad);
+      r.lo[a] = v[0];
+      r.hi[a] = v[1];
+      start = end + 1;
+    }
+  }
+  if (text.planes.size() > static_cast<std::size_t>(ClipRegion::kMaxPlanes))
+    throw Error("--clip-plane: at most " + std::to_string(ClipRegion::kMaxPlanes) + " planes, got " + std::to_string(text.planes.size()));
+  for (const std::string& t : text.planes) {
+    std::vector<double> v;
+    const std::string bad = "--clip-plane must be NX,NY,NZ,D (four finite numbers, a non-zero normal), got '" + escapeForMessage(t) + "'";
+    if (!parseNumbers(t, ',', v) || v.size() != 4 || !(std::abs(v[3]) <= 1e12)) throw Error(bad);
+    ClipPlane& p = r.planes[r.planeCount++];
+    try {
+      p.normal = unitNormal({v[0], v[1], v[2]});
+    } catch (const Error&) {
+      throw Error(bad);
+    }
+    p.d = v[3];
+  }
+  validateClipRegion(r, "--crop / --clip-plane");
+  s.clip = r;
 }
 
 std::string defaultTransferFunction(const std::string& spec) {

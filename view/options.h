@@ -3,6 +3,7 @@
 // every field of Settings, registered once so the subcommands agree on names and defaults.
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -30,6 +31,16 @@ constexpr int kMaxThreads = 256;  // --threads: more only costs memory (per-thre
 // --size WxH, applied by applySettingsText(), which also checks every number (finite, in range).
 void addSettingsOptions(CLI::App& app, Settings& s, std::string& sizeText, std::string& modeText);
 void applySettingsText(Settings& s, const std::string& sizeText, const std::string& modeText);
+
+// --crop X0:X1,Y0:Y1,Z0:Z1 (fractions of the volume's extent) and --clip-plane NX,NY,NZ,D
+// (repeatable, up to 6; world units) into s.clip (renderer/clip_region.h); the texts are
+// checked by applyClipText, which throws Error with one line naming the flag.
+struct ClipText {
+  std::string crop;
+  std::vector<std::string> planes;
+};
+void addClipOptions(CLI::App& app, ClipText& text);
+void applyClipText(Settings& s, const ClipText& text);
 
 // The default TF for a volume spec: its preset if one has the dataset's name, else grey-ramp.
 std::string defaultTransferFunction(const std::string& volumeSpec);

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <type_traits>
 
+#include "io/settings_json.h"
 #include "renderer/error.h"
 #include "renderer/input_file.h"
 #include "view/options.h"
@@ -26,6 +27,7 @@ class Reader {
   [[noreturn]] void fail(const std::string& key, const std::string& what) const {
     throw Error(where_ + (key.empty() ? "" : "." + key) + ": " + what);
   }
+  bool has(const std::string& key) const { return j_.contains(key); }
   const nlohmann::json& at(const std::string& key) {
     seen_.insert(key);
     auto it = j_.find(key);
@@ -76,6 +78,7 @@ nlohmann::json storedSettings(const Settings& s) {
     if constexpr (std::is_same_v<T, RenderMode>) j[name] = renderModeName(v);
     else if constexpr (std::is_same_v<T, Schedule>) j[name] = scheduleName(v);
     else if constexpr (std::is_same_v<T, StereoMode>) j[name] = stereoModeName(v);
+    else if constexpr (std::is_same_v<T, ClipRegion>) j[name] = clipRegionJson(v);
     else if constexpr (std::is_array_v<T>) j[name] = std::vector<double>(std::begin(v), std::end(v));
     else j[name] = v;
   });
@@ -90,6 +93,14 @@ Settings readSettings(const nlohmann::json& j, const std::string& where) {
     if constexpr (std::is_same_v<T, bool>) v = r.boolean(name);
     else if constexpr (std::is_same_v<T, int>) v = r.integer(name, 0, 1000000);
     else if constexpr (std::is_same_v<T, double>) v = r.number(name, -1e300, 1e300);  // finite; ranges below
+    else if constexpr (std::is_same_v<T, ClipRegion>) {
+      if (!r.has(name)) return;  // a state file from before clipping: nothing clipped
+      try {
+        v = parseClipRegionJson(r.at(name));
+      } catch (const Error& e) {
+        r.fail(name, e.what());
+      }
+    }
     else if constexpr (std::is_array_v<T>) {
       const nlohmann::json& a = r.at(name);
       if (!a.is_array() || a.size() != std::size(v)) r.fail(name, "must be an array of " + std::to_string(std::size(v)) + " numbers");
