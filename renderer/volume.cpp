@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -130,15 +131,48 @@ void Volume::setRaw(std::size_t idx, double value) {
   }
 }
 
+namespace {
+
+// Min and max of n integers, in one pass the compiler vectorises (a 1 GB u8 volume in well
+// under a second, where a per-voxel raw() took seconds).
+template <class T>
+void integerRange(const T* p, std::size_t n, double& mn, double& mx) {
+  if (n == 0) return;
+  T lo = p[0], hi = p[0];
+  for (std::size_t i = 0; i < n; ++i) {
+    lo = p[i] < lo ? p[i] : lo;
+    hi = p[i] > hi ? p[i] : hi;
+  }
+  mn = lo;
+  mx = hi;
+}
+
+}  // namespace
+
 void Volume::updateStatistics() {
   double mn = std::numeric_limits<double>::infinity(), mx = -mn;
   std::size_t bad = 0;
   const std::size_t n = voxelCount();
-  for (std::size_t i = 0; i < n; ++i) {
-    double r = raw(i);
-    if (!std::isfinite(r)) { ++bad; continue; }
-    mn = std::min(mn, r);
-    mx = std::max(mx, r);
+  const std::uint8_t* b = data_->data();  // read only: no detach
+  switch (type_) {
+    case VoxelType::U8: integerRange(b, n, mn, mx); break;
+    case VoxelType::U16: integerRange(reinterpret_cast<const std::uint16_t*>(b), n, mn, mx); break;
+    case VoxelType::I16: integerRange(reinterpret_cast<const std::int16_t*>(b), n, mn, mx); break;
+    case VoxelType::F32: {
+      const float* p = reinterpret_cast<const float*>(b);
+      float lo = std::numeric_limits<float>::infinity(), hi = -lo;
+      for (std::size_t i = 0; i < n; ++i) {
+        if (!std::isfinite(p[i])) {
+          ++bad;
+          continue;
+        }
+        lo = std::min(lo, p[i]);
+        hi = std::max(hi, p[i]);
+      }
+      mn = lo;
+      mx = hi;
+      break;
+    }
   }
   if (bad == n) mn = mx = 0;
   dataMin_ = mn;

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "io/builtin_datasets.h"
 #include "renderer/volume.h"
@@ -38,6 +39,41 @@ TEST(Volume, DefaultWindowsFollowTheContract) {
   c.setRaw(1, 7);
   c.updateStatistics();
   EXPECT_EQ(c.value(0), 0.0);  // constant volume maps to 0
+}
+
+// The data range of every type, the extremes anywhere (first, last, middle voxel), and the
+// non-finite voxels of a float volume counted and left out of the range.
+TEST(Volume, DataRangeOfEveryTypeAndNonFiniteVoxels) {
+  const double lows[] = {3, 1000, -3000, -2.5}, highs[] = {250, 65000, 12000, 7.25};
+  const VoxelType types[] = {VoxelType::U8, VoxelType::U16, VoxelType::I16, VoxelType::F32};
+  for (int t = 0; t < 4; ++t) {
+    for (std::size_t at : {std::size_t(0), std::size_t(17), std::size_t(39)}) {
+      Volume v(types[t], {5, 4, 2});
+      for (std::size_t i = 0; i < v.voxelCount(); ++i) v.setRaw(i, (lows[t] + highs[t]) / 2);
+      v.setRaw(at, lows[t]);
+      v.setRaw(39 - at == at ? 20 : 39 - at, highs[t]);
+      v.updateStatistics();
+      EXPECT_EQ(v.dataMin(), lows[t]) << voxelTypeName(types[t]) << " at " << at;
+      EXPECT_EQ(v.dataMax(), highs[t]) << voxelTypeName(types[t]) << " at " << at;
+      EXPECT_EQ(v.nonFiniteCount(), 0u);
+    }
+  }
+  Volume f(VoxelType::F32, {4, 1, 1});
+  f.setRaw(0, std::numeric_limits<double>::infinity());
+  f.setRaw(1, 4);
+  f.setRaw(2, std::nan(""));
+  f.setRaw(3, -std::numeric_limits<double>::infinity());
+  f.updateStatistics();
+  EXPECT_EQ(f.nonFiniteCount(), 3u);
+  EXPECT_EQ(f.dataMin(), 4);
+  EXPECT_EQ(f.dataMax(), 4);
+  Volume allBad(VoxelType::F32, {2, 1, 1});
+  allBad.setRaw(0, std::nan(""));
+  allBad.setRaw(1, std::nan(""));
+  allBad.updateStatistics();
+  EXPECT_EQ(allBad.nonFiniteCount(), 2u);
+  EXPECT_EQ(allBad.dataMin(), 0);
+  EXPECT_EQ(allBad.dataMax(), 0);
 }
 
 TEST(Volume, GridIsCentredOnTheOrigin) {
