@@ -15,12 +15,14 @@ Command addViewCommand(CLI::App& app) {
   struct State {
     ViewOptions view;
     std::string file, size, mode, stereo = "off", restore;
+    ClipText clip;
   };
   auto st = std::make_shared<State>();
   auto* view = app.add_subcommand("view", "interactive viewer: window (GLFW) or --headless (OSMesa) with screenshots");
   view->add_option("file", st->file, "volume file or builtin:NAME (same as --volume)");
   addSceneOptions(*view, st->view.scene, false);
   addSettingsOptions(*view, st->view.settings, st->size, st->mode);
+  addClipOptions(*view, st->clip);
   view->get_option("--size")->description("window size WxH (default 1024x640); the render follows the view")->default_str("1024x640");
   view->add_option("--render-scale", st->view.renderScale, "render size / view size, (0, 1]")->check(CLI::Range(0.05, 1.0));
   view->add_option("--stereo", st->stereo, "off | anaglyph | side-by-side")->check(CLI::IsMember({"off", "anaglyph", "side-by-side"}));
@@ -36,7 +38,7 @@ Command addViewCommand(CLI::App& app) {
   view->add_option("--play", st->view.play, "replay a camera path (assets/paths/*.path)");
   view->add_option("--record", st->view.record, "record the camera of every frame to a path file");
   view->add_option("--panel", st->view.panel, "panel shown first")
-      ->check(CLI::IsMember({"tracker", "budget", "tf", "data", "view", "help"}));
+      ->check(CLI::IsMember({"tracker", "budget", "tf", "data", "view", "clip", "help"}));
   view->add_flag("!--no-overlays", st->view.overlays, "start without the patient axes, scale bar and colour bar (O toggles)");
   view->add_flag("--sync", st->view.sync, "wait for each frame's render (scripted runs)");
   return {view, [st, view]() -> int {
@@ -44,6 +46,7 @@ Command addViewCommand(CLI::App& app) {
             if (!st->file.empty()) v.scene.volume = st->file;
             Settings& s = v.settings;
             applySettingsText(s, st->size, st->mode);
+            applyClipText(s, st->clip);
             if (!st->size.empty()) {
               v.windowWidth = s.width;
               v.windowHeight = s.height;

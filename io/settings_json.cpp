@@ -17,6 +17,7 @@ nlohmann::json value(const T& v) {
   if constexpr (std::is_same_v<T, RenderMode>) return renderModeName(v);
   else if constexpr (std::is_same_v<T, Schedule>) return scheduleName(v);
   else if constexpr (std::is_same_v<T, StereoMode>) return stereoModeName(v);
+  else if constexpr (std::is_same_v<T, Composite>) return compositeName(v);
   else if constexpr (std::is_same_v<T, ClipRegion>) return clipRegionJson(v);
   else if constexpr (std::is_array_v<T>) return nlohmann::json(std::vector<double>(std::begin(v), std::end(v)));
   else return v;

@@ -119,6 +119,7 @@ FrameStats FastRenderer::traverse(const Settings& s, const Camera& cam, const De
   p.emptyDistance = s.mode == RenderMode::Fast && s.emptySkip ? &tfs_->empty : nullptr;
   std::copy(s.background, s.background + 3, p.background);
   p.clip = s.clip;
+  p.composite = s.composite;
 
   auto tt = Clock::now();
   TraversalCounts c = traverseImage(p, depth, out, threads);

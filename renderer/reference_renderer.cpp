@@ -76,11 +76,15 @@ FrameStats ReferenceRenderer::render(const Settings& s, const Camera& cam, const
   const glm::dvec3 light = -cam.w;
   const std::size_t sy = static_cast<std::size_t>(n_[0]), sz = sy * n_[1];
   std::uint64_t samples = 0, cast = 0;
+  // MIP / MinIP (docs/rendering-model.md section 5): the extreme value over the samples with
+  // opacity > 0, shown as the TF's colour there, opaque.
+  const bool extreme = s.composite != Composite::Over, takeMax = s.composite == Composite::Mip;
   ParallelGuard guard("reference.render");
 #pragma omp parallel for num_threads(resolveThreads(s.threads)) schedule(dynamic, 1) reduction(+ : samples, cast)
   for (int y = 0; y < H; ++y) guard.run([&] {
     for (int x = 0; x < W; ++x) {
-      double C[3] = {0, 0, 0}, A = 0, tIn, tOut;
+      double C[3] = {0, 0, 0}, A = 0, tIn, tOut, best = 0;
+      bool found = false;
       const glm::dvec3 o = cam.rayOrigin(x + 0.5, y + 0.5);
       if (hasCells && intersectBox(o, cam.w, h, tIn, tOut)) {
         ++cast;
@@ -93,6 +97,10 @@ FrameStats ReferenceRenderer::render(const Settings& s, const Camera& cam, const
           const double v = trilinear(v_.data(), sy, sz, 1, c);
           auto rgba = tf.eval(v);
           ++samples;
+          if (extreme) {
+            if (rgba[3] > 0 && (!found || (takeMax ? v > best : v < best))) best = v, found = true;
+            continue;
+          }
           const double alpha = correctOpacity(rgba[3], ratio);
           if (alpha <= 0) continue;
           double col[3] = {rgba[0], rgba[1], rgba[2]};
@@ -110,6 +118,11 @@ FrameStats ReferenceRenderer::render(const Settings& s, const Camera& cam, const
           for (int k = 0; k < 3; ++k) C[k] += wgt * col[k];
           A += wgt;
         }
+      }
+      if (found) {
+        const auto rgba = tf.eval(best);
+        for (int k = 0; k < 3; ++k) C[k] = rgba[k];
+        A = 1;
       }
       float* q = out.pixel(x, y);
       for (int k = 0; k < 3; ++k) q[k] = static_cast<float>(C[k] + (1 - A) * s.background[k]);

@@ -17,7 +17,7 @@ class ReferenceRenderer {
  public:
   explicit ReferenceRenderer(const Volume& vol);  // keeps the normalised field in double
   // Uses s.effectiveStep() (mode Reference: 1/16 by default), s.shading, s.background,
-  // s.clip, s.threads; ignores s.ert and every acceleration.
+  // s.clip, s.composite, s.threads; ignores s.ert and every acceleration.
   FrameStats render(const Settings& s, const Camera& cam, const TransferFunction& tf, Image& out);
 
  private:

@@ -48,6 +48,22 @@ Schedule parseSchedule(const char* name) {
   throw Error(std::string("unknown schedule '") + name + "' (expected balanced or dynamic)");
 }
 
+const char* compositeName(Composite c) {
+  switch (c) {
+    case Composite::Over: return "over";
+    case Composite::Mip: return "mip";
+    case Composite::MinIp: return "minip";
+  }
+  return "?";
+}
+
+Composite parseComposite(const char* name) {
+  if (!std::strcmp(name, "over")) return Composite::Over;
+  if (!std::strcmp(name, "mip")) return Composite::Mip;
+  if (!std::strcmp(name, "minip")) return Composite::MinIp;
+  throw Error(std::string("unknown composite '") + name + "' (expected over, mip or minip)");
+}
+
 bool sameFields(const Settings& a, const Settings& b, unsigned roles) {
   bool same = true;
   forEachSettingsField(a, b, [&](const char*, const auto& x, const auto& y, unsigned r) {

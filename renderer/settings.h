@@ -11,6 +11,9 @@ enum class StereoMode { Off, Anaglyph, SideBySide };
 // How traversal rows are shared among threads: contiguous blocks of equal predicted work
 // (the scheme of Wan et al.) or OpenMP's dynamic schedule of single rows.
 enum class Schedule { Balanced, Dynamic };
+// How the samples of a ray make its pixel (docs/rendering-model.md section 5): front-to-back
+// compositing, or the maximum / minimum intensity projection.
+enum class Composite { Over, Mip, MinIp };
 
 const char* renderModeName(RenderMode m);
 RenderMode parseRenderMode(const char* name);  // "fast" | "brute" | "reference"; throws Error
@@ -18,6 +21,8 @@ const char* stereoModeName(StereoMode m);
 StereoMode parseStereoMode(const char* name);  // "off" | "anaglyph" | "side-by-side"
 const char* scheduleName(Schedule s);
 Schedule parseSchedule(const char* name);  // "balanced" | "dynamic"
+const char* compositeName(Composite c);
+Composite parseComposite(const char* name);  // "over" | "mip" | "minip"
 
 struct Settings {
   // Image and camera.
@@ -25,6 +30,7 @@ struct Settings {
   CameraParams camera;
   bool shading = false;
   float background[3] = {0, 0, 0};
+  Composite composite = Composite::Over;
   ClipRegion clip;  // default: nothing clipped (renderer/clip_region.h)
 
   // Sampling. step is in units of L0 = min spacing; 0 picks the mode's default (fast and
@@ -97,6 +103,7 @@ void forEachSettingsField(S& a, S& b, F&& f) {
   f("pan_y", a.camera.panY, b.camera.panY, kRoleGeometry);
   f("shading", a.shading, b.shading, kRoleShading);
   f("background", a.background, b.background, kRoleShading);
+  f("composite", a.composite, b.composite, kRoleShading);
   f("clip", a.clip, b.clip, kRoleShading);
   f("mode", a.mode, b.mode, kRoleGeometry | kRoleShading);
   f("step", a.step, b.step, kRoleShading);

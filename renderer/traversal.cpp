@@ -55,6 +55,7 @@ struct Frame {
   float dens;  // density threshold in code units
   bool simd;
   const ClipRegion* clip;  // null: nothing clipped
+  Composite composite;
 };
 
 constexpr int kBlockShift = 1;  // BoundaryCells::kBlockCells == 2
@@ -82,20 +83,32 @@ struct Counts {
 // Classify, shade and composite one sample; true once the ray is opaque enough to stop.
 // `val` is in code units; the gradient (world xyz, per unit length of v) is computed by
 // `grad` only when the sample is visible and shading is on.
-template <bool Shade, class Grad>
-inline bool composite(const Frame& F, float val, Grad&& grad, Accum& acc) {
+// The table at `val` (code units): its entry e, the fraction bf toward the next, the opacity.
+inline float classify(const Frame& F, float val, const float*& e, float& bf) {
   float tv = std::min(std::max(val * F.scale, 0.f), 1.f) * static_cast<float>(TfTable::kBins);
   int bi = static_cast<int>(tv);
   if (bi > TfTable::kBins - 1) bi = TfTable::kBins - 1;
-  const float bf = tv - static_cast<float>(bi);
-  const float* e = F.tf + bi * 4;
-  const float alpha = e[3] + bf * (e[7] - e[3]);
-  if (alpha <= 0.f) return false;
-  // The four channels lerped at once: per lane the same IEEE operations as one at a time.
+  bf = tv - static_cast<float>(bi);
+  e = F.tf + bi * 4;
+  return e[3] + bf * (e[7] - e[3]);
+}
+
+// The colour between table entries e and e + 4: the four channels lerped at once (per lane
+// the same IEEE operations as one at a time).
+inline v4 colourAt(const float* e, float bf) {
   v4 lo, hi;
   __builtin_memcpy(&lo, e, 16);
   __builtin_memcpy(&hi, e + 4, 16);
-  v4 c = lo + bf * (hi - lo);
+  return lo + bf * (hi - lo);
+}
+
+template <bool Shade, class Grad>
+inline bool composite(const Frame& F, float val, Grad&& grad, Accum& acc) {
+  const float* e;
+  float bf;
+  const float alpha = classify(F, val, e, bf);
+  if (alpha <= 0.f) return false;
+  v4 c = colourAt(e, bf);
   if constexpr (Shade) {
     alignas(16) float g[4];
     grad(g);
@@ -540,6 +553,98 @@ void castOptimalFor(const Frame& F, bool shading, const glm::dvec3& o, double tL
   }
 }
 
+// The extreme value of one ray (docs/rendering-model.md section 5, "MIP and MinIP"): over
+// the kept samples whose opacity is > 0, the largest (Max) or smallest value, in code units;
+// `found` whether any counted. The samples are those of the frame's lattice, valued as the
+// compositing path values them without adaptive depth (trilinear; bilinear on the layers of
+// the optimal lattice). A sample in an empty block has opacity zero: skipped.
+template <class T, bool Max>
+void castExtreme(const Frame& F, const glm::dvec3& o, double tLo, double tHi, double tIn, float& best, bool& found,
+                 Counts& cnt) {
+  const T* v = static_cast<const T*>(F.codes);
+  const double d = F.lat.delta;
+  std::uint64_t taken = 0;
+  auto consider = [&](float val) {
+    ++taken;
+    const float* e;
+    float bf;
+    if (classify(F, val, e, bf) <= 0.f) return;
+    if (!found || (Max ? val > best : val < best)) best = val;
+    found = true;
+  };
+  if (!F.lat.optimal) {
+    const double anchor = tIn + 0.5 * d;
+    const double nLo = std::ceil((tLo - anchor) / d), nHi = std::floor((tHi - anchor) / d);
+    if (nHi < nLo) return;
+    SampleSpan span{static_cast<long>(nLo), static_cast<long>(nHi)};
+    if (F.clip) span = keptSamples(*F.clip, F.halfExtent, o, F.w, anchor, d, span);
+    const glm::dvec3 b = (o + anchor * F.w - F.origin) * F.invSpacing;
+    const glm::dvec3 s = d * F.dw;
+    const float bx = static_cast<float>(b.x), by = static_cast<float>(b.y), bz = static_cast<float>(b.z);
+    const float sx = static_cast<float>(s.x), sy = static_cast<float>(s.y), sz = static_cast<float>(s.z);
+    for (long n = span.first; n <= span.last; ++n) {
+      const float fn = static_cast<float>(n);
+      int i, j, k;
+      float fx, fy, fz;
+      cellOf(bx + fn * sx, F.n[0], i, fx);
+      cellOf(by + fn * sy, F.n[1], j, fy);
+      cellOf(bz + fn * sz, F.n[2], k, fz);
+      if (F.dist && F.dist[blockOf(F, i, j, k)]) continue;
+      const std::size_t base = i + F.vs[1] * j + F.vs[2] * k;
+      const float s0 = bilinear(v, base, 1, F.vs[1], fx, fy);
+      const float s1 = bilinear(v, base + F.vs[2], 1, F.vs[1], fx, fy);
+      consider(s0 + fz * (s1 - s0));
+    }
+  } else {
+    const int A = F.lat.axis, U = (A + 1) % 3, V = (A + 2) % 3;
+    const long m = F.lat.perLayer, N = F.n[A];
+    const glm::dvec3 p0 = (o - F.origin) * F.invSpacing;
+    const bool up = F.dw[A] > 0;
+    const double tA = ((up ? 0.0 : N - 1.0) - p0[A]) / F.dw[A];
+    SampleSpan span{std::max(0L, static_cast<long>(std::ceil((tLo - tA) / d))),
+                    std::min(m * (N - 1), static_cast<long>(std::floor((tHi - tA) / d)))};
+    if (span.empty()) return;
+    if (F.clip) span = keptSamples(*F.clip, F.halfExtent, o, F.w, tA, d, span);
+    const float bu = static_cast<float>(p0[U] + tA * F.dw[U]), bv = static_cast<float>(p0[V] + tA * F.dw[V]);
+    const float su = static_cast<float>(d * F.dw[U]), sv = static_cast<float>(d * F.dw[V]);
+    const std::size_t vA = F.vs[A], vU = F.vs[U], vV = F.vs[V];
+    const float invM = 1.f / static_cast<float>(m);
+    long k = span.first / m, r = span.first - k * m;
+    for (long n = span.first; n <= span.last; ++n, ++r) {
+      if (r == m) {
+        ++k;
+        r = 0;
+      }
+      const float fn = static_cast<float>(n);
+      int iu, iv;
+      float fu, fv;
+      cellOf(bu + fn * su, F.n[U], iu, fu);
+      cellOf(bv + fn * sv, F.n[V], iv, fv);
+      // The sample's layer (r == 0), else the lower layer of its cell.
+      const long L = r == 0 ? (up ? k : N - 1 - k) : (up ? k : N - 2 - k);
+      if (F.dist) {
+        int c[3];
+        c[A] = static_cast<int>(std::min(L, N - 2));
+        c[U] = iu;
+        c[V] = iv;
+        if (F.dist[blockOf(F, c[0], c[1], c[2])]) continue;
+      }
+      const std::size_t base = static_cast<std::size_t>(L) * vA + iu * vU + iv * vV;
+      const float s0 = bilinear(v, base, vU, vV, fu, fv);
+      if (r == 0) {
+        consider(s0);
+        continue;
+      }
+      const float s1 = bilinear(v, base + vA, vU, vV, fu, fv);
+      const float fr = static_cast<float>(r) * invM;
+      const float f = up ? fr : 1.f - fr;
+      consider(s0 + f * (s1 - s0));
+    }
+  }
+  cnt.samples += taken;
+  cnt.needed += taken;
+}
+
 template <class T>
 void castRay(const Frame& F, bool shading, const glm::dvec3& o, double tLo, double tHi, double tIn, Accum& acc, Counts& cnt) {
   if (F.lat.optimal) castOptimalFor<T>(F, shading, o, tLo, tHi, acc, cnt);
@@ -568,8 +673,27 @@ void castPixel(const Frame& F, const TraversalParams& p, const DepthBuffers* dep
     tLo = std::max(tLo, tIn);
     tHi = std::min(tHi, tOut);
     ++cnt.cast;
-    if (p.grid->code == VoxelCode::U8) castRay<std::uint8_t>(F, p.shading, o, tLo, tHi, tIn, acc, cnt);
-    else castRay<std::uint16_t>(F, p.shading, o, tLo, tHi, tIn, acc, cnt);
+    const bool u8 = p.grid->code == VoxelCode::U8;
+    if (F.composite == Composite::Over) {
+      if (u8) castRay<std::uint8_t>(F, p.shading, o, tLo, tHi, tIn, acc, cnt);
+      else castRay<std::uint16_t>(F, p.shading, o, tLo, tHi, tIn, acc, cnt);
+    } else {
+      // The pixel is the TF's colour at the extreme value, opaque; background where no
+      // sample counted.
+      float best = 0;
+      bool found = false;
+      const bool max = F.composite == Composite::Mip;
+      if (u8) (max ? castExtreme<std::uint8_t, true> : castExtreme<std::uint8_t, false>)(F, o, tLo, tHi, tIn, best, found, cnt);
+      else (max ? castExtreme<std::uint16_t, true> : castExtreme<std::uint16_t, false>)(F, o, tLo, tHi, tIn, best, found, cnt);
+      if (found) {
+        const float* e;
+        float bf;
+        classify(F, best, e, bf);
+        const v4 c = colourAt(e, bf);
+        __builtin_memcpy(acc.C, &c, 16);
+        acc.A = 1;
+      }
+    }
   }
   for (int c = 0; c < 3; ++c) out[c] = acc.C[c] + (1.f - acc.A) * p.background[c];
   out[3] = acc.A;
@@ -701,6 +825,7 @@ TraversalCounts traverseImage(const TraversalParams& p, const DepthBuffers* dept
   F.adaptive = p.adaptiveDepth && p.lattice.optimal;
   F.dens = p.densityThreshold / g.scale;  // in code units, like the interpolated values
   F.clip = p.clip.clipsNothing() ? nullptr : &p.clip;
+  F.composite = p.composite;
 
   const int step = p.imageRegion > 1 ? p.imageRegion - 1 : 1;
   // Full regions cover x, y in [0, lastX], [0, lastY]; pixels beyond are cast directly.

@@ -48,6 +48,7 @@ struct TraversalParams {
   float background[3] = {0, 0, 0};
   // Samples outside it are dropped (renderer/clip_region.h); the lattice stays the whole box's.
   ClipRegion clip;
+  Composite composite = Composite::Over;  // MIP / MinIP: no shading, no early termination
 };
 
 struct TraversalCounts {

@@ -22,6 +22,7 @@ add_executable(tcvol_tests
   test_hostile_readers.cpp
   test_lod_hierarchy.cpp
   test_lod_renderer.cpp
+  test_mip.cpp
   test_needed_samples.cpp
   test_sample_floor.cpp
   test_orbit.cpp
@@ -52,6 +53,7 @@ add_executable(tcvol_tests
   test_viewer_hostile.cpp
   test_viewer_idle.cpp
   test_viewer_still.cpp
+  test_viewer_clip.cpp
   test_viewer_preparation.cpp
   test_viewer_screenshots.cpp
   test_volpack_renderer.cpp

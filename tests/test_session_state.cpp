@@ -33,6 +33,7 @@ SessionState unusual() {
   s.settings.lodScale = 0.7;
   s.settings.stereo = StereoMode::Anaglyph;
   s.settings.eyeSeparation = 6;
+  s.settings.composite = Composite::MinIp;
   s.settings.clip.lo = {0.1, 0, 0.25};
   s.settings.clip.hi = {1, 0.7, 0.9};
   s.settings.clip.planeCount = 2;
@@ -102,6 +103,7 @@ TEST(SessionState, AbsurdValuesNameTheirKey) {
   expectRefused("/settings/shading", 1, "shading");
   expectRefused("/settings/zoom", "1", "zoom");
   expectRefused("/settings/typo", 1, "typo");
+  expectRefused("/settings/composite", "max", "composite");
   expectRefused("/settings/clip", 5, "clip");
   expectRefused("/settings/clip/lo", {0.5, 0.8, 0}, "clip");  // lo.y above hi.y
   expectRefused("/settings/clip/hi", {1, 0.7, 0.1}, "clip");   // hi.z below lo.z

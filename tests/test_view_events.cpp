@@ -51,6 +51,21 @@ TEST(ViewEvents, DragInterpolatesInTheStartsCoordinates) {
   EXPECT_DOUBLE_EQ(w.events[11].pos.x, 0.9);
 }
 
+// MOD+BUTTON holds the modifiers from the press to the release (a Ctrl+drag).
+TEST(ViewEvents, ADragCanHoldModifiers) {
+  const ViewScript s = parse("2 drag ctrl+shift+left @view 0.5 0.5 0.5 0.4 2\n");
+  ASSERT_EQ(s.events.size(), 5u);
+  EXPECT_EQ(s.events[1].kind, K::Down);
+  EXPECT_EQ(s.events[1].button, 0);
+  EXPECT_EQ(s.events[1].mods, 3);
+  EXPECT_EQ(s.events[4].kind, K::Up);
+  EXPECT_EQ(s.events[4].mods, 3);
+  EXPECT_EQ(parse("2 drag right 1 1 2 2\n").events[1].mods, 0);
+  EXPECT_THROW(parse("2 drag ctrl+ 1 1 2 2\n"), Error);
+  EXPECT_THROW(parse("2 drag ctrl+up 1 1 2 2\n"), Error);
+  EXPECT_THROW(parse("2 drag meta+left 1 1 2 2\n"), Error);
+}
+
 TEST(ViewEvents, KeysTextWheelScreenshotQuit) {
   const ViewScript s = parse("3 key ctrl+A\n4 type \"a # b\"\n5 wheel -2 1\n6 screenshot \"x y.png\"\n7 quit\n");
   ASSERT_EQ(s.events.size(), 6u);

@@ -28,6 +28,7 @@ endif()
 
 add_library(tcvol_ui STATIC
   budget_panel.cpp
+  clip_panel.cpp
   data_panel.cpp
   gl.cpp
   help_panel.cpp

@@ -9,6 +9,7 @@ const Shortcut kShortcuts[] = {
     {"right drag / wheel", "zoom"},
     {"middle drag", "pan"},
     {"double-click", "reset the view"},
+    {"Ctrl + left drag", "move the active clip plane (Clip tab)"},
     {"R", "reset view and tracker"},
     {"arrows", "azimuth / elevation 5 deg"},
     {"+ / -", "zoom in / out"},

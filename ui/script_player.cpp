@@ -36,8 +36,14 @@ ScriptPlayer::Actions ScriptPlayer::apply(ImGuiIO& io, int frame, const WidgetRe
           mouseY_ = static_cast<float>(r.y0 + e.pos.y * (r.y1 - r.y0));
         }
         break;
-      case ViewEvent::Kind::Down: buttons_[e.button] = true; break;
-      case ViewEvent::Kind::Up: buttons_[e.button] = false; break;
+      case ViewEvent::Kind::Down:
+        buttons_[e.button] = true;
+        if (e.mods) mods_ = e.mods;  // a drag with modifiers held
+        break;
+      case ViewEvent::Kind::Up:
+        buttons_[e.button] = false;
+        if (e.mods) mods_ = 0;
+        break;
       case ViewEvent::Kind::Wheel:
         io.MouseWheel += static_cast<float>(e.wheelY);
         io.MouseWheelH += static_cast<float>(e.wheelX);

@@ -16,6 +16,7 @@
 #include "view/scene.h"
 #include "view/session_state.h"
 #include "view/view_events.h"
+#include "ui/clip_panel.h"
 #include "ui/help_panel.h"
 #include "ui/overlays.h"
 
@@ -27,9 +28,9 @@ namespace {
 static_assert(GLFW_KEY_A == 65 && GLFW_KEY_0 == 48 && GLFW_KEY_F1 == 290 && GLFW_KEY_ENTER == 257 &&
               GLFW_KEY_ESCAPE == 256 && GLFW_KEY_BACKSPACE == 259 && GLFW_KEY_UP == 265 && GLFW_KEY_END == 269);
 
-const char* const kTabs[] = {"tracker", "budget", "tf", "data", "view", "help"};
-const char* const kTabLabels[] = {"Tracker", "Budget", "TF", "Data", "View", "Help"};
-constexpr int kTabCount = 6;
+const char* const kTabs[] = {"tracker", "budget", "tf", "data", "view", "clip", "help"};
+const char* const kTabLabels[] = {"Tracker", "Budget", "TF", "Data", "View", "Clip", "Help"};
+constexpr int kTabCount = 7;
 
 }  // namespace
 
@@ -157,7 +158,12 @@ void ViewerApp::drawPanels(float width, float height) {
           if (act.stopPlay) isPlaying_ = false;
           break;
         }
-        case 5: DrawHelpPanel(); break;
+        case 5: {
+          const Camera cam = Camera::make(applyTracker(settings_.camera, pose_, renderW_, renderH_), scene_.halfExtent, 16, 16);
+          DrawClipPanel(clipPanel_, settings_, scene_.halfExtent, cam.w);
+          break;
+        }
+        case 6: DrawHelpPanel(); break;
       }
       ImGui::EndTabItem();
     }
@@ -239,7 +245,7 @@ void ViewerApp::handleShortcuts() {
       message_ = "no recorded path to play (C records)";
     }
   }
-  if (pressed(GLFW_KEY_F1)) selectTab_ = 5;
+  if (pressed(GLFW_KEY_F1)) selectTab_ = kTabCount - 1;  // help, the last tab
   if (pressed(GLFW_KEY_F2)) showPanels_ = !showPanels_;
   if (pressed(GLFW_KEY_O)) showOverlays_ = !showOverlays_;
   if (pressed(GLFW_KEY_Q) || pressed(GLFW_KEY_ESCAPE)) quit_ = true;
@@ -336,7 +342,8 @@ void ViewerApp::frame(int w, int h, bool sync) {
   renderW_ = std::max(16, static_cast<int>(std::lround((view_.x1 - view_.x0) * renderScale_)));
   renderH_ = std::max(16, static_cast<int>(std::lround((view_.y1 - view_.y0) * renderScale_)));
   bool reset = false;
-  if (HandleViewInput(viewInput_, settings_.camera, pose_, view_, renderScale_, reset)) isPlaying_ = false;
+  HandleClipDrag(clipPanel_, settings_, view_, scene_.halfExtent);  // Ctrl+drag: the active clip plane
+  if (!clipPanel_.dragging && HandleViewInput(viewInput_, settings_.camera, pose_, view_, renderScale_, reset)) isPlaying_ = false;
   if (reset) resetView();
   handleShortcuts();
   updatePath();
@@ -344,7 +351,7 @@ void ViewerApp::frame(int w, int h, bool sync) {
   // since it was pressed, or a path playing: the view is moving even in a frame where it
   // did not change, so the worker does not refine. A press that changes nothing (a tab, a
   // button, a click in the view without a drag) is no interaction: the idle image stays.
-  const bool held = viewInput_.dragButton >= 0 || (ImGui::IsAnyItemActive() && ImGui::IsMouseDown(ImGuiMouseButton_Left));
+  const bool held = viewInput_.dragButton >= 0 || clipPanel_.dragging || (ImGui::IsAnyItemActive() && ImGui::IsMouseDown(ImGuiMouseButton_Left));
   submit(sync, held);
   // One undo step per edit: recorded once no control is held (a drag is one step).
   if (!held && !ImGui::IsMouseDown(ImGuiMouseButton_Left)) undo_.record(undoState());

@@ -15,6 +15,7 @@
 #include "view/tracker.h"
 #include "view/view_options.h"
 #include "ui/budget_panel.h"
+#include "ui/clip_panel.h"
 #include "ui/data_panel.h"
 #include "view/render_worker.h"
 #include "ui/tf_editor.h"
@@ -104,6 +105,7 @@ class ViewerApp {
   TfEditorState tfEditor_;
   DataPanelState dataPanel_;
   ViewPanelState viewPanel_;
+  ClipPanelState clipPanel_;
   ViewInputState viewInput_;
   int selectTab_ = 0;  // tab to select next frame, -1: none
   bool showPanels_ = true;

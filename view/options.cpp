@@ -56,6 +56,9 @@ void addSettingsOptions(CLI::App& app, Settings& s, std::string& sizeText, std::
   app.add_option("--simd", s.simd, "vector-extension interpolation of value and gradient, true|false");
   app.add_option("--schedule", s.schedule, "traversal schedule: balanced|dynamic")
       ->transform(CLI::CheckedTransformer(std::map<std::string, Schedule>{{"balanced", Schedule::Balanced}, {"dynamic", Schedule::Dynamic}}));
+  app.add_option("--composite", s.composite, "over (compositing) | mip | minip (maximum / minimum intensity projection)")
+      ->transform(CLI::CheckedTransformer(
+          std::map<std::string, Composite>{{"over", Composite::Over}, {"mip", Composite::Mip}, {"minip", Composite::MinIp}}));
   app.add_option("--level", s.level, "level of detail (0: full resolution)")->check(CLI::NonNegativeNumber);
   app.add_option("--budget", s.budgetMs, "frame budget in ms (0: none)");
   app.add_option("--lod-scale", s.lodScale, "per-axis resolution ratio between LOD levels")->check(CLI::Range(0.05, 0.95));

@@ -78,6 +78,7 @@ nlohmann::json storedSettings(const Settings& s) {
     if constexpr (std::is_same_v<T, RenderMode>) j[name] = renderModeName(v);
     else if constexpr (std::is_same_v<T, Schedule>) j[name] = scheduleName(v);
     else if constexpr (std::is_same_v<T, StereoMode>) j[name] = stereoModeName(v);
+    else if constexpr (std::is_same_v<T, Composite>) j[name] = compositeName(v);
     else if constexpr (std::is_same_v<T, ClipRegion>) j[name] = clipRegionJson(v);
     else if constexpr (std::is_array_v<T>) j[name] = std::vector<double>(std::begin(v), std::end(v));
     else j[name] = v;
@@ -110,10 +111,12 @@ Settings readSettings(const nlohmann::json& j, const std::string& where) {
         v[i] = static_cast<float>(a[i].get<double>());
       }
     } else {
+      if (std::is_same_v<T, Composite> && !r.has(name)) return;  // a state file from before MIP: over
       const std::string t = r.text(name);
       try {
         if constexpr (std::is_same_v<T, RenderMode>) v = parseRenderMode(t.c_str());
         else if constexpr (std::is_same_v<T, Schedule>) v = parseSchedule(t.c_str());
+        else if constexpr (std::is_same_v<T, Composite>) v = parseComposite(t.c_str());
         else v = parseStereoMode(t.c_str());
       } catch (const Error& e) {
         r.fail(name, e.what());

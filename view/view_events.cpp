@@ -72,6 +72,20 @@ struct LineReader {
       fail(std::string(what) + " must be a finite number within +-" + shortNumber(limit) + ", got '" + escapeForMessage(w) + "'");
     return v;
   }
+  // Strips "shift+", "ctrl+", "alt+" prefixes off `name`; their bits (ViewEvent::mods).
+  int modifiers(std::string& name) {
+    int mods = 0;
+    for (std::size_t plus; (plus = name.find('+')) != std::string::npos && plus + 1 < name.size();) {
+      std::string mod = name.substr(0, plus);
+      for (auto& ch : mod) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+      if (mod == "shift") mods |= 1;
+      else if (mod == "ctrl") mods |= 2;
+      else if (mod == "alt") mods |= 4;
+      else fail("unknown modifier '" + escapeForMessage(mod) + "' (shift, ctrl, alt)");
+      name = name.substr(plus + 1);
+    }
+    return mods;
+  }
   int button() {
     std::string w;
     if (!peekWord(w)) return 0;
@@ -148,27 +162,38 @@ ViewScript ViewScript::parse(std::istream& input, const std::string& source) {
         add(frame + 2 + 2 * i, ViewEvent::Kind::Up);
       }
     } else if (action == "drag") {
-      const int b = r.button();
+      // [MOD+...]BUTTON: the modifiers are held from the press to the release.
+      int mods = 0;
+      std::string w;
+      if (r.peekWord(w) && w.find('+') != std::string::npos) {
+        r.in >> w;
+        mods = r.modifiers(w);
+        if (w != "left" && w != "right" && w != "middle") r.fail("a drag's MOD+BUTTON needs a button (left, right, middle)");
+      }
+      const int b = mods ? (w == "left" ? 0 : w == "right" ? 1 : 2) : r.button();
       const ViewPos from = r.pos();
       ViewPos to = from;
       to.x = r.number(from.widget.empty() ? "the end X (pixels)" : "the end FX");
       to.y = r.number(from.widget.empty() ? "the end Y (pixels)" : "the end FY");
       int steps = 10;
-      std::string w;
       if (r.peekWord(w)) {
         const double s = r.number("STEPS");
         if (s < 1 || s > 10000 || s != static_cast<int>(s)) r.fail("STEPS must be an integer in [1, 10000]");
         steps = static_cast<int>(s);
       }
       add(frame, ViewEvent::Kind::Move).pos = from;
-      add(frame + 1, ViewEvent::Kind::Down).button = b;
+      ViewEvent& down = add(frame + 1, ViewEvent::Kind::Down);
+      down.button = b;
+      down.mods = mods;
       for (int i = 1; i <= steps; ++i) {
         ViewPos p = from;
         p.x = from.x + (to.x - from.x) * i / steps;
         p.y = from.y + (to.y - from.y) * i / steps;
         add(frame + 1 + i, ViewEvent::Kind::Move).pos = p;
       }
-      add(frame + 2 + steps, ViewEvent::Kind::Up).button = b;
+      ViewEvent& up = add(frame + 2 + steps, ViewEvent::Kind::Up);
+      up.button = b;
+      up.mods = mods;
     } else if (action == "wheel") {
       ViewEvent& e = add(frame, ViewEvent::Kind::Wheel);
       e.wheelY = r.number("DY");
@@ -178,16 +203,7 @@ ViewScript ViewScript::parse(std::istream& input, const std::string& source) {
         r.fail("wheel DY DX must lie within +-" + shortNumber(kMaxWheel));
     } else if (action == "key") {
       std::string name = r.word("a key name");
-      int mods = 0;
-      for (std::size_t plus; (plus = name.find('+')) != std::string::npos && plus + 1 < name.size();) {
-        std::string mod = name.substr(0, plus);
-        for (auto& ch : mod) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-        if (mod == "shift") mods |= 1;
-        else if (mod == "ctrl") mods |= 2;
-        else if (mod == "alt") mods |= 4;
-        else r.fail("unknown modifier '" + escapeForMessage(mod) + "' (shift, ctrl, alt)");
-        name = name.substr(plus + 1);
-      }
+      const int mods = r.modifiers(name);
       const int k = keyCode(name);
       if (k < 0) r.fail("unknown key '" + escapeForMessage(name) + "'");
       ViewEvent& down = add(frame, ViewEvent::Kind::KeyDown);

@@ -4,7 +4,7 @@
 // Format (docs/viewer.md, "Events file"): one action a line, '#' comments,
 //   FRAME move POS                       FRAME down|up [BUTTON]
 //   FRAME click [BUTTON] POS             FRAME dclick POS
-//   FRAME drag [BUTTON] POS TX TY [STEPS] FRAME wheel DY [DX]
+//   FRAME drag [[MOD+]BUTTON] POS TX TY [STEPS]   FRAME wheel DY [DX]
 //   FRAME key [MOD+]NAME                 FRAME type "TEXT"
 //   FRAME screenshot FILE                FRAME quit
 //   FRAME image FILE [SCALE]             (the rendered image alone, offscreen, SCALE x its size)
@@ -15,7 +15,8 @@
 // widget's rectangle as drawn in the frame before (e.g. @tracker.pad 0.5 0.5); widgets are
 // known from frame 2 on (ImGui lays some out in its first frame).
 // A drag ends at TX TY in the coordinates of its start (pixels, or fractions of the same
-// widget). BUTTON is left (default), right or middle. Compound actions span several frames: click
+// widget). BUTTON is left (default), right or middle; MOD+ (shift+, ctrl+, alt+) holds the
+// modifier from the press to the release. Compound actions span several frames: click
 // moves at FRAME, presses at FRAME+1, releases at FRAME+2.
 // A wait holds the script (every later frame number moves on by the frames it waited) until
 // the viewer reaches a state: `levels` the volume is opened and its levels built, `idle` the
@@ -41,7 +42,7 @@ struct ViewEvent {
   double wheelX = 0, wheelY = 0;
   int width = 0, height = 0;    // Resize
   int key = 0;                  // KeyDown, KeyUp: a GLFW key code
-  int mods = 0;                 // bit 0 shift, 1 ctrl, 2 alt (GLFW_MOD_*)
+  int mods = 0;                 // bit 0 shift, 1 ctrl, 2 alt (GLFW_MOD_*); KeyDown, KeyUp, a drag's Down and Up
   std::string text;             // Text: UTF-8 characters; Screenshot, Image, Drop: the file; Wait: the state
   double scale = 1;             // Image: times the render size
   int count = 0;                // Wait steady: the frames
