@@ -272,27 +272,38 @@ inline void lerp4(const float* a, const float* b, float f, float* out) {
   }
 }
 
+// The plain lattice of one ray, t = tIn + (n + 1/2) delta: the samples in [tLo, tHi] that the
+// clip region keeps, sample n at grid position b + n s (floats).
+struct PlainRay {
+  SampleSpan span;
+  float b[3], s[3];
+};
+inline PlainRay plainRay(const Frame& F, const glm::dvec3& o, double tLo, double tHi, double tIn) {
+  PlainRay r;
+  const double d = F.lat.delta;
+  const double anchor = tIn + 0.5 * d;
+  const double nLo = std::ceil((tLo - anchor) / d), nHi = std::floor((tHi - anchor) / d);
+  if (nHi < nLo) return r;
+  r.span = {static_cast<long>(nLo), static_cast<long>(nHi)};
+  if (F.clip) r.span = keptSamples(*F.clip, F.halfExtent, o, F.w, anchor, d, r.span);
+  const glm::dvec3 b = (o + anchor * F.w - F.origin) * F.invSpacing;
+  const glm::dvec3 s = d * F.dw;
+  for (int a = 0; a < 3; ++a) {
+    r.b[a] = static_cast<float>(b[a]);
+    r.s[a] = static_cast<float>(s[a]);
+  }
+  return r;
+}
+
 // Plain lattice: t = tIn + (n + 1/2) delta, trilinear everywhere.
 template <class T, bool Shade, bool Simd>
 void castPlain(const Frame& F, const glm::dvec3& o, double tLo, double tHi, double tIn, Accum& acc, Counts& cnt) {
   const T* v = static_cast<const T*>(F.codes);
-  const double d = F.lat.delta;
-  const double anchor = tIn + 0.5 * d;
-  const double nLo = std::ceil((tLo - anchor) / d), nHi = std::floor((tHi - anchor) / d);
-  if (nHi < nLo) return;
-  long n0 = static_cast<long>(nLo), n1 = static_cast<long>(nHi);
-  if (F.clip) {
-    const SampleSpan kept = keptSamples(*F.clip, F.halfExtent, o, F.w, anchor, d, {n0, n1});
-    if (kept.empty()) return;
-    n0 = kept.first;
-    n1 = kept.last;
-  }
-  const glm::dvec3 b = (o + anchor * F.w - F.origin) * F.invSpacing;
-  const glm::dvec3 s = d * F.dw;
-  const float bx = static_cast<float>(b.x), by = static_cast<float>(b.y), bz = static_cast<float>(b.z);
-  const float sx = static_cast<float>(s.x), sy = static_cast<float>(s.y), sz = static_cast<float>(s.z);
+  const PlainRay ray = plainRay(F, o, tLo, tHi, tIn);
+  if (ray.span.empty()) return;
+  const float bx = ray.b[0], by = ray.b[1], bz = ray.b[2], sx = ray.s[0], sy = ray.s[1], sz = ray.s[2];
   std::uint64_t taken = 0, needed = 0;
-  for (long n = n0; n <= n1; ++n) {
+  for (long n = ray.span.first; n <= ray.span.last; ++n) {
     const float fn = static_cast<float>(n);
     int i, j, k;
     float fx, fy, fz;
@@ -562,7 +573,6 @@ template <class T, bool Max>
 void castExtreme(const Frame& F, const glm::dvec3& o, double tLo, double tHi, double tIn, float& best, bool& found,
                  Counts& cnt) {
   const T* v = static_cast<const T*>(F.codes);
-  const double d = F.lat.delta;
   std::uint64_t taken = 0;
   auto consider = [&](float val) {
     ++taken;
@@ -573,22 +583,14 @@ void castExtreme(const Frame& F, const glm::dvec3& o, double tLo, double tHi, do
     found = true;
   };
   if (!F.lat.optimal) {
-    const double anchor = tIn + 0.5 * d;
-    const double nLo = std::ceil((tLo - anchor) / d), nHi = std::floor((tHi - anchor) / d);
-    if (nHi < nLo) return;
-    SampleSpan span{static_cast<long>(nLo), static_cast<long>(nHi)};
-    if (F.clip) span = keptSamples(*F.clip, F.halfExtent, o, F.w, anchor, d, span);
-    const glm::dvec3 b = (o + anchor * F.w - F.origin) * F.invSpacing;
-    const glm::dvec3 s = d * F.dw;
-    const float bx = static_cast<float>(b.x), by = static_cast<float>(b.y), bz = static_cast<float>(b.z);
-    const float sx = static_cast<float>(s.x), sy = static_cast<float>(s.y), sz = static_cast<float>(s.z);
-    for (long n = span.first; n <= span.last; ++n) {
+    const PlainRay ray = plainRay(F, o, tLo, tHi, tIn);
+    for (long n = ray.span.first; n <= ray.span.last; ++n) {
       const float fn = static_cast<float>(n);
       int i, j, k;
       float fx, fy, fz;
-      cellOf(bx + fn * sx, F.n[0], i, fx);
-      cellOf(by + fn * sy, F.n[1], j, fy);
-      cellOf(bz + fn * sz, F.n[2], k, fz);
+      cellOf(ray.b[0] + fn * ray.s[0], F.n[0], i, fx);
+      cellOf(ray.b[1] + fn * ray.s[1], F.n[1], j, fy);
+      cellOf(ray.b[2] + fn * ray.s[2], F.n[2], k, fz);
       if (F.dist && F.dist[blockOf(F, i, j, k)]) continue;
       const std::size_t base = i + F.vs[1] * j + F.vs[2] * k;
       const float s0 = bilinear(v, base, 1, F.vs[1], fx, fy);
@@ -596,6 +598,7 @@ void castExtreme(const Frame& F, const glm::dvec3& o, double tLo, double tHi, do
       consider(s0 + fz * (s1 - s0));
     }
   } else {
+    const double d = F.lat.delta;
     const int A = F.lat.axis, U = (A + 1) % 3, V = (A + 2) % 3;
     const long m = F.lat.perLayer, N = F.n[A];
     const glm::dvec3 p0 = (o - F.origin) * F.invSpacing;

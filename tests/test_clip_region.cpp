@@ -114,17 +114,8 @@ TEST(ClipRegion, BoxesMeetingAtAFacePartitionTheSamples) {
   }
 }
 
-struct Scene {
-  Volume vol;
-  TransferFunction tf;
-  std::shared_ptr<Grid> grid;
-};
-
-Scene makeScene(const std::string& name) {
-  Scene s{makeBuiltin(name), TransferFunction::fromSpec(name), nullptr};
-  s.grid = std::make_shared<Grid>(normalisedGrid(s.vol));
-  return s;
-}
+using Scene = test::BuiltinScene;
+Scene makeScene(const std::string& name) { return test::builtinScene(name); }
 
 // Front over back, premultiplied, background black.
 Image over(const Image& f, const Image& b) {

@@ -117,17 +117,8 @@ TEST(Mip, TheExtremesOfAKnownColumn) {
   EXPECT_EQ(none.alpha, 0.f);
 }
 
-struct Scene {
-  Volume vol;
-  TransferFunction tf;
-  std::shared_ptr<Grid> grid;
-};
-
-Scene makeScene(const std::string& name) {
-  Scene s{makeBuiltin(name), TransferFunction::fromSpec(name), nullptr};
-  s.grid = std::make_shared<Grid>(normalisedGrid(s.vol));
-  return s;
-}
+using Scene = test::BuiltinScene;
+Scene makeScene(const std::string& name) { return test::builtinScene(name); }
 
 // A MIP pixel is opaque where a sample counts and background where none does, so pixels whose
 // ray runs only a sliver (shorter than the step) through what counts (the box's or the clip

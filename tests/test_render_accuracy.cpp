@@ -12,17 +12,8 @@ using namespace tcvol;
 
 namespace {
 
-struct Scene {
-  Volume vol;
-  TransferFunction tf;
-  std::shared_ptr<Grid> grid;
-};
-
-Scene makeScene(const std::string& name) {
-  Scene s{makeBuiltin(name), TransferFunction::fromSpec(name), nullptr};
-  s.grid = std::make_shared<Grid>(normalisedGrid(s.vol));
-  return s;
-}
+using Scene = test::BuiltinScene;
+Scene makeScene(const std::string& name) { return test::builtinScene(name); }
 
 struct View {
   double az, el, roll;

@@ -6,13 +6,16 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <string>
 
 #include <gtest/gtest.h>
 
+#include "io/builtin_datasets.h"
 #include "renderer/grid.h"
 #include "renderer/image.h"
 #include "renderer/metrics.h"
+#include "renderer/transfer_function.h"
 
 namespace tcvol::test {
 
@@ -43,6 +46,18 @@ inline std::vector<float> gridValues(const Grid& g) {
   std::vector<float> v(g.voxelCount());
   for (std::size_t i = 0; i < v.size(); ++i) v[i] = g.value(i);
   return v;
+}
+
+// A built-in dataset with its preset TF and its normalised grid: the accuracy tests' scene.
+struct BuiltinScene {
+  Volume vol;
+  TransferFunction tf;
+  std::shared_ptr<Grid> grid;
+};
+inline BuiltinScene builtinScene(const std::string& name) {
+  BuiltinScene s{makeBuiltin(name), TransferFunction::fromSpec(name), nullptr};
+  s.grid = std::make_shared<Grid>(normalisedGrid(s.vol));
+  return s;
 }
 
 inline bool identical(const Image& a, const Image& b) { return a.width == b.width && a.height == b.height && a.rgba == b.rgba; }
