@@ -6,6 +6,7 @@ add_library(tcvol_app STATIC
   compare_command.cpp
   convert_command.cpp
   info_command.cpp
+  movie_command.cpp
   render_command.cpp
   view_command.cpp)
 tcvol_layer_headers(tcvol_app app)

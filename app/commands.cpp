@@ -12,7 +12,7 @@ int runMain(int argc, char** argv) {
   app.set_help_all_flag("--help-all", "help for every subcommand");
   std::vector<Command> commands;
   for (auto add : {addRenderCommand, addInfoCommand, addCompareCommand, addBenchCommand, addViewCommand,
-                   addBudgetBenchCommand, addConvertCommand})
+                   addBudgetBenchCommand, addConvertCommand, addMovieCommand})
     commands.push_back(add(app));
   try {
     app.parse(argc, argv);

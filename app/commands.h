@@ -28,5 +28,6 @@ Command addBenchCommand(CLI::App& app);
 Command addViewCommand(CLI::App& app);
 Command addBudgetBenchCommand(CLI::App& app);  // app/budget_bench_command.cpp
 Command addConvertCommand(CLI::App& app);      // app/convert_command.cpp
+Command addMovieCommand(CLI::App& app);        // app/movie_command.cpp
 
 }  // namespace tcvol

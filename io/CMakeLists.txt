@@ -35,6 +35,7 @@ add_library(tcvol_io STATIC
   settings_json.cpp
   teem_util.cpp
   tiff_format.cpp
+  video_writer.cpp
   volume_info.cpp
   volume_io.cpp
   volume_writers.cpp
@@ -47,3 +48,16 @@ target_link_libraries(tcvol_io PUBLIC tcvol_renderer nlohmann_json::nlohmann_jso
   PRIVATE ${TEEM_LIBRARY} ${NIFTIIO_LIBRARY} ${ZNZ_LIBRARY} ZLIB::ZLIB
           ${GDCM_MSFF_LIBRARY} ${GDCM_DSED_LIBRARY} ${GDCM_COMMON_LIBRARY} TIFF::TIFF
           VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOImage VTK::IOXML VTK::metaio)
+# MP4 movies (io/video_writer.h) through ffmpeg's libraries, when they are installed
+# (scripts/install-deps.sh installs them; libvtk9-dev depends on them anyway).
+option(TCVOL_WITH_FFMPEG "Write MP4 movies with libavcodec/libavformat/libswscale when found" ON)
+if(TCVOL_WITH_FFMPEG)
+  pkg_check_modules(FFMPEG IMPORTED_TARGET libavcodec libavformat libswscale libavutil)
+endif()
+if(FFMPEG_FOUND)
+  target_compile_definitions(tcvol_io PUBLIC TCVOL_HAVE_FFMPEG=1)
+  target_link_libraries(tcvol_io PRIVATE PkgConfig::FFMPEG)
+  message(STATUS "tcvol: MP4 movies through ffmpeg's libraries")
+else()
+  message(STATUS "tcvol: no ffmpeg libraries: movies are PNG folders only")
+endif()

@@ -10,6 +10,7 @@ PACKAGES=(
   libteem-dev libnifti2-dev zlib1g-dev
   libgdcm-dev libtiff-dev libvtk9-dev
   libstb-dev libcli11-dev nlohmann-json3-dev
+  libavcodec-dev libavformat-dev libswscale-dev libavutil-dev
   mricron-data libvolpack1-dev
   xvfb xauth python3 time
   clang libclang-rt-14-dev libomp-dev

@@ -13,6 +13,7 @@ add_executable(tcvol_tests
   test_compact_storage.cpp
   test_cost_model.cpp
   test_empty_distance.cpp
+  test_file_listing.cpp
   test_formats.cpp
   test_frame_renderer.cpp
   test_frame_stats.cpp
@@ -21,8 +22,10 @@ add_executable(tcvol_tests
   test_hostile_readers.cpp
   test_lod_hierarchy.cpp
   test_lod_renderer.cpp
+  test_movie.cpp
   test_needed_samples.cpp
   test_sample_floor.cpp
+  test_open_progress.cpp
   test_orbit.cpp
   test_orientation.cpp
   test_parallel_guard.cpp
@@ -32,6 +35,7 @@ add_executable(tcvol_tests
   test_quality_front.cpp
   test_quantile.cpp
   test_readers.cpp
+  test_recent_files.cpp
   test_reference_cache.cpp
   test_render_accuracy.cpp
   test_render_worker.cpp
@@ -66,7 +70,10 @@ if(TARGET tcvol_volpack)
   target_compile_definitions(tcvol_tests PRIVATE TCVOL_HAVE_VOLPACK=1)
 endif()
 include(GoogleTest)
-gtest_discover_tests(tcvol_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+# The viewer keeps its recent files under XDG_STATE_HOME (view/recent_files.h): the tests'
+# go to the test output folder, never the user's.
+gtest_discover_tests(tcvol_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300
+                     ENVIRONMENT XDG_STATE_HOME=${CMAKE_BINARY_DIR}/test-output/xdg-state)
 # CLI-level tests (exit codes, no output file on failure) live in tests/cli_tests.cmake.
 include(${CMAKE_CURRENT_SOURCE_DIR}/cli_tests.cmake OPTIONAL)
 # The viewer's screenshot tests run `tcvol view --headless`; the window test needs xvfb-run.

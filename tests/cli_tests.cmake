@@ -14,3 +14,4 @@ add_test(NAME cli.lod_budget
 add_test(NAME cli.formats
          COMMAND ${CMAKE_COMMAND} -DTCVOL=$<TARGET_FILE:tcvol> -DWORK=${CMAKE_BINARY_DIR}/test-output/cli-formats
                  -DVIEW=$<TARGET_EXISTS:tcvol_ui> -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_formats.cmake)
+set_tests_properties(cli.formats PROPERTIES ENVIRONMENT XDG_STATE_HOME=${CMAKE_BINARY_DIR}/test-output/xdg-state)

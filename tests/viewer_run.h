@@ -36,14 +36,17 @@ inline std::string readText(const std::filesystem::path& p) {
 
 // Runs the viewer headless with `events` (may be empty) and extra arguments, in the test
 // output folder (screenshots the viewer names itself land there).
+// `env`: variables set for the run (by default the viewer's state folder, where it keeps its
+// recent files, is one in the test output folder, never the user's).
 inline ViewRun runView(const std::string& name, const std::string& events, const std::string& extra = "",
-                       const std::string& size = kViewSize) {
+                       const std::string& size = kViewSize, const std::string& env = "") {
   namespace fs = std::filesystem;
   const fs::path dir = outputDir();
   const fs::path png = dir / (name + ".png"), state = dir / (name + ".json"), log = dir / (name + ".log");
   fs::remove(png);
   fs::remove(state);
-  std::string cmd = "cd '" + dir.string() + "' && '" + std::string(TCVOL_BINARY) + "' view --headless --size " + size +
+  const std::string vars = env.empty() ? "XDG_STATE_HOME='" + (dir / "xdg-state").string() + "' " : env;
+  std::string cmd = "cd '" + dir.string() + "' && " + vars + "'" + std::string(TCVOL_BINARY) + "' view --headless --size " + size +
                     " --screenshot '" + png.string() + "' --state '" + state.string() + "' " + extra;
   if (!events.empty()) {
     const fs::path ev = dir / (name + ".events");

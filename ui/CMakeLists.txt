@@ -29,6 +29,7 @@ endif()
 add_library(tcvol_ui STATIC
   budget_panel.cpp
   data_panel.cpp
+  file_browser.cpp
   gl.cpp
   help_panel.cpp
   offscreen_context.cpp

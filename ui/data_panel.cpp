@@ -1,5 +1,8 @@
 #include "ui/data_panel.h"
 
+#include <cstdio>
+#include <filesystem>
+
 #include <imgui.h>
 
 #include "io/format_registry.h"
@@ -7,9 +10,11 @@
 
 namespace tcvol::ui {
 
-bool DrawDataPanel(DataPanelState& st, const SceneInfo& scene, bool opening, std::string& open) {
+bool DrawDataPanel(DataPanelState& st, const SceneInfo& scene, bool opening, const std::vector<std::string>& recent,
+                   DataPanelActions& act) {
   bool request = false;
-  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - 50);
+  std::string& open = act.open;
+  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - 95);
   if (ImGui::InputTextWithHint("##path", "file, folder, FOLDER#N or builtin:NAME", st.path, sizeof st.path,
                                ImGuiInputTextFlags_EnterReturnsTrue))
     request = true;
@@ -18,7 +23,17 @@ bool DrawDataPanel(DataPanelState& st, const SceneInfo& scene, bool opening, std
   ImGui::SameLine();
   if (ImGui::Button("open")) request = true;
   noteItem("data.open");
+  ImGui::SameLine();
+  if (ImGui::Button("...")) openFileBrowser(st.browser, st.path);
+  noteItem("data.browse");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("browse for a file or a folder");
   if (request) open = st.path;
+  std::string picked;
+  if (DrawFileBrowser(st.browser, picked)) {
+    std::snprintf(st.path, sizeof st.path, "%s", picked.c_str());
+    open = picked;
+    request = true;
+  }
   for (const char* name : {"efield", "marschner-lobb", "spheres"}) {
     if (name[0] != 'e') ImGui::SameLine();
     const std::string label = name;
@@ -28,16 +43,49 @@ bool DrawDataPanel(DataPanelState& st, const SceneInfo& scene, bool opening, std
     }
     noteItem(("data.builtin." + label).c_str());
   }
+  if (!recent.empty()) {
+    ImGui::TextDisabled("recent");
+    for (std::size_t i = 0; i < recent.size(); ++i) {
+      const std::string name = std::filesystem::path(recent[i]).filename().string();
+      ImGui::PushID(static_cast<int>(i));
+      if (ImGui::Selectable(name.empty() ? recent[i].c_str() : name.c_str(), recent[i] == scene.spec)) {
+        open = recent[i];
+        std::snprintf(st.path, sizeof st.path, "%s", recent[i].c_str());
+        request = true;
+      }
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", recent[i].c_str());
+      noteItem(("data.recent." + std::to_string(i)).c_str());
+      ImGui::PopID();
+    }
+  }
   ImGui::Separator();
   ImGui::TextWrapped("%s", scene.spec.c_str());
   noteItem("data.current");
   ImGui::Text("%dx%dx%d voxels, TF %s", scene.nx, scene.ny, scene.nz, scene.defaultTfName.c_str());
   ImGui::Text("%d levels of detail", scene.levels);
-  if (!scene.openStage.empty()) {  // loading, building the levels, calibrating: on the render thread
-    ImGui::ProgressBar(static_cast<float>(scene.openProgress), ImVec2(-1, 0), scene.openStage.c_str());
+  if (!scene.openStage.empty() || opening) {  // reading, preparing: on the render thread
+    const float w = ImGui::GetContentRegionAvail().x - 70;
+    if (scene.openProgress >= 0 && !scene.openStage.empty()) {
+      ImGui::ProgressBar(static_cast<float>(scene.openProgress), ImVec2(w, 0), scene.openStage.c_str());
+    } else {  // a phase that reports no fraction: said in words, no bar that pretends
+      ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + w);
+      ImGui::TextWrapped("%s ...", scene.openStage.empty() ? "opening" : scene.openStage.c_str());
+      ImGui::PopTextWrapPos();
+    }
     noteItem("data.progress");
-  } else if (opening) {
-    ImGui::TextDisabled("opening...");
+    ImGui::SameLine();
+    if (ImGui::Button("cancel##open")) act.cancel = true;
+    noteItem("data.cancel");
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("keep the volume shown; a file being read is read to its end, then dropped");
+  } else if (!scene.prepared && scene.readyLevels < scene.levels) {
+    char line[64];
+    std::snprintf(line, sizeof line, "levels ready %d / %d", scene.readyLevels, scene.levels);
+    ImGui::ProgressBar(static_cast<float>(scene.readyLevels) / scene.levels, ImVec2(-1, 0), line);
+    noteItem("data.levels");
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("the coarser levels of detail and their TF structures, built in the background;\n"
+                        "the view works meanwhile with the levels ready");
   }
   if (!scene.error.empty()) {
     ImGui::PushTextWrapPos(0);

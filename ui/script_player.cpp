@@ -54,6 +54,7 @@ ScriptPlayer::Actions ScriptPlayer::apply(ImGuiIO& io, int frame, const WidgetRe
       case ViewEvent::Kind::Screenshot: act.screenshots.push_back(e.text); break;
       case ViewEvent::Kind::Image: act.images.emplace_back(e.text, e.scale); break;
       case ViewEvent::Kind::Drop: act.drops.push_back(e.text); break;
+      case ViewEvent::Kind::Movie: act.movies.push_back(e); break;
       case ViewEvent::Kind::Quit: act.quit = true; break;
       case ViewEvent::Kind::Resize:
         act.width = e.width;

@@ -22,6 +22,7 @@ class ScriptPlayer {
     std::vector<std::string> screenshots;
     std::vector<std::pair<std::string, double>> images;  // the rendered image alone: file, scale
     std::vector<std::string> drops;                       // files dropped on the window
+    std::vector<ViewEvent> movies;                        // movie PATH OUT SCALE
     bool quit = false;
     int width = 0, height = 0;  // a resize asked for (0: none)
   };

@@ -1,5 +1,7 @@
 #include "ui/view_panel.h"
 
+#include <cstdio>
+
 #include <imgui.h>
 
 #include "ui/widget_rects.h"
@@ -63,6 +65,31 @@ bool DrawViewPanel(ViewPanelState& st, Settings& s, double& renderScale, const P
   noteItem("view.play");
   ImGui::SameLine();
   ImGui::Checkbox("loop", &st.loop);
+  // A movie of the path named above, rendered on the render thread frame by frame.
+  if (path.movieRunning) {
+    char line[64];
+    std::snprintf(line, sizeof line, "movie: frame %d / %d", path.movieDone, path.movieTotal);
+    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - 70);
+    ImGui::ProgressBar(path.movieTotal > 0 ? static_cast<float>(path.movieDone) / path.movieTotal : 0.f, ImVec2(ImGui::GetContentRegionAvail().x - 70, 0), line);
+    noteItem("view.movieprogress");
+    ImGui::SameLine();
+    if (ImGui::Button("cancel##movie")) act.cancelMovie = true;
+    noteItem("view.moviecancel");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("stop after the frame being rendered; nothing of the movie is kept");
+  } else {
+    if (ImGui::Button("movie")) act.movie = true;
+    noteItem("view.movie");
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("every frame of the path file above at full quality, at the screenshot size (1x 2x 4x),\n"
+                        "to a new folder tcvol-movie-NNN of frame-NNNNN.png%s; the view stays usable, its image waits",
+                        path.mp4 ? " (or tcvol-movie-NNN.mp4 with MP4)" : "");
+    if (path.mp4) {
+      ImGui::SameLine();
+      ImGui::Checkbox("MP4", &st.movieMp4);
+      noteItem("view.moviemp4");
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("an MP4 file (H.264) instead of a folder of PNG images");
+    }
+  }
   if (path.recording) ImGui::Text("recording: %zu frames", path.recorded);
   else if (path.playing) ImGui::Text("playing %zu / %zu", path.playFrame, path.playLength);
   else if (path.recorded) ImGui::Text("%zu frames recorded", path.recorded);

@@ -95,6 +95,7 @@ struct Session {
         script.apply(ImGui::GetIO(), f, app.rects(), [this](const ViewEvent& e) { return app.reached(e.text, e.count); });
     if (act.quit) app.requestQuit();
     for (auto& [file, scale] : act.images) app.requestImage(file, scale);
+    for (auto& m : act.movies) app.requestMovie(m.cameraPath, m.text, m.scale);
     app.dropFiles(act.drops);
     if (act.width > 0) resize(act.width, act.height);
     return act.screenshots;

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/settings_json.h"
+#include "io/video_writer.h"
 #include "renderer/atomic_file.h"
 #include "view/scene.h"
 #include "view/session_state.h"
@@ -57,6 +58,17 @@ ViewerApp::ViewerApp(const ViewOptions& opt) : opt_(opt), settings_(opt.settings
   }
   recording_ = !opt.record.empty();
   showOverlays_ = opt.overlays;
+  recent_ = RecentFiles(RecentFiles::defaultFile());
+  std::string warning = recent_.load();  // a broken list is ignored, never an error
+  if (warning.empty()) {
+    recent_.add(scene_.spec);
+    warning = recent_.save();
+  }
+  if (!warning.empty()) {
+    std::fprintf(stderr, "tcvol: %s\n", warning.c_str());
+    message_ = warning;
+  }
+  cancelVersion_ = scene_.cancelVersion;
 }
 
 std::string ViewerApp::takeScreenshotRequest() {
@@ -85,6 +97,17 @@ void ViewerApp::pollWorker() {
     undo_ = UndoHistory();  // the edits were of the old volume
     axes_ = patientAxes(scene_.placement);  // the new volume opens in its own front view
     resetView();
+    recent_.add(scene_.spec);
+    if (const std::string w = recent_.save(); !w.empty()) message_ = w;
+  }
+  if (scene_.cancelVersion != cancelVersion_) {  // an open cancelled: the volume shown stayed
+    cancelVersion_ = scene_.cancelVersion;
+    message_ = scene_.cancelMessage;
+    opening_ = false;
+  }
+  if (movie_ && movie_->finished) {
+    message_ = movie_->message();
+    movie_.reset();
   }
   if (scene_.stillVersion != stillVersion_) {
     stillVersion_ = scene_.stillVersion;
@@ -120,13 +143,18 @@ void ViewerApp::drawPanels(float width, float height) {
           if (DrawTfEditor(tfEditor_, tf_, scene_.histogram)) ++tfVersion_;
           break;
         case 3: {
-          std::string open;
-          if (DrawDataPanel(dataPanel_, scene_, opening_, open)) openVolume(open);
+          DataPanelActions act;
+          if (DrawDataPanel(dataPanel_, scene_, opening_, recent_.entries(), act)) openVolume(act.open);
+          if (act.cancel) worker_->cancelOpen(volumeVersion_);
           break;
         }
         case 4: {
           ViewPanelActions act;
           PathStatus ps{recording_, isPlaying_, recorded_.frames.size(), playFrame_, playing_.frames.size()};
+          ps.movieRunning = movie_ != nullptr;
+          ps.movieDone = movie_ ? movie_->done.load() : 0;
+          ps.movieTotal = movie_ ? movie_->total.load() : 0;
+          ps.mp4 = videoSupported();
           DrawViewPanel(viewPanel_, settings_, renderScale_, ps, act);
           if (act.reset) resetView();
           if (act.screenshot) {
@@ -155,6 +183,8 @@ void ViewerApp::drawPanels(float width, float height) {
             }
           }
           if (act.stopPlay) isPlaying_ = false;
+          if (act.movie) requestMovie(viewPanel_.pathFile, nextMovieName(viewPanel_.movieMp4), viewPanel_.imageScale);
+          if (act.cancelMovie && movie_) movie_->cancel = true;
           break;
         }
         case 5: DrawHelpPanel(); break;
@@ -359,6 +389,7 @@ void ViewerApp::frame(int w, int h, bool sync) {
     imageRequests_.clear();
     if (sync && !worker_->waitSettled(60)) message_ = "render still running after 60 s";
   }
+  sendMovies(sync);
   if (sync) pollWorker();  // a volume opened during this frame's render shows its error now
   showFrame();
   ++frameCount_;
@@ -389,8 +420,9 @@ void ViewerApp::frame(int w, int h, bool sync) {
     y -= ImGui::GetTextLineHeightWithSpacing();
   };
   if (!scene_.openStage.empty()) {
-    char line[128];
-    std::snprintf(line, sizeof line, "opening: %s %.0f%%", scene_.openStage.c_str(), 100 * scene_.openProgress);
+    char line[160];
+    if (scene_.openProgress >= 0) std::snprintf(line, sizeof line, "opening: %s %.0f%%", scene_.openStage.c_str(), 100 * scene_.openProgress);
+    else std::snprintf(line, sizeof line, "opening: %s ...", scene_.openStage.c_str());
     status(line, IM_COL32(200, 200, 120, 255), "progress");
   }
   if (!scene_.error.empty()) status("error: " + scene_.error, IM_COL32(255, 100, 100, 255), "error");
@@ -417,6 +449,52 @@ std::string ViewerApp::nextScreenshotName() {
     name = buf;
   } while (fs::exists(name) && screenshotCounter_ < 999);
   return name;
+}
+
+std::string ViewerApp::nextMovieName(bool mp4) {
+  namespace fs = std::filesystem;
+  for (int i = 1; i < 1000; ++i) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "tcvol-movie-%03d%s", i, mp4 ? ".mp4" : "");
+    if (!fs::exists(fs::symlink_status(buf))) return buf;
+  }
+  return "tcvol-movie-999";  // taken too: the movie says so (never overwritten)
+}
+
+void ViewerApp::requestMovie(const std::string& pathFile, const std::string& out, double scale) {
+  movieRequests_.push_back({pathFile, out, scale});
+}
+
+// The movies asked for this frame, each as the render worker's still request (frames of
+// the path at the view's settings, scaled like a screenshot: view/render_worker.h).
+void ViewerApp::sendMovies(bool sync) {
+  if (movieRequests_.empty() || !lastSent_) return;
+  std::vector<MovieAsk> asks;
+  std::swap(asks, movieRequests_);
+  for (const MovieAsk& a : asks) {
+    if (movie_) {
+      message_ = "a movie is being written; cancel it first";
+      continue;
+    }
+    try {
+      checkMovieOutput(a.out);
+      const CameraPath path = CameraPath::load(a.pathFile);
+      StillRequest r;
+      const Settings view = scaleStill(lastSent_->settings, a.scale);
+      r.movieFrames = movieFrames(path, view, static_cast<double>(view.width) / lastSent_->settings.width);
+      r.tf = lastSent_->tf;
+      r.path = a.out;
+      r.movie = std::make_shared<MovieProgress>();
+      r.movie->total = static_cast<int>(r.movieFrames.size());
+      movie_ = r.movie;
+      message_ = "writing the movie " + a.out;
+      worker_->requestStill(std::move(r));
+    } catch (const std::exception& e) {
+      message_ = e.what();
+    }
+  }
+  // A movie takes as long as its frames: synchronous runs wait for it (up to 10 minutes).
+  if (sync && movie_ && !worker_->waitSettled(600)) message_ = "movie still running after 600 s";
 }
 
 bool ViewerApp::reached(const std::string& state, int frames) const {
@@ -485,6 +563,9 @@ std::string ViewerApp::stateText(int frames) const {
   for (auto& p : tf_.points()) j["tf"].push_back({p.v, p.r, p.g, p.b, p.a});
   j["time_critical"] = budgetPanel_.timeCritical;
   j["levels"] = scene_.levels;
+  j["ready_levels"] = scene_.readyLevels;
+  j["open_phases"] = scene_.openPhases;  // of the last open, in order
+  j["recent_files"] = recent_.entries();
   j["idle"] = scene_.idle;
   j["shown_frame"] = frame_.seq;
   j["shown_job"] = frame_.jobId;

@@ -10,7 +10,9 @@
 #include <nlohmann/json.hpp>
 
 #include "io/camera_path.h"
+#include "view/movie.h"
 #include "view/orientation.h"
+#include "view/recent_files.h"
 #include "view/undo_history.h"
 #include "view/tracker.h"
 #include "view/view_options.h"
@@ -41,6 +43,10 @@ class ViewerApp {
   // The rendered image alone at `scale` times the render size, offscreen at full quality
   // (view/render_worker.h StillRequest), written to `path` once this frame's job is sent.
   void requestImage(const std::string& path, double scale) { imageRequests_.emplace_back(path, scale); }
+  // A movie of the camera path file `pathFile` (view/movie.h): every frame at full quality at
+  // `scale` times the render size, to `out` (a new folder, or FILE.mp4), rendered on the
+  // render thread once this frame's job is sent; the View panel shows its progress.
+  void requestMovie(const std::string& pathFile, const std::string& out, double scale);
   // Files dropped on the window (or by the events file's `drop`): the first is opened like
   // the data panel's open (the old volume stays if it fails).
   void dropFiles(const std::vector<std::string>& paths);
@@ -54,7 +60,8 @@ class ViewerApp {
   }
   // Nothing is moving, refining, opening or playing: the window may wait for events.
   bool still() const {
-    return scene_.idle && scene_.openStage.empty() && !isPlaying_ && imageRequests_.empty() && viewInput_.dragButton < 0;
+    return scene_.idle && scene_.openStage.empty() && !isPlaying_ && imageRequests_.empty() && viewInput_.dragButton < 0 &&
+           !movie_;
   }
   // Whether the viewer is in a state an events file waits for (view/view_events.h):
   // "levels", "idle" or "steady" with `frames` (the last `frames` frames shown rendered at
@@ -79,6 +86,8 @@ class ViewerApp {
   void resetView();
   CameraParams frontCamera() const;
   std::string nextScreenshotName();
+  std::string nextMovieName(bool mp4);  // tcvol-movie-NNN[.mp4], the first not taken
+  void sendMovies(bool sync);
   void updatePath();
   // held: a control is held with the mouse (it counts as interaction once it changed the image).
   void submit(bool sync, bool held);
@@ -127,11 +136,19 @@ class ViewerApp {
 
   std::string message_, screenshotRequest_;
   std::vector<std::pair<std::string, double>> imageRequests_;
+  struct MovieAsk {
+    std::string pathFile, out;
+    double scale = 1;
+  };
+  std::vector<MovieAsk> movieRequests_;
+  std::shared_ptr<MovieProgress> movie_;  // the movie being rendered (null: none)
   std::vector<int> keyPresses_;
   UndoHistory undo_;
   bool keyQueue_ = false;
   float uiScale_ = 1;
   std::uint64_t stillVersion_ = 0;
+  std::uint64_t cancelVersion_ = 0;
+  RecentFiles recent_;  // the files opened last (the data panel), kept between sessions
   int screenshotCounter_ = 0;
   bool quit_ = false;
 };

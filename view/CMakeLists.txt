@@ -2,9 +2,12 @@
 # the histogram and the render worker (a thread driving a LodSession). Unit-tested directly.
 find_package(Threads REQUIRED)
 add_library(tcvol_view STATIC
+  file_listing.cpp
   histogram.cpp
+  movie.cpp
   options.cpp
   orientation.cpp
+  recent_files.cpp
   render_worker.cpp
   scene.cpp
   session_state.cpp

@@ -6,6 +6,7 @@
 
 #include "view/view_options.h"  // kViewerBudgetMs
 #include "view/histogram.h"
+#include "view/movie.h"
 #include "lod/lod_frames.h"
 #include "renderer/clock.h"
 #include "renderer/image.h"
@@ -185,6 +186,7 @@ void RenderWorker::run() {
       std::lock_guard lock(m_);
       preparing_ = session_ && session_->background() && !session_->prepared();
       scene_.prepared = session_ && !preparing_;
+      scene_.readyLevels = session_ ? session_->readyLevels() : 0;
     }
     if (fresh) {
       std::lock_guard lock(m_);
@@ -203,19 +205,22 @@ void RenderWorker::renderStill(const StillRequest& r) {
       tf_ = *r.tf;
       lastImage_.reset();  // the shown image is of the old TF: render anew for the next job
     }
-    Settings s = r.settings;
-    if (s.mode == RenderMode::Reference) s.mode = RenderMode::Fast;
-    const std::vector<Settings> views = eyeViews(s);
     LodFrames frames(*session_);
-    Image eyes[2];
-    for (std::size_t e = 0; e < views.size(); ++e) frames.render(views[e], eyes[e]);
-    const Image img = views.size() != 2 ? std::move(eyes[0])
-                      : s.stereo == StereoMode::Anaglyph ? anaglyph(eyes[0], eyes[1])
-                                                          : sideBySide(eyes[0], eyes[1]);
-    writeImageAtomically(img, r.path, false);
-    msg = "saved " + r.path + " (" + std::to_string(img.width) + "x" + std::to_string(img.height) + ")";
+    auto render = [&](Settings s, Image& img) {
+      if (s.mode == RenderMode::Reference) s.mode = RenderMode::Fast;
+      renderComposed(frames, s, img);  // view/movie.h
+    };
+    if (r.movie) {
+      msg = writeMovie(r.movieFrames, render, r.path, kMovieFps, r.movie.get());
+    } else {
+      Image img;
+      render(r.settings, img);
+      writeImageAtomically(img, r.path, false);
+      msg = "saved " + r.path + " (" + std::to_string(img.width) + "x" + std::to_string(img.height) + ")";
+    }
   } catch (const std::exception& e) {
-    msg = std::string("image not saved: ") + e.what();
+    msg = (r.movie ? std::string("movie not written: ") : std::string("image not saved: ")) + e.what();
+    if (r.movie) r.movie->finish(msg);
   }
   std::lock_guard lock(m_);
   scene_.stillMessage = msg;
@@ -232,6 +237,8 @@ void RenderWorker::setStage(const std::string& stage, double fraction) {
   std::lock_guard lock(m_);
   scene_.openStage = stage;
   scene_.openProgress = fraction;
+  const std::string phase = stage.substr(0, stage.find(' '));  // "reading FILE" -> "reading"
+  if (!phase.empty() && (scene_.openPhases.empty() || scene_.openPhases.back() != phase)) scene_.openPhases.push_back(phase);
 }
 
 std::unique_ptr<LodSession> RenderWorker::buildSession(const Volume& vol, const TransferFunction& tf, const Settings& base) {
@@ -240,7 +247,7 @@ std::unique_ptr<LodSession> RenderWorker::buildSession(const Volume& vol, const 
   Settings cal = eyeViews(base)[0];
   cal.camera = base.camera;
   if (cal.budgetMs <= 0) cal.budgetMs = kViewerBudgetMs;
-  setStage("preparing level 0", 0);
+  setStage("preparing the grid and level 0's TF structures", -1);  // one step, no fraction inside it
   // Prepared in the background (lod/lod_session.h): the first frame comes once level 0's TF
   // structures exist; each level finished later wakes this thread (frames never wait for one).
   auto wake = [this] {
@@ -258,15 +265,35 @@ std::unique_ptr<LodSession> RenderWorker::buildSession(const Volume& vol, const 
   return session;
 }
 
-void RenderWorker::openVolume(const std::string& spec, const Settings& base) {
+void RenderWorker::cancelOpen(std::uint64_t version) {
+  std::lock_guard lock(m_);
+  cancelUpTo_ = std::max(cancelUpTo_, version);
+}
+
+bool RenderWorker::openCancelled(std::uint64_t version, const std::string& spec) {
+  std::lock_guard lock(m_);
+  if (cancelUpTo_ < version) return false;
+  scene_.cancelMessage = "opening " + spec + " cancelled; the volume shown stays";
+  ++scene_.cancelVersion;
+  return true;
+}
+
+void RenderWorker::openVolume(const std::string& spec, const Settings& base, std::uint64_t version) {
   SceneOptions opt = options_;
   opt.volume = spec;
   opt.tf.clear();  // the new volume's own preset
   opt.window.clear();
+  {
+    std::lock_guard lock(m_);
+    scene_.openPhases.clear();
+  }
   try {
-    setStage("loading " + spec, 0);
+    if (openCancelled(version, spec)) return setStage("", 0);
+    setStage("reading " + spec, -1);  // the readers report no progress
     Scene scene = loadScene(opt);
+    if (openCancelled(version, spec)) return setStage("", 0);  // read to its end, then dropped
     auto session = buildSession(scene.volume, scene.tf, base);  // the old one stays if this throws
+    if (openCancelled(version, spec)) return setStage("", 0);
     session_ = std::move(session);
     tf_ = scene.tf;
     std::lock_guard lock(m_);
@@ -300,7 +327,7 @@ bool RenderWorker::prepare(const RenderJob& job, const Settings& s) {
   if (job.volumeVersion > volumeVersion_) {
     volumeVersion_ = job.volumeVersion;
     const std::uint64_t before = scene().version;
-    openVolume(job.volumeSpec, s);
+    openVolume(job.volumeSpec, s, job.volumeVersion);
     // The new volume shows with its preset until the UI sends a newer TF.
     if (scene().version != before) {
       tfVersion_ = job.tfVersion;

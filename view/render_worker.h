@@ -30,6 +30,10 @@
 #include "renderer/settings.h"
 #include "renderer/transfer_function.h"
 
+namespace tcvol {
+struct MovieProgress;
+}
+
 namespace tcvol::ui {
 
 struct RenderJob {
@@ -64,6 +68,10 @@ struct StillRequest {
   Settings settings;  // the view (stereo included) at the size wanted: scaleStill() of the shown one
   std::shared_ptr<const TransferFunction> tf;  // what the UI shows (the worker's own if null)
   std::string path;
+  // A movie instead of one image (view/movie.h): these frames to `path` (a new folder or an
+  // MP4), the progress shared with the UI, which may cancel it between frames.
+  std::vector<Settings> movieFrames;
+  std::shared_ptr<MovieProgress> movie;
 };
 // The view's settings at `scale` times its size: the same picture (zoom is relative to the
 // image size; pan is in pixels, so it scales too).
@@ -84,9 +92,18 @@ struct SceneInfo {
   std::string defaultTfName;
   std::uint64_t errorVersion = 0;  // bumped with each failed open or render
   std::string error;
-  // Opening: the stage ("" when nothing is being opened) and the fraction of the level build.
+  // Opening, in phases (docs/viewer.md, "Data"): the stage ("" when nothing is being opened)
+  // and its fraction; -1 where the phase reports none (reading a file: the readers do not
+  // say how far they are). openPhases: the phases of the last open so far, in order
+  // ("reading", "preparing"); the levels are built after it, in the background:
+  // readyLevels of levels are ready for the current TF.
   std::string openStage;
   double openProgress = 0;
+  std::vector<std::string> openPhases;
+  int readyLevels = 0;
+  // Bumped with each open cancelled (cancelOpen): the volume shown stayed; the message says so.
+  std::uint64_t cancelVersion = 0;
+  std::string cancelMessage;
   bool idle = false;  // the full-quality image (or the fixed level) is shown: nothing to do
   // The session's background preparation is done: every level and its TF structures are
   // ready and the calibration adopted (lod/lod_session.h prepared()).
@@ -113,6 +130,10 @@ class RenderWorker {
 
   void submit(RenderJob job);  // replaces a job not yet started
   void requestStill(StillRequest r);  // rendered between jobs, in order
+  // Cancels the open of every volumeVersion up to `version` (RenderJob), sent or not: the
+  // worker checks between phases (a file being read is read to its end, then dropped) and
+  // keeps the volume, session and image it had.
+  void cancelOpen(std::uint64_t version);
   // Moves out the newest finished frame if it is newer than `out`.
   bool takeFrame(RenderedFrame& out);
   SceneInfo scene() const;
@@ -128,7 +149,8 @@ class RenderWorker {
   // Returns whether another step would render more without a new job.
   bool process(const RenderJob& job, bool fresh);
   bool prepare(const RenderJob& job, const Settings& s);
-  void openVolume(const std::string& spec, const Settings& base);
+  void openVolume(const std::string& spec, const Settings& base, std::uint64_t version);
+  bool openCancelled(std::uint64_t version, const std::string& spec);  // and says so
   std::unique_ptr<LodSession> buildSession(const Volume& vol, const TransferFunction& tf, const Settings& base);
   bool renderTimeCritical(const RenderJob& job, const Settings& s, bool moving);
   void renderFixedLevel(const RenderJob& job, const Settings& s, bool changed);
@@ -170,6 +192,7 @@ class RenderWorker {
   bool preparing_ = false;  // ... and has more to do
   SceneInfo scene_;
   bool quit_ = false;
+  std::uint64_t cancelUpTo_ = 0;  // cancelOpen
   std::thread thread_;
 };
 

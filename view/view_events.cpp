@@ -215,6 +215,18 @@ ViewScript ViewScript::parse(std::istream& input, const std::string& source) {
         e.scale = r.number("SCALE");
         if (!(e.scale >= 0.05 && e.scale <= 16)) r.fail("image SCALE must lie in [0.05, 16]");
       }
+    } else if (action == "movie") {
+      std::string path, out;
+      if (!(r.in >> std::quoted(path)) || path.empty()) r.fail("expected a camera path file");
+      if (!(r.in >> std::quoted(out)) || out.empty()) r.fail("expected the output (a new folder or FILE.mp4)");
+      ViewEvent& e = add(frame, ViewEvent::Kind::Movie);
+      e.cameraPath = path;
+      e.text = out;
+      std::string w;
+      if (r.peekWord(w)) {
+        e.scale = r.number("SCALE");
+        if (!(e.scale >= 0.05 && e.scale <= 16)) r.fail("movie SCALE must lie in [0.05, 16]");
+      }
     } else if (action == "resize") {
       const double w = r.number("W"), h = r.number("H");
       if (w < 64 || h < 64 || w > 16384 || h > 16384 || w != static_cast<int>(w) || h != static_cast<int>(h))
@@ -237,7 +249,7 @@ ViewScript ViewScript::parse(std::istream& input, const std::string& source) {
         r.fail("unknown state '" + escapeForMessage(state) + "' (levels, idle, steady N)");
       }
     } else {
-      r.fail("unknown action '" + escapeForMessage(action) + "' (move down up click dclick drag wheel key type screenshot image drop quit resize wait)");
+      r.fail("unknown action '" + escapeForMessage(action) + "' (move down up click dclick drag wheel key type screenshot image movie drop quit resize wait)");
     }
     r.end();
   }

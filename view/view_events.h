@@ -9,6 +9,7 @@
 //   FRAME screenshot FILE                FRAME quit
 //   FRAME image FILE [SCALE]             (the rendered image alone, offscreen, SCALE x its size)
 //   FRAME drop FILE                      (a file dropped on the window)
+//   FRAME movie PATH OUT [SCALE]         (every frame of a camera path, offscreen: view/movie.h)
 //   FRAME resize W H                     (the window, or the offscreen buffer)
 //   FRAME wait levels|idle|steady N      (the script pauses until the viewer is in that state)
 // POS is `X Y` in window pixels (top left is 0 0) or `@WIDGET FX FY`, fractions of a named
@@ -33,7 +34,7 @@ struct ViewPos {
 };
 
 struct ViewEvent {
-  enum class Kind { Move, Down, Up, Wheel, KeyDown, KeyUp, Text, Screenshot, Image, Drop, Quit, Resize, Wait };
+  enum class Kind { Move, Down, Up, Wheel, KeyDown, KeyUp, Text, Screenshot, Image, Drop, Quit, Resize, Wait, Movie };
   int frame = 0;
   Kind kind = Kind::Move;
   ViewPos pos;                  // Move
@@ -43,7 +44,8 @@ struct ViewEvent {
   int key = 0;                  // KeyDown, KeyUp: a GLFW key code
   int mods = 0;                 // bit 0 shift, 1 ctrl, 2 alt (GLFW_MOD_*)
   std::string text;             // Text: UTF-8 characters; Screenshot, Image, Drop: the file; Wait: the state
-  double scale = 1;             // Image: times the render size
+  std::string cameraPath;       // Movie: the camera path file (text: the output)
+  double scale = 1;             // Image, Movie: times the render size
   int count = 0;                // Wait steady: the frames
   int line = 0;                 // in the events file, for messages
 };
