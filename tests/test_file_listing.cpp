@@ -48,7 +48,7 @@ TEST(FileListing, FoldersFirstThenVolumeFilesInNameOrder) {
 
 #ifdef TCVOL_HAVE_UI
 
-// The data panel's browser, driven like a user: "..." opens it at the folder typed, a
+// The data panel's browser, driven like a user: "browse..." opens it at the folder typed, a
 // double-click enters a folder, Enter opens the file selected.
 TEST(FileListing, TheViewersBrowserOpensAFile) {
   const fs::path d = test::outputDir() / "file-browser";

@@ -14,17 +14,17 @@ bool DrawDataPanel(DataPanelState& st, const SceneInfo& scene, bool opening, con
                    DataPanelActions& act) {
   bool request = false;
   std::string& open = act.open;
-  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - 95);
+  ImGui::SetNextItemWidth(-1);  // the whole width: paths are long
   if (ImGui::InputTextWithHint("##path", "file, folder, FOLDER#N or builtin:NAME", st.path, sizeof st.path,
                                ImGuiInputTextFlags_EnterReturnsTrue))
     request = true;
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", formatListText().c_str());  // io/format_registry.h
   noteItem("data.path");
-  ImGui::SameLine();
   if (ImGui::Button("open")) request = true;
   noteItem("data.open");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("open the file, folder or builtin:NAME typed above (or Enter)");
   ImGui::SameLine();
-  if (ImGui::Button("...")) openFileBrowser(st.browser, st.path);
+  if (ImGui::Button("browse...")) openFileBrowser(st.browser, st.path);
   noteItem("data.browse");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("browse for a file or a folder");
   if (request) open = st.path;
@@ -34,6 +34,7 @@ bool DrawDataPanel(DataPanelState& st, const SceneInfo& scene, bool opening, con
     open = picked;
     request = true;
   }
+  ImGui::TextDisabled("built-in");
   for (const char* name : {"efield", "marschner-lobb", "spheres"}) {
     if (name[0] != 'e') ImGui::SameLine();
     const std::string label = name;
@@ -48,13 +49,20 @@ bool DrawDataPanel(DataPanelState& st, const SceneInfo& scene, bool opening, con
     for (std::size_t i = 0; i < recent.size(); ++i) {
       const std::string name = std::filesystem::path(recent[i]).filename().string();
       ImGui::PushID(static_cast<int>(i));
-      if (ImGui::Selectable(name.empty() ? recent[i].c_str() : name.c_str(), recent[i] == scene.spec)) {
+      if (ImGui::Selectable(name.empty() ? recent[i].c_str() : name.c_str(), recent[i] == scene.spec, 0,
+                            ImVec2(ImGui::CalcTextSize(name.empty() ? recent[i].c_str() : name.c_str()).x, 0))) {
         open = recent[i];
         std::snprintf(st.path, sizeof st.path, "%s", recent[i].c_str());
         request = true;
       }
       if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", recent[i].c_str());
       noteItem(("data.recent." + std::to_string(i)).c_str());
+      // The folder it is in, so two files of one name tell apart.
+      const std::string folder = std::filesystem::path(recent[i]).parent_path().filename().string();
+      if (!folder.empty()) {
+        ImGui::SameLine();
+        ImGui::TextDisabled("in %s", folder.c_str());
+      }
       ImGui::PopID();
     }
   }

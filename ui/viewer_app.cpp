@@ -71,6 +71,10 @@ ViewerApp::ViewerApp(const ViewOptions& opt) : opt_(opt), settings_(opt.settings
   cancelVersion_ = scene_.cancelVersion;
 }
 
+ViewerApp::~ViewerApp() {
+  if (movie_) movie_->cancel = true;
+}
+
 std::string ViewerApp::takeScreenshotRequest() {
   std::string s;
   std::swap(s, screenshotRequest_);

@@ -32,6 +32,7 @@ class ViewerApp {
  public:
   // Opens the volume of `opt` (throws Error for a bad one: the command line's mistake).
   explicit ViewerApp(const ViewOptions& opt);
+  ~ViewerApp();  // a movie being written is cancelled (it leaves nothing), then the worker ends
 
   // One UI frame between ImGui::NewFrame() and ImGui::Render(), for a display of w x h.
   // `sync`: wait (up to a minute) for this frame's render before showing it.
