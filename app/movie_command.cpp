@@ -52,7 +52,7 @@ Command addMovieCommand(CLI::App& app) {
   auto* movie = app.add_subcommand("movie", "render every frame of a camera path to a PNG folder or an MP4 file");
   addSceneOptions(*movie, st->scene, true);
   addSettingsOptions(*movie, st->settings, st->size, st->mode);
-  movie->add_option("--path", st->path, "camera path file (docs/viewer.md) or a name in assets/paths (orbit, flyby, sixdof)")->required();
+  movie->add_option("--path", st->path, "camera path file (docs/viewer.md) or a name in assets/paths (orbit, flyby, sixdof); its cameras replace --azimuth .. --pan-y")->required();
   movie->add_option("--out", st->out,
                     videoSupported() ? "a new folder for frame-NNNNN.png, or FILE.mp4" : "a new folder for frame-NNNNN.png (this build has no MP4)")
       ->required();

@@ -23,12 +23,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path freshDir(const std::string& name) {
-  const fs::path d = test::outputDir() / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+using test::freshDir;
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);

@@ -25,12 +25,7 @@ const char* const kCameras[] = {"--azimuth 10 --elevation 5 --roll 0 --zoom 1 --
                                 "--azimuth 40 --elevation -10 --roll 15 --zoom 1.3 --pan-x 4 --pan-y -3",
                                 "--azimuth 80 --elevation 20 --roll -5 --zoom 0.8 --pan-x 0 --pan-y 0"};
 
-fs::path freshDir(const std::string& name) {
-  const fs::path d = test::outputDir() / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+using test::freshDir;
 
 int lines(const std::string& s) {
   std::string t = s;

@@ -5,46 +5,17 @@
 // wait is for a state.
 #include <gtest/gtest.h>
 
-#include <memory>
-
-#include "renderer/transfer_function.h"
-#include "view/render_worker.h"
-#include "view/scene.h"
+#include "tests/render_worker_fixture.h"
 
 namespace tcvol {
 namespace {
 
 using ui::RenderedFrame;
 using ui::RenderJob;
-using ui::RenderWorker;
 
-constexpr double kWait = 120;  // seconds: a bound for a stuck worker, never a pass criterion
-
-struct Worker {
-  SceneOptions options;
-  std::unique_ptr<RenderWorker> worker;
-  RenderJob base;
-  std::uint64_t nextId = 1;
-
-  Worker() {
-    options.volume = "builtin:spheres";
-    Scene scene = loadScene(options);
-    base.settings.width = 40;
-    base.settings.height = 32;
-    base.settings.threads = 1;
-    base.tf = std::make_shared<TransferFunction>(scene.tf);
-    base.tfVersion = 1;
-    worker = std::make_unique<RenderWorker>(std::move(scene), options);
-  }
-  RenderedFrame run(RenderJob job) {
-    job.id = nextId++;
-    worker->submit(job);
-    EXPECT_TRUE(worker->waitFor(job.id, kWait));
-    EXPECT_TRUE(worker->waitSettled(kWait));
-    RenderedFrame f;
-    worker->takeFrame(f);
-    return f;
-  }
+// Every run waits until the worker is settled (the background preparation done too).
+struct Worker : test::WorkerFixture {
+  RenderedFrame run(RenderJob job) { return WorkerFixture::run(std::move(job), true); }
 };
 
 TEST(OpenProgress, ACompletedOpenReportsItsPhasesInOrder) {

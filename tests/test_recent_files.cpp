@@ -14,12 +14,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path freshDir(const std::string& name) {
-  const fs::path d = test::outputDir() / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+using test::freshDir;
 
 TEST(RecentFiles, NewestFirstWithoutRepeatsCappedAndAbsolute) {
   RecentFiles r;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "renderer/transfer_function.h"
+#include "tests/render_worker_fixture.h"
 #include "tests/settings_fields.h"
 #include "view/render_worker.h"
 #include "view/scene.h"
@@ -19,36 +20,7 @@ using tcvol::ui::RenderWorker;
 
 namespace {
 
-constexpr double kWait = 120;  // seconds: a bound for a stuck worker, never a pass criterion
-
-struct WorkerFixture {
-  SceneOptions options;
-  std::unique_ptr<RenderWorker> worker;
-  RenderJob base;
-  std::uint64_t nextId = 1;
-
-  WorkerFixture() {
-    options.volume = "builtin:spheres";
-    Scene scene = loadScene(options);
-    base.settings.width = 40;
-    base.settings.height = 32;
-    base.settings.threads = 1;
-    base.tf = std::make_shared<TransferFunction>(scene.tf);
-    base.tfVersion = 1;
-    worker = std::make_unique<RenderWorker>(std::move(scene), options);
-  }
-  // Sends `job` under a new id and returns the newest frame once the worker has taken it.
-  RenderedFrame run(RenderJob job) {
-    job.id = nextId++;
-    worker->submit(job);
-    EXPECT_TRUE(worker->waitFor(job.id, kWait));
-    RenderedFrame f;
-    worker->takeFrame(f);
-    last = job;
-    return f;
-  }
-  RenderJob last;
-};
+constexpr double kWait = kWorkerWait;
 
 TEST(RenderWorker, RendersTheFirstJobAtItsSize) {
   WorkerFixture w;

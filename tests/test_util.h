@@ -22,6 +22,14 @@ inline std::filesystem::path outputDir() {
   return p;
 }
 
+// An empty folder `name` in the test output folder (emptied if it was there).
+inline std::filesystem::path freshDir(const std::string& name) {
+  const std::filesystem::path d = outputDir() / name;
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  return d;
+}
+
 // Asserts PSNR >= minPsnr; on failure writes NAME.png, NAME-ref.png, NAME-diff.png.
 inline ::testing::AssertionResult psnrAtLeast(const Image& img, const Image& ref, double minPsnr, const std::string& name) {
   ImageError e = compareImages(img, ref);

@@ -37,7 +37,7 @@ inline std::string readText(const std::filesystem::path& p) {
 // Runs the viewer headless with `events` (may be empty) and extra arguments, in the test
 // output folder (screenshots the viewer names itself land there).
 // `env`: variables set for the run (by default the viewer's state folder, where it keeps its
-// recent files, is one in the test output folder, never the user's).
+// recent files, is a fresh one of this run in the test output folder, never the user's).
 inline ViewRun runView(const std::string& name, const std::string& events, const std::string& extra = "",
                        const std::string& size = kViewSize, const std::string& env = "") {
   namespace fs = std::filesystem;
@@ -45,7 +45,9 @@ inline ViewRun runView(const std::string& name, const std::string& events, const
   const fs::path png = dir / (name + ".png"), state = dir / (name + ".json"), log = dir / (name + ".log");
   fs::remove(png);
   fs::remove(state);
-  const std::string vars = env.empty() ? "XDG_STATE_HOME='" + (dir / "xdg-state").string() + "' " : env;
+  const fs::path xdg = dir / (name + ".xdg-state");  // each run starts with no recent files
+  fs::remove_all(xdg);
+  const std::string vars = env.empty() ? "XDG_STATE_HOME='" + xdg.string() + "' " : env;
   std::string cmd = "cd '" + dir.string() + "' && " + vars + "'" + std::string(TCVOL_BINARY) + "' view --headless --size " + size +
                     " --screenshot '" + png.string() + "' --state '" + state.string() + "' " + extra;
   if (!events.empty()) {

@@ -34,6 +34,36 @@ bool DrawDataPanel(DataPanelState& st, const SceneInfo& scene, bool opening, con
     open = picked;
     request = true;
   }
+  if (!scene.openStage.empty() || opening) {  // reading, preparing: on the render thread
+    const float w = ImGui::GetContentRegionAvail().x - 70;
+    if (scene.openProgress >= 0 && !scene.openStage.empty()) {
+      ImGui::ProgressBar(static_cast<float>(scene.openProgress), ImVec2(w, 0), scene.openStage.c_str());
+    } else {  // a phase that reports no fraction: said in words, no bar that pretends
+      ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + w);
+      ImGui::TextWrapped("%s ...", scene.openStage.empty() ? "opening" : scene.openStage.c_str());
+      ImGui::PopTextWrapPos();
+    }
+    noteItem("data.progress");
+    ImGui::SameLine();
+    if (ImGui::Button("cancel##open")) act.cancel = true;
+    noteItem("data.cancel");
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("keep the volume shown; a file being read is read to its end, then dropped");
+  } else if (!scene.prepared && scene.readyLevels < scene.levels) {
+    char line[64];
+    std::snprintf(line, sizeof line, "levels ready %d / %d", scene.readyLevels, scene.levels);
+    ImGui::ProgressBar(static_cast<float>(scene.readyLevels) / scene.levels, ImVec2(-1, 0), line);
+    noteItem("data.levels");
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("the coarser levels of detail and their TF structures, built in the background;\n"
+                        "the view works meanwhile with the levels ready");
+  }
+  if (!scene.error.empty()) {
+    ImGui::PushTextWrapPos(0);
+    ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", scene.error.c_str());
+    ImGui::PopTextWrapPos();
+    noteItem("data.error");
+  }
   ImGui::TextDisabled("built-in");
   for (const char* name : {"efield", "marschner-lobb", "spheres"}) {
     if (name[0] != 'e') ImGui::SameLine();
@@ -71,36 +101,6 @@ bool DrawDataPanel(DataPanelState& st, const SceneInfo& scene, bool opening, con
   noteItem("data.current");
   ImGui::Text("%dx%dx%d voxels, TF %s", scene.nx, scene.ny, scene.nz, scene.defaultTfName.c_str());
   ImGui::Text("%d levels of detail", scene.levels);
-  if (!scene.openStage.empty() || opening) {  // reading, preparing: on the render thread
-    const float w = ImGui::GetContentRegionAvail().x - 70;
-    if (scene.openProgress >= 0 && !scene.openStage.empty()) {
-      ImGui::ProgressBar(static_cast<float>(scene.openProgress), ImVec2(w, 0), scene.openStage.c_str());
-    } else {  // a phase that reports no fraction: said in words, no bar that pretends
-      ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + w);
-      ImGui::TextWrapped("%s ...", scene.openStage.empty() ? "opening" : scene.openStage.c_str());
-      ImGui::PopTextWrapPos();
-    }
-    noteItem("data.progress");
-    ImGui::SameLine();
-    if (ImGui::Button("cancel##open")) act.cancel = true;
-    noteItem("data.cancel");
-    if (ImGui::IsItemHovered())
-      ImGui::SetTooltip("keep the volume shown; a file being read is read to its end, then dropped");
-  } else if (!scene.prepared && scene.readyLevels < scene.levels) {
-    char line[64];
-    std::snprintf(line, sizeof line, "levels ready %d / %d", scene.readyLevels, scene.levels);
-    ImGui::ProgressBar(static_cast<float>(scene.readyLevels) / scene.levels, ImVec2(-1, 0), line);
-    noteItem("data.levels");
-    if (ImGui::IsItemHovered())
-      ImGui::SetTooltip("the coarser levels of detail and their TF structures, built in the background;\n"
-                        "the view works meanwhile with the levels ready");
-  }
-  if (!scene.error.empty()) {
-    ImGui::PushTextWrapPos(0);
-    ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", scene.error.c_str());
-    ImGui::PopTextWrapPos();
-    noteItem("data.error");
-  }
   return request && !open.empty();
 }
 
