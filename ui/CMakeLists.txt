@@ -30,6 +30,7 @@ add_library(tcvol_ui STATIC
   budget_panel.cpp
   clip_panel.cpp
   data_panel.cpp
+  file_browser.cpp
   gl.cpp
   help_panel.cpp
   offscreen_context.cpp
