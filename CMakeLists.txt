@@ -13,6 +13,9 @@ option(TCVOL_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(TCVOL_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TCVOL_BUILD_UI "Build the GLFW/ImGui viewer and the OSMesa headless path" ON)
 option(TCVOL_NATIVE "Tune for this machine's CPU (-march=native)" OFF)
+# Sort-last rendering on MPI ranks, composited by IceT (docs/parallel-ranks.md): ON when MPI
+# and IceT (Debian's paraview-dev ships it) are found; OFF builds everything else.
+option(TCVOL_MPI "Build tcvol render under mpirun (needs MPI and IceT)" ON)
 option(TCVOL_FUZZ "Build the libFuzzer targets of tests/fuzz (needs clang; implies ASan + UBSan)" OFF)
 
 # Warnings and fixed floating-point behaviour, shared by every target of ours.
@@ -45,6 +48,9 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+if(TCVOL_MPI)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/parallel/FindIceTMPI.cmake)
+endif()
 
 # The layers, each depending only on those before it (docs/architecture.md):
 # renderer <- io <- lod <- view <- ui <- app, and bench beside app (renderer, io, lod).
@@ -73,6 +79,7 @@ if(TCVOL_BUILD_UI)
   add_subdirectory(ui)
 endif()
 add_subdirectory(bench)
+add_subdirectory(parallel)
 add_subdirectory(app)
 
 if(TCVOL_BUILD_TESTS)

@@ -7,9 +7,10 @@ add_library(tcvol_app STATIC
   convert_command.cpp
   info_command.cpp
   render_command.cpp
+  render_ranks.cpp
   view_command.cpp)
 tcvol_layer_headers(tcvol_app app)
-target_link_libraries(tcvol_app PUBLIC tcvol_bench tcvol_view tcvol_lod tcvol_io tcvol_renderer CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(tcvol_app PUBLIC tcvol_parallel tcvol_bench tcvol_view tcvol_lod tcvol_io tcvol_renderer CLI11::CLI11 nlohmann_json::nlohmann_json)
 if(TARGET tcvol_ui)
   target_link_libraries(tcvol_app PUBLIC tcvol_ui)
   target_compile_definitions(tcvol_app PRIVATE TCVOL_HAVE_UI=1)

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
+#include "app/render_ranks.h"
 #include "io/settings_json.h"
 #include "view/scene.h"
 #include "lod/lod_frames.h"
@@ -20,10 +21,11 @@
 #include "renderer/memory_budget.h"
 #include "renderer/process_memory.h"
 #include "renderer/quantile.h"
+#if TCVOL_HAVE_MPI
+#include "parallel/ranks.h"
+#endif
 
 namespace tcvol {
-
-namespace {
 
 nlohmann::json memoryJson(const MemoryReport& m) {
   nlohmann::json j;
@@ -36,8 +38,13 @@ nlohmann::json memoryJson(const MemoryReport& m) {
   return j;
 }
 
+namespace {
+
 int runRender(const SceneOptions& opt, Settings s, int frames, double orbitDeg, const std::string& png,
               const std::string& pfm, const std::string& statsPath) {
+#if TCVOL_HAVE_MPI
+  if (Ranks* ranks = Ranks::active()) return runRenderOnRanks(*ranks, opt, s, frames, orbitDeg, png, pfm, statsPath);
+#endif
   if (frames < 1) throw Error("--frames must be at least 1");
   const auto tStart = Clock::now();
   if (!std::isfinite(orbitDeg) || std::abs(orbitDeg) > 360) throw Error("--orbit must be a finite number of degrees within +-360");

@@ -8,12 +8,15 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libglm-dev libglfw3-dev libimgui-dev libosmesa6-dev libgl-dev
   libteem-dev libnifti2-dev zlib1g-dev
+  openmpi-bin libopenmpi-dev paraview-dev
   libgdcm-dev libtiff-dev libvtk9-dev
   libstb-dev libcli11-dev nlohmann-json3-dev
   mricron-data libvolpack1-dev
   xvfb xauth python3 time
   clang libclang-rt-14-dev libomp-dev
 )
+# openmpi-bin, libopenmpi-dev and paraview-dev (for IceT, its compositing library): tcvol render
+# under mpirun (docs/parallel-ranks.md); paraview-dev is ~100 packages, ~890 MB.
 # libvtk9-dev (MetaImage, .vti, NIfTI-2; docs/file-formats.md) brings python3-vtk9 with it;
 # the benchmark's VTK peer needs numpy as well: set TCVOL_WITH_VTK=1 to install it.
 if [ "${TCVOL_WITH_VTK:-0}" = 1 ]; then PACKAGES+=(python3-vtk9 python3-numpy); fi

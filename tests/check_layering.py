@@ -15,8 +15,10 @@ ORDER = ["renderer", "io", "lod", "view", "ui", "app"]
 # uses the GL-free layers; app may call the bench.
 ALLOWED = {layer: set(ORDER[: i + 1]) for i, layer in enumerate(ORDER)}
 ALLOWED["bench"] = {"renderer", "io", "lod", "view", "bench"}
-ALLOWED["app"] |= {"bench"}
-GL_FREE = {"renderer", "io", "lod", "view", "bench"}
+ALLOWED["app"] |= {"bench", "parallel"}
+# parallel (the MPI ranks and the IceT compositor) sits beside app and uses the renderer only.
+ALLOWED["parallel"] = {"renderer", "parallel"}
+GL_FREE = {"renderer", "io", "lod", "view", "bench", "parallel"}
 GL_ROOTS = {"GL", "GLFW", "EGL", "KHR"}  # <GL/gl.h>, <GLFW/glfw3.h>, ...
 SOURCE_EXT = (".h", ".hpp", ".cpp", ".cc", ".c", ".inl")
 INCLUDE = re.compile(r'^\s*#\s*include\s*([<"])([^>"]+)[>"]')

@@ -1,0 +1,173 @@
+// tcvol render on MPI ranks: sort-last, composited by IceT (docs/parallel-ranks.md).
+#include "app/render_ranks.h"
+
+#if TCVOL_HAVE_MPI
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include "io/settings_json.h"
+#include "lod/lod_frames.h"
+#include "parallel/icet_compositor.h"
+#include "parallel/kd_split.h"
+#include "parallel/ranks.h"
+#include "renderer/atomic_file.h"
+#include "renderer/clock.h"
+#include "renderer/frame_renderer.h"
+#include "renderer/grid.h"
+#include "renderer/memory_budget.h"
+#include "renderer/process_memory.h"
+#include "renderer/quantile.h"
+#include "view/scene.h"
+
+namespace tcvol {
+
+namespace {
+
+nlohmann::json partJson(const KdPart& p) { return {{"lo", p.lo}, {"hi", p.hi}}; }
+
+// The samples of this rank: the crop box of its part, as fractions of the box of voxel
+// centres (renderer/clip_region.h), so that neighbouring parts share each face exactly.
+void restrictToPart(Settings& s, const KdSplit& split, const KdPart& part) {
+  (void)s;
+  (void)part;
+  if (split.parts.size() > 1) throw Error("several ranks need the crop region of renderer/clip_region.h (not merged yet)");
+}
+
+}  // namespace
+
+int runRenderOnRanks(Ranks& R, const SceneOptions& opt, Settings s, int frames, double orbitDeg, const std::string& png,
+                     const std::string& pfm, const std::string& statsPath) {
+  const bool root = R.rank() == 0;
+  const auto tStart = Clock::now();
+  // Every check of the single-process render, on every rank, so that a bad flag stops all.
+  R.step([&] {
+    if (frames < 1) throw Error("--frames must be at least 1");
+    if (!std::isfinite(orbitDeg) || std::abs(orbitDeg) > 360)
+      throw Error("--orbit must be a finite number of degrees within +-360");
+    if (s.budgetMs > 0) throw Error("--budget does not run on several processes yet (docs/parallel-ranks.md)");
+    if (root)
+      for (const std::string* p : {&png, &pfm, &statsPath})
+        if (!p->empty()) checkWritable(*p);
+    const int threads = resolveThreads(s.threads);
+    requireMemory(plannedFrameBytes(s.width, s.height, threads), "a " + std::to_string(s.width) + "x" +
+                                                                     std::to_string(s.height) + " frame on " +
+                                                                     std::to_string(threads) + " threads");
+  });
+  Scene scene;
+  R.step([&] { scene = loadScene(opt); });
+  const double readMs = R.max(msSince(tStart));
+
+  KdSplit split;
+  std::unique_ptr<LodSession> session;
+  std::unique_ptr<FrameRenderer> renderer;
+  R.step([&] {
+    const auto& v = scene.volume;
+    auto cells = [](std::int64_t n) { return static_cast<int>(n > 1 ? n - 1 : 0); };
+    split = splitCells({cells(v.nx()), cells(v.ny()), cells(v.nz())}, R.size(), BrickRanges::kBrickCells);
+    restrictToPart(s, split, split.parts[static_cast<std::size_t>(R.rank())]);
+    if (s.level > 0) {
+      session = std::make_unique<LodSession>(scene.volume, scene.tf, s, LodHierarchy::Progress{}, QualityFront{},
+                                             ControllerOptions{}, LodSession::Prepare::Background);
+      if (s.level >= session->hierarchy().levelCount())
+        throw Error("--level " + std::to_string(s.level) + ": this volume has levels 0.." +
+                    std::to_string(session->hierarchy().levelCount() - 1));
+      renderer = std::make_unique<LodFrames>(*session);
+    } else if (s.mode == RenderMode::Reference) {
+      renderer = std::make_unique<ReferenceFrames>(scene.volume, scene.tf);
+    } else {
+      renderer = std::make_unique<FastFrames>(scene.volume, scene.tf);
+    }
+  });
+
+  IceTCompositor compositor(CompositeFormat::Float);
+  const glm::dvec3 halfExtent = scene.volume.halfExtent();
+  struct Frame {
+    FrameStats stats;  // rank 0's, with ms the composited frame's
+    std::vector<double> rankMs;
+    double compositeMs = 0;
+    double samples = 0;
+  };
+  std::vector<Frame> out;
+  Image first, partial, img;
+  double firstImageMs = 0;
+  for (int f = 0; f < frames; ++f) {
+    Settings fs = s;
+    fs.camera = orbitView(s.camera, orbitDeg, f, 1);
+    for (float& c : fs.background) c = 0;  // premultiplied partials; rank 0 adds the background
+    R.barrier();  // the frame starts together on every rank
+    const auto t0 = Clock::now();
+    Frame fr;
+    R.step([&] { fr.stats = renderer->render(fs, partial); });
+    const double rankMs = msSince(t0);
+    const Camera cam = Camera::make(fs.camera, halfExtent, fs.width, fs.height);
+    const std::vector<int> order = visibilityOrder(split, cam.w);
+    const auto tc = Clock::now();
+    R.step([&] { compositor.composite(partial, order, s.background, img); });
+    fr.compositeMs = R.max(msSince(tc));
+    fr.rankMs = R.gather(rankMs);
+    fr.samples = R.sum(static_cast<double>(fr.stats.samples));
+    fr.stats.ms = R.max(msSince(t0));
+    if (f == 0) {
+      first = img;
+      firstImageMs = msSince(tStart);
+    }
+    out.push_back(std::move(fr));
+  }
+  if (session) session->waitAll();
+  const std::vector<double> peakRss = R.gather(static_cast<double>(peakResidentBytes()));
+  std::vector<double> ms;
+  for (auto& fr : out) ms.push_back(fr.stats.ms);
+  const double median = tcvol::median(ms);
+
+  R.step([&] {
+    if (!root) return;
+    OutputSet files;
+    if (!png.empty()) files.add(png, encodePng(first));
+    if (!pfm.empty()) files.add(pfm, encodePfm(first));
+    if (!statsPath.empty()) {
+      nlohmann::json j;
+      j["volume"] = scene.volumeSpec;
+      j["tf"] = scene.tfSpec;
+      j["dims"] = {scene.volume.nx(), scene.volume.ny(), scene.volume.nz()};
+      j["settings"] = settingsJson(s);
+      j["settings"]["frames"] = frames;
+      j["settings"]["orbit_deg"] = orbitDeg;
+      j["median_ms"] = median;
+      j["read_ms"] = readMs;
+      j["first_image_ms"] = firstImageMs;
+      j["memory"] = memoryJson(renderer->memory());  // rank 0's
+      j["ranks"] = R.size();
+      j["composite"] = {{"library", "IceT"}, {"strategy", compositor.strategyName()}, {"format", "rgba-float"}};
+      j["parts"] = nlohmann::json::array();
+      for (std::size_t r = 0; r < split.parts.size(); ++r) {
+        auto p = partJson(split.parts[r]);
+        p["peak_rss_bytes"] = peakRss[r];
+        j["parts"].push_back(p);
+      }
+      j["frames"] = nlohmann::json::array();
+      for (auto& fr : out) {
+        auto fj = frameJson(fr.stats);
+        fj["samples"] = static_cast<std::uint64_t>(fr.samples);  // every rank's
+        fj["rank_ms"] = fr.rankMs;
+        fj["composite_ms"] = fr.compositeMs;
+        j["frames"].push_back(fj);
+      }
+      files.add(statsPath, j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + '\n');
+    }
+    files.commit();
+  });
+  if (root) {
+    std::printf("rendered %d frame(s) of %s at %dx%d (%s) on %d rank(s): median %.2f ms\n", frames,
+                scene.volumeSpec.c_str(), s.width, s.height, renderModeName(s.mode), R.size(), median);
+    if (!png.empty()) std::printf("image: %s\n", png.c_str());
+    if (!pfm.empty()) std::printf("float image: %s\n", pfm.c_str());
+    if (!statsPath.empty()) std::printf("stats: %s\n", statsPath.c_str());
+  }
+  return 0;
+}
+
+}  // namespace tcvol
+
+#endif  // TCVOL_HAVE_MPI
