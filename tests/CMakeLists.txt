@@ -17,6 +17,7 @@ add_executable(tcvol_tests
   test_frame_renderer.cpp
   test_frame_stats.cpp
   test_histogram.cpp
+  test_kd_split.cpp
   test_hostile_input.cpp
   test_hostile_readers.cpp
   test_lod_hierarchy.cpp
@@ -55,7 +56,7 @@ add_executable(tcvol_tests
   test_viewer_screenshots.cpp
   test_volpack_renderer.cpp
   test_volume.cpp)
-target_link_libraries(tcvol_tests PRIVATE tcvol_view tcvol_bench GTest::gtest_main ZLIB::ZLIB)
+target_link_libraries(tcvol_tests PRIVATE tcvol_view tcvol_bench tcvol_parallel GTest::gtest_main ZLIB::ZLIB)
 target_include_directories(tcvol_tests PRIVATE ${CMAKE_SOURCE_DIR})
 target_compile_definitions(tcvol_tests PRIVATE
   TCVOL_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output"
@@ -67,6 +68,26 @@ if(TARGET tcvol_volpack)
 endif()
 include(GoogleTest)
 gtest_discover_tests(tcvol_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+# tcvol render under mpirun (docs/parallel-ranks.md): the compositor and the ranks' failure
+# check in a binary of their own, and the CLI on 1 to 4 ranks. --oversubscribe: more ranks
+# than cores; the environment lets OpenMPI run as root too (CI containers), ignored otherwise.
+if(TCVOL_MPI)
+  add_executable(tcvol_mpi_tests test_icet_compositor.cpp)
+  target_link_libraries(tcvol_mpi_tests PRIVATE tcvol_parallel GTest::gtest)
+  set(TCVOL_MPIRUN ${TCVOL_MPIEXEC} --oversubscribe)
+  set(TCVOL_MPI_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  foreach(np 1 2 3 4)
+    add_test(NAME ranks.compositor.np${np} COMMAND ${TCVOL_MPIRUN} -np ${np} $<TARGET_FILE:tcvol_mpi_tests>)
+    add_test(NAME cli.ranks.np${np}
+             COMMAND ${CMAKE_COMMAND} -DTCVOL=$<TARGET_FILE:tcvol> "-DMPIRUN=${TCVOL_MPIRUN}" -DNP=${np}
+                     -DWORK=${CMAKE_BINARY_DIR}/test-output/cli-ranks-${np} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_ranks.cmake)
+    set_tests_properties(ranks.compositor.np${np} cli.ranks.np${np} PROPERTIES TIMEOUT 120 ENVIRONMENT "${TCVOL_MPI_ENV}")
+  endforeach()
+  add_test(NAME cli.ranks.failures
+           COMMAND ${CMAKE_COMMAND} -DTCVOL=$<TARGET_FILE:tcvol> "-DMPIRUN=${TCVOL_MPIRUN}"
+                   -DWORK=${CMAKE_BINARY_DIR}/test-output/cli-ranks-failures -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_ranks_failures.cmake)
+  set_tests_properties(cli.ranks.failures PROPERTIES TIMEOUT 120 ENVIRONMENT "${TCVOL_MPI_ENV}")
+endif()
 # CLI-level tests (exit codes, no output file on failure) live in tests/cli_tests.cmake.
 include(${CMAKE_CURRENT_SOURCE_DIR}/cli_tests.cmake OPTIONAL)
 # The viewer's screenshot tests run `tcvol view --headless`; the window test needs xvfb-run.

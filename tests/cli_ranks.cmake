@@ -1,0 +1,59 @@
+# tcvol render under mpirun (docs/parallel-ranks.md): with NP ranks, the composited image of
+# each case equals the single-process image: bit for bit with one rank, to >= 60 dB PSNR
+# (tcvol compare) with several. Cases: two built-ins, oblique and axis-aligned views, shaded
+# and not, early ray termination on (the default) and off.
+# -DTCVOL=... -DMPIRUN=... -DNP=... -DWORK=...
+file(REMOVE_RECURSE ${WORK})
+file(MAKE_DIRECTORY ${WORK})
+set(cases
+  "spheres_oblique|-v builtin:spheres --azimuth 30 --elevation 20"
+  "spheres_shaded_no_ert|-v builtin:spheres --azimuth 200 --elevation -35 --shading --ert 1"
+  "ml_axis_shaded|-v builtin:marschner-lobb --azimuth 90 --elevation 0 --shading"
+  "ml_below_brute|-v builtin:marschner-lobb --azimuth -70 --elevation -80 --mode brute")
+set(common --size 40x32 --threads 1)
+foreach(c ${cases})
+  string(FIND "${c}" "|" bar)
+  string(SUBSTRING "${c}" 0 ${bar} name)
+  math(EXPR bar "${bar} + 1")
+  string(SUBSTRING "${c}" ${bar} -1 args)
+  separate_arguments(parts UNIX_COMMAND "${args}")
+  execute_process(COMMAND ${TCVOL} render ${parts} ${common} --pfm ${WORK}/${name}.single.pfm
+                  RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_QUIET)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${name}: single-process render failed (${rc}): ${err}")
+  endif()
+  execute_process(COMMAND ${MPIRUN} -np ${NP} ${TCVOL} render ${parts} ${common} --pfm ${WORK}/${name}.ranks.pfm
+                          --stats ${WORK}/${name}.json
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${name}: render on ${NP} ranks failed (${rc}): ${out} ${err}")
+  endif()
+  execute_process(COMMAND ${TCVOL} compare ${WORK}/${name}.ranks.pfm ${WORK}/${name}.single.pfm
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE cmp ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0 OR NOT cmp MATCHES "psnr ([0-9.]+|inf) dB")
+    message(FATAL_ERROR "${name}: compare failed (${rc}): ${cmp} ${err}")
+  endif()
+  set(psnr ${CMAKE_MATCH_1})
+  string(STRIP "${cmp}" cmp)
+  file(SHA256 ${WORK}/${name}.single.pfm a)
+  file(SHA256 ${WORK}/${name}.ranks.pfm b)
+  set(bitwise "")
+  if(a STREQUAL b)
+    set(bitwise " (bit for bit)")
+  endif()
+  message(STATUS "${name} on ${NP} ranks: ${cmp}${bitwise}")
+  if(NP EQUAL 1 AND NOT a STREQUAL b)
+    message(SEND_ERROR "${name}: one rank must give the single-process image bit for bit")
+  endif()
+  if(NOT psnr STREQUAL "inf" AND psnr LESS 60)
+    message(SEND_ERROR "${name}: ${psnr} dB on ${NP} ranks, below 60 dB")
+  endif()
+  # The stats JSON says how many ranks, each rank's time and the compositing time.
+  file(READ ${WORK}/${name}.json j)
+  string(JSON ranks GET "${j}" ranks)
+  string(JSON nrank LENGTH "${j}" frames 0 rank_ms)
+  string(JSON cms GET "${j}" frames 0 composite_ms)
+  if(NOT ranks EQUAL NP OR NOT nrank EQUAL NP OR cms LESS 0)
+    message(SEND_ERROR "${name}: stats JSON ranks ${ranks}, rank_ms of ${nrank}, composite_ms ${cms}")
+  endif()
+endforeach()
