@@ -3,6 +3,7 @@
 
 #if TCVOL_HAVE_MPI
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -27,12 +28,26 @@ namespace {
 
 nlohmann::json partJson(const KdPart& p) { return {{"lo", p.lo}, {"hi", p.hi}}; }
 
-// The samples of this rank: the crop box of its part, as fractions of the box of voxel
-// centres (renderer/clip_region.h), so that neighbouring parts share each face exactly.
-void restrictToPart(Settings& s, const KdSplit& split, const KdPart& part) {
+// The samples of this rank: the crop box of its part (cells [lo, hi) as fractions lo / cells,
+// hi / cells of the box of voxel centres, renderer/clip_region.h), intersected with the
+// user's crop box. Neighbouring parts name their shared face by the same number, so each
+// sample of the lattice is taken by one rank (docs/parallel-ranks.md). False: this rank has
+// no sample (an empty part, or one outside the user's box).
+bool restrictToPart(Settings& s, const KdSplit& split, const KdPart& part) {
   (void)s;
-  (void)part;
   if (split.parts.size() > 1) throw Error("several ranks need the crop region of renderer/clip_region.h (not merged yet)");
+  return !part.empty();
+}
+
+// Early ray termination across parts (docs/parallel-ranks.md, "Accuracy"): where this
+// rank's ray stopped (A >= ert), one process would have stopped at the same sample whenever
+// this part is the first the ray meets, so the parts behind add nothing: opacity 1 makes
+// "over" drop them exactly. (Only the background term changes, by at most (1 - ert) bg.)
+void markTerminated(Image& partial, double ert) {
+  if (!(ert < 1)) return;  // off: A >= 1 is opaque already
+  const float e = static_cast<float>(ert);
+  for (std::size_t i = 3; i < partial.rgba.size(); i += 4)
+    if (partial.rgba[i] >= e) partial.rgba[i] = 1.f;
 }
 
 }  // namespace
@@ -60,13 +75,14 @@ int runRenderOnRanks(Ranks& R, const SceneOptions& opt, Settings s, int frames, 
   const double readMs = R.max(msSince(tStart));
 
   KdSplit split;
+  bool hasSamples = true;
   std::unique_ptr<LodSession> session;
   std::unique_ptr<FrameRenderer> renderer;
   R.step([&] {
     const auto& v = scene.volume;
     auto cells = [](std::int64_t n) { return static_cast<int>(n > 1 ? n - 1 : 0); };
     split = splitCells({cells(v.nx()), cells(v.ny()), cells(v.nz())}, R.size(), BrickRanges::kBrickCells);
-    restrictToPart(s, split, split.parts[static_cast<std::size_t>(R.rank())]);
+    hasSamples = restrictToPart(s, split, split.parts[static_cast<std::size_t>(R.rank())]);
     if (s.level > 0) {
       session = std::make_unique<LodSession>(scene.volume, scene.tf, s, LodHierarchy::Progress{}, QualityFront{},
                                              ControllerOptions{}, LodSession::Prepare::Background);
@@ -99,7 +115,11 @@ int runRenderOnRanks(Ranks& R, const SceneOptions& opt, Settings s, int frames, 
     R.barrier();  // the frame starts together on every rank
     const auto t0 = Clock::now();
     Frame fr;
-    R.step([&] { fr.stats = renderer->render(fs, partial); });
+    R.step([&] {
+      if (hasSamples) fr.stats = renderer->render(fs, partial);
+      else partial = Image(fs.width, fs.height);  // nothing of the volume here: transparent
+      if (fs.mode != RenderMode::Reference) markTerminated(partial, fs.ert);  // the reference never stops early
+    });
     const double rankMs = msSince(t0);
     const Camera cam = Camera::make(fs.camera, halfExtent, fs.width, fs.height);
     const std::vector<int> order = visibilityOrder(split, cam.w);

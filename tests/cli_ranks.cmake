@@ -1,7 +1,9 @@
 # tcvol render under mpirun (docs/parallel-ranks.md): with NP ranks, the composited image of
-# each case equals the single-process image: bit for bit with one rank, to >= 60 dB PSNR
-# (tcvol compare) with several. Cases: two built-ins, oblique and axis-aligned views, shaded
-# and not, early ray termination on (the default) and off.
+# each case against the single-process image (tcvol compare): bit for bit with one rank; with
+# several, >= 60 dB PSNR without early ray termination (--ert 1: the same samples, only the
+# blend's rounding differs), and with it (the default: each part stops its rays on its own)
+# no pixel off by more than (1 - ert) times the largest colour, the bound of docs/parallel-ranks.md "Accuracy".
+# Cases: two built-ins, oblique and axis-aligned views, shaded and not, fast and brute.
 # -DTCVOL=... -DMPIRUN=... -DNP=... -DWORK=...
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
@@ -9,7 +11,8 @@ set(cases
   "spheres_oblique|-v builtin:spheres --azimuth 30 --elevation 20"
   "spheres_shaded_no_ert|-v builtin:spheres --azimuth 200 --elevation -35 --shading --ert 1"
   "ml_axis_shaded|-v builtin:marschner-lobb --azimuth 90 --elevation 0 --shading"
-  "ml_below_brute|-v builtin:marschner-lobb --azimuth -70 --elevation -80 --mode brute")
+  "ml_oblique_shaded|-v builtin:marschner-lobb --azimuth 135 --elevation 45 --shading"
+  "ml_below_brute_no_ert|-v builtin:marschner-lobb --azimuth -70 --elevation -80 --mode brute --ert 1")
 set(common --size 40x32 --threads 1)
 foreach(c ${cases})
   string(FIND "${c}" "|" bar)
@@ -30,10 +33,11 @@ foreach(c ${cases})
   endif()
   execute_process(COMMAND ${TCVOL} compare ${WORK}/${name}.ranks.pfm ${WORK}/${name}.single.pfm
                   RESULT_VARIABLE rc OUTPUT_VARIABLE cmp ERROR_VARIABLE err)
-  if(NOT rc EQUAL 0 OR NOT cmp MATCHES "psnr ([0-9.]+|inf) dB")
+  if(NOT rc EQUAL 0 OR NOT cmp MATCHES "psnr ([0-9.]+|inf) dB max ([0-9.e+-]+)")
     message(FATAL_ERROR "${name}: compare failed (${rc}): ${cmp} ${err}")
   endif()
   set(psnr ${CMAKE_MATCH_1})
+  set(maxerr ${CMAKE_MATCH_2})
   string(STRIP "${cmp}" cmp)
   file(SHA256 ${WORK}/${name}.single.pfm a)
   file(SHA256 ${WORK}/${name}.ranks.pfm b)
@@ -45,8 +49,15 @@ foreach(c ${cases})
   if(NP EQUAL 1 AND NOT a STREQUAL b)
     message(SEND_ERROR "${name}: one rank must give the single-process image bit for bit")
   endif()
-  if(NOT psnr STREQUAL "inf" AND psnr LESS 60)
-    message(SEND_ERROR "${name}: ${psnr} dB on ${NP} ranks, below 60 dB")
+  if(args MATCHES "--ert 1")
+    if(NOT psnr STREQUAL "inf" AND psnr LESS 60)
+      message(SEND_ERROR "${name}: ${psnr} dB on ${NP} ranks, below 60 dB")
+    endif()
+  else()
+    # (1 - ert) times the largest shaded colour, 1.2 (diffuse <= 1 plus specular 0.2).
+    if(maxerr GREATER 0.012)
+      message(SEND_ERROR "${name}: max error ${maxerr} on ${NP} ranks, above (1 - ert) 1.2 = 0.012")
+    endif()
   endif()
   # The stats JSON says how many ranks, each rank's time and the compositing time.
   file(READ ${WORK}/${name}.json j)
