@@ -71,7 +71,9 @@ gtest_discover_tests(tcvol_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 # tcvol render under mpirun (docs/parallel-ranks.md): the compositor and the ranks' failure
 # check in a binary of their own, and the CLI on 1 to 4 ranks. --oversubscribe: more ranks
 # than cores; the environment lets OpenMPI run as root too (CI containers), ignored otherwise.
-if(TCVOL_MPI)
+# Not in the sanitizer build: OpenMPI's own allocations at exit would fail LeakSanitizer
+# there, and the k-d split's unit tests run in tcvol_tests under the sanitizers anyway.
+if(TCVOL_MPI AND NOT TCVOL_SANITIZE)
   add_executable(tcvol_mpi_tests test_icet_compositor.cpp)
   target_link_libraries(tcvol_mpi_tests PRIVATE tcvol_parallel GTest::gtest)
   set(TCVOL_MPIRUN ${TCVOL_MPIEXEC} --oversubscribe)
