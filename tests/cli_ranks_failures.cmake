@@ -1,7 +1,8 @@
 # A rank that fails makes every rank stop with one message from rank 0 and a non-zero exit
 # status, never a hang (ctest's TIMEOUT fails a hang): a bad flag (every rank), a missing file
 # (every rank), an unwritable output (rank 0 alone, the others waiting in the collective
-# check), a command that does not run on ranks. No output file is left behind.
+# check), a budget and adaptive image sampling (not on ranks yet), a command that does not
+# run on ranks, one rank (not rank 0) out of memory while reading. No output file is left behind.
 # -DTCVOL=... -DMPIRUN=... -DWORK=...
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
@@ -25,11 +26,27 @@ expect_one_failure(unwritable_output 3 ${r} -v builtin:spheres --out ${WORK}/no-
 if(NOT msg MATCHES "rank 0 of 3")
   message(SEND_ERROR "unwritable_output: the message does not name rank 0: ${msg}")
 endif()
+expect_one_failure(budget 2 ${r} -v builtin:spheres --budget 30)
+expect_one_failure(image_region 2 ${r} -v builtin:spheres --image-region 3)
 expect_one_failure(other_command 2 info builtin:spheres)
 if(NOT msg MATCHES "only .tcvol render. runs on several processes")
   message(SEND_ERROR "other_command: ${msg}")
 endif()
-file(GLOB left ${WORK}/*)
+# Rank 1 alone runs out of memory reading the volume (an MPMD launch: rank 1 gets a memory
+# limit, renderer/memory_budget.h) while rank 0 has read it and waits in the check.
+file(MAKE_DIRECTORY ${WORK}/in)
+execute_process(COMMAND ${TCVOL} convert builtin:phantom ${WORK}/in/p.nrrd RESULT_VARIABLE rc OUTPUT_QUIET)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "convert failed (${rc})")
+endif()
+set(TCVOL_ONE ${TCVOL})
+set(TCVOL ${TCVOL} ${r} -v ${WORK}/in/p.nrrd --out ${WORK}/oom.png : -np 1 -x TCVOL_MAX_MEMORY=1500K ${TCVOL} ${r} -v ${WORK}/in/p.nrrd)
+expect_one_failure(rank1_out_of_memory 1)
+set(TCVOL ${TCVOL_ONE})
+if(NOT msg MATCHES "rank 1 of 2: .*out of memory")
+  message(SEND_ERROR "rank1_out_of_memory: the message does not name rank 1 and the memory: ${msg}")
+endif()
+file(GLOB left LIST_DIRECTORIES false ${WORK}/*)
 if(left)
   message(SEND_ERROR "output files left behind: ${left}")
 endif()
