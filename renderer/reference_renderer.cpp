@@ -62,7 +62,7 @@ FrameStats ReferenceRenderer::render(const Settings& s, const Camera& cam, const
   auto t0 = std::chrono::steady_clock::now();
   FrameStats st;
   const int W = cam.width, H = cam.height;
-  if (out.width != W || out.height != H) out = Image(W, H);
+  out.reshape(W, H);
   const bool hasCells = n_[0] > 1 && n_[1] > 1 && n_[2] > 1;
   if (s.shading && grad_.empty() && hasCells) {
     grad_ = centralDifferences(v_, n_, spacing_);
@@ -85,8 +85,9 @@ FrameStats ReferenceRenderer::render(const Settings& s, const Camera& cam, const
       if (hasCells && intersectBox(o, cam.w, h, tIn, tOut)) {
         ++cast;
         const double anchor = tIn + 0.5 * delta;
-        const long nEnd = static_cast<long>(std::floor((tOut - anchor) / delta));
-        for (long n = 0; n <= nEnd; ++n) {
+        SampleSpan span{0, static_cast<long>(std::floor((tOut - anchor) / delta))};
+        if (!s.clip.clipsNothing()) span = keptSamples(s.clip, h, o, cam.w, anchor, delta, span);
+        for (long n = span.first; n <= span.last; ++n) {
           const glm::dvec3 p = (o + (anchor + n * delta) * cam.w - origin) * inv;
           const Corner c = locate(n_, p);
           const double v = trilinear(v_.data(), sy, sz, 1, c);
