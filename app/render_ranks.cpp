@@ -34,9 +34,14 @@ nlohmann::json partJson(const KdPart& p) { return {{"lo", p.lo}, {"hi", p.hi}}; 
 // sample of the lattice is taken by one rank (docs/parallel-ranks.md). False: this rank has
 // no sample (an empty part, or one outside the user's box).
 bool restrictToPart(Settings& s, const KdSplit& split, const KdPart& part) {
-  (void)s;
-  if (split.parts.size() > 1) throw Error("several ranks need the crop region of renderer/clip_region.h (not merged yet)");
-  return !part.empty();
+  if (part.empty()) return false;
+  for (int a = 0; a < 3; ++a) {
+    const double n = split.cells[a];
+    s.clip.lo[a] = std::max(s.clip.lo[a], part.lo[a] / n);
+    s.clip.hi[a] = std::min(s.clip.hi[a], part.hi[a] / n);
+    if (!(s.clip.lo[a] < s.clip.hi[a])) return false;
+  }
+  return true;
 }
 
 // Early ray termination across parts (docs/parallel-ranks.md, "Accuracy"): where this
@@ -62,6 +67,9 @@ int runRenderOnRanks(Ranks& R, const SceneOptions& opt, Settings s, int frames, 
     if (!std::isfinite(orbitDeg) || std::abs(orbitDeg) > 360)
       throw Error("--orbit must be a finite number of degrees within +-360");
     if (s.budgetMs > 0) throw Error("--budget does not run on several processes yet (docs/parallel-ranks.md)");
+    // Adaptive image sampling interpolates a pixel from its region's corners when they are
+    // alike: each rank would decide that from its own part, not from the composited image.
+    if (s.imageRegion > 1 && R.size() > 1) throw Error("--image-region > 1 does not run on several processes (docs/parallel-ranks.md)");
     if (root)
       for (const std::string* p : {&png, &pfm, &statsPath})
         if (!p->empty()) checkWritable(*p);
