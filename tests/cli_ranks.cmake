@@ -3,7 +3,8 @@
 # several, >= 60 dB PSNR without early ray termination (--ert 1: the same samples, only the
 # blend's rounding differs), and with it (the default: each part stops its rays on its own)
 # no pixel off by more than (1 - ert) times the largest colour, the bound of docs/parallel-ranks.md "Accuracy".
-# Cases: two built-ins, oblique and axis-aligned views, shaded and not, fast and brute.
+# Cases: two built-ins, oblique and axis-aligned views, shaded and not, fast and brute, a
+# crop box of the user's (intersected with each rank's part).
 # -DTCVOL=... -DMPIRUN=... -DNP=... -DWORK=...
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
@@ -12,6 +13,7 @@ set(cases
   "spheres_shaded_no_ert|-v builtin:spheres --azimuth 200 --elevation -35 --shading --ert 1"
   "ml_axis_shaded|-v builtin:marschner-lobb --azimuth 90 --elevation 0 --shading"
   "ml_oblique_shaded|-v builtin:marschner-lobb --azimuth 135 --elevation 45 --shading"
+  "spheres_user_crop_no_ert|-v builtin:spheres --azimuth 30 --elevation 20 --ert 1 --crop 0.1:0.9,0:0.5,0.2:1"
   "ml_below_brute_no_ert|-v builtin:marschner-lobb --azimuth -70 --elevation -80 --mode brute --ert 1")
 set(common --size 40x32 --threads 1)
 foreach(c ${cases})
