@@ -38,6 +38,28 @@ nlohmann::json memoryJson(const MemoryReport& m) {
   return j;
 }
 
+nlohmann::json renderStatsJson(const Scene& scene, const Settings& s, int frames, double orbitDeg, double medianMs,
+                               double readMs, double firstImageMs, const MemoryReport& memory) {
+  nlohmann::json j;
+  j["volume"] = scene.volumeSpec;
+  j["tf"] = scene.tfSpec;
+  j["dims"] = {scene.volume.nx(), scene.volume.ny(), scene.volume.nz()};
+  j["settings"] = settingsJson(s);
+  j["settings"]["frames"] = frames;
+  j["settings"]["orbit_deg"] = orbitDeg;
+  j["median_ms"] = medianMs;
+  j["read_ms"] = readMs;
+  j["first_image_ms"] = firstImageMs;
+  j["memory"] = memoryJson(memory);
+  j["frames"] = nlohmann::json::array();
+  return j;
+}
+
+// A file name that is not UTF-8 is written with U+FFFD in its place.
+std::string dumpStatsJson(const nlohmann::json& j) {
+  return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + '\n';
+}
+
 namespace {
 
 int runRender(const SceneOptions& opt, Settings s, int frames, double orbitDeg, const std::string& png,
@@ -108,21 +130,9 @@ int runRender(const SceneOptions& opt, Settings s, int frames, double orbitDeg, 
   if (!png.empty()) out.add(png, encodePng(first));
   if (!pfm.empty()) out.add(pfm, encodePfm(first));
   if (!statsPath.empty()) {
-    nlohmann::json j;
-    j["volume"] = scene.volumeSpec;
-    j["tf"] = scene.tfSpec;
-    j["dims"] = {scene.volume.nx(), scene.volume.ny(), scene.volume.nz()};
-    j["settings"] = settingsJson(s);
-    j["settings"]["frames"] = frames;
-    j["settings"]["orbit_deg"] = orbitDeg;
-    j["median_ms"] = median;
-    j["read_ms"] = readMs;
-    j["first_image_ms"] = firstImageMs;
-    j["memory"] = memoryJson(renderer->memory());
-    j["frames"] = nlohmann::json::array();
+    nlohmann::json j = renderStatsJson(scene, s, frames, orbitDeg, median, readMs, firstImageMs, renderer->memory());
     for (auto& st : stats) j["frames"].push_back(frameJson(st));
-    // A file name that is not UTF-8 is written with U+FFFD in its place.
-    out.add(statsPath, j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + '\n');
+    out.add(statsPath, dumpStatsJson(j));
   }
   out.commit();
   std::printf("rendered %d frame(s) of %s at %dx%d (%s): median %.2f ms\n", frames, scene.volumeSpec.c_str(), s.width,

@@ -155,17 +155,8 @@ int runRenderOnRanks(Ranks& R, const SceneOptions& opt, Settings s, int frames, 
     if (!png.empty()) files.add(png, encodePng(first));
     if (!pfm.empty()) files.add(pfm, encodePfm(first));
     if (!statsPath.empty()) {
-      nlohmann::json j;
-      j["volume"] = scene.volumeSpec;
-      j["tf"] = scene.tfSpec;
-      j["dims"] = {scene.volume.nx(), scene.volume.ny(), scene.volume.nz()};
-      j["settings"] = settingsJson(s);
-      j["settings"]["frames"] = frames;
-      j["settings"]["orbit_deg"] = orbitDeg;
-      j["median_ms"] = median;
-      j["read_ms"] = readMs;
-      j["first_image_ms"] = firstImageMs;
-      j["memory"] = memoryJson(renderer->memory());  // rank 0's
+      // Rank 0's memory; every rank's peak RSS under "parts".
+      nlohmann::json j = renderStatsJson(scene, s, frames, orbitDeg, median, readMs, firstImageMs, renderer->memory());
       j["ranks"] = R.size();
       j["composite"] = {{"library", "IceT"}, {"strategy", compositor.strategyName()}, {"format", "rgba-float"}};
       j["parts"] = nlohmann::json::array();
@@ -174,7 +165,6 @@ int runRenderOnRanks(Ranks& R, const SceneOptions& opt, Settings s, int frames, 
         p["peak_rss_bytes"] = peakRss[r];
         j["parts"].push_back(p);
       }
-      j["frames"] = nlohmann::json::array();
       for (auto& fr : out) {
         auto fj = frameJson(fr.stats);
         fj["samples"] = static_cast<std::uint64_t>(fr.samples);  // every rank's
@@ -182,7 +172,7 @@ int runRenderOnRanks(Ranks& R, const SceneOptions& opt, Settings s, int frames, 
         fj["composite_ms"] = fr.compositeMs;
         j["frames"].push_back(fj);
       }
-      files.add(statsPath, j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + '\n');
+      files.add(statsPath, dumpStatsJson(j));
     }
     files.commit();
   });

@@ -14,8 +14,14 @@ namespace tcvol {
 
 class Ranks;
 
-// What the render's stats JSON says of memory (app/render_command.cpp).
+struct Scene;
+
+// The render's stats JSON (app/render_command.cpp): what it says of memory; the fields of a
+// render (volume, settings, times, memory) with an empty "frames" array to fill; its text.
 nlohmann::json memoryJson(const MemoryReport& m);
+nlohmann::json renderStatsJson(const Scene& scene, const Settings& s, int frames, double orbitDeg, double medianMs,
+                               double readMs, double firstImageMs, const MemoryReport& memory);
+std::string dumpStatsJson(const nlohmann::json& j);
 
 int runRenderOnRanks(Ranks& ranks, const SceneOptions& opt, Settings s, int frames, double orbitDeg,
                      const std::string& png, const std::string& pfm, const std::string& statsPath);
