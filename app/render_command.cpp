@@ -60,6 +60,22 @@ std::string dumpStatsJson(const nlohmann::json& j) {
   return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + '\n';
 }
 
+std::unique_ptr<FrameRenderer> makeFrameRenderer(const Scene& scene, const Settings& s,
+                                                 std::unique_ptr<LodSession>& session) {
+  if (s.level > 0 || s.budgetMs > 0) {
+    // Prepared in the background (lod/lod_session.h): a budget's frames come from the levels
+    // ready so far, a fixed level waits for its own.
+    session = std::make_unique<LodSession>(scene.volume, scene.tf, s, LodHierarchy::Progress{}, QualityFront{},
+                                           ControllerOptions{}, LodSession::Prepare::Background);
+    if (s.budgetMs <= 0 && s.level >= session->hierarchy().levelCount())
+      throw Error("--level " + std::to_string(s.level) + ": this volume has levels 0.." +
+                  std::to_string(session->hierarchy().levelCount() - 1));
+    return std::make_unique<LodFrames>(*session);
+  }
+  if (s.mode == RenderMode::Reference) return std::make_unique<ReferenceFrames>(scene.volume, scene.tf);
+  return std::make_unique<FastFrames>(scene.volume, scene.tf);
+}
+
 namespace {
 
 int runRender(const SceneOptions& opt, Settings s, int frames, double orbitDeg, const std::string& png,
@@ -89,21 +105,7 @@ int runRender(const SceneOptions& opt, Settings s, int frames, double orbitDeg, 
   // --level L > 0 or --budget MS > 0: through the levels of detail, at the fixed level or
   // planned by the controller (lod/lod_frames.h); else the fast renderer or the reference.
   std::unique_ptr<LodSession> session;
-  std::unique_ptr<FrameRenderer> renderer;
-  if (s.level > 0 || s.budgetMs > 0) {
-    // Prepared in the background (lod/lod_session.h): a budget's frames come from the levels
-    // ready so far, a fixed level waits for its own.
-    session = std::make_unique<LodSession>(scene.volume, scene.tf, s, LodHierarchy::Progress{}, QualityFront{},
-                                           ControllerOptions{}, LodSession::Prepare::Background);
-    if (s.budgetMs <= 0 && s.level >= session->hierarchy().levelCount())
-      throw Error("--level " + std::to_string(s.level) + ": this volume has levels 0.." +
-                  std::to_string(session->hierarchy().levelCount() - 1));
-    renderer = std::make_unique<LodFrames>(*session);
-  } else if (s.mode == RenderMode::Reference) {
-    renderer = std::make_unique<ReferenceFrames>(scene.volume, scene.tf);
-  } else {
-    renderer = std::make_unique<FastFrames>(scene.volume, scene.tf);
-  }
+  std::unique_ptr<FrameRenderer> renderer = makeFrameRenderer(scene, s, session);
   std::vector<FrameStats> stats;
   Image first, img;
   for (int f = 0; f < frames; ++f) {

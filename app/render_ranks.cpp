@@ -91,18 +91,7 @@ int runRenderOnRanks(Ranks& R, const SceneOptions& opt, Settings s, int frames, 
     auto cells = [](std::int64_t n) { return static_cast<int>(n > 1 ? n - 1 : 0); };
     split = splitCells({cells(v.nx()), cells(v.ny()), cells(v.nz())}, R.size(), BrickRanges::kBrickCells);
     hasSamples = restrictToPart(s, split, split.parts[static_cast<std::size_t>(R.rank())]);
-    if (s.level > 0) {
-      session = std::make_unique<LodSession>(scene.volume, scene.tf, s, LodHierarchy::Progress{}, QualityFront{},
-                                             ControllerOptions{}, LodSession::Prepare::Background);
-      if (s.level >= session->hierarchy().levelCount())
-        throw Error("--level " + std::to_string(s.level) + ": this volume has levels 0.." +
-                    std::to_string(session->hierarchy().levelCount() - 1));
-      renderer = std::make_unique<LodFrames>(*session);
-    } else if (s.mode == RenderMode::Reference) {
-      renderer = std::make_unique<ReferenceFrames>(scene.volume, scene.tf);
-    } else {
-      renderer = std::make_unique<FastFrames>(scene.volume, scene.tf);
-    }
+    renderer = makeFrameRenderer(scene, s, session);
   });
 
   IceTCompositor compositor(CompositeFormat::Float);

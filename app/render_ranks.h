@@ -2,6 +2,7 @@
 // tcvol render under mpirun (docs/parallel-ranks.md): the same flags and outputs as one
 // process (app/render_command.cpp), each rank rendering its part of the k-d split, IceT
 // compositing, rank 0 writing.
+#include <memory>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -15,6 +16,13 @@ namespace tcvol {
 class Ranks;
 
 struct Scene;
+class FrameRenderer;
+class LodSession;
+
+// The renderer `tcvol render` uses for these settings (app/render_command.cpp): LodFrames for
+// --level / --budget (the session it needs made in `session`), else reference or fast frames.
+std::unique_ptr<FrameRenderer> makeFrameRenderer(const Scene& scene, const Settings& s,
+                                                 std::unique_ptr<LodSession>& session);
 
 // The render's stats JSON (app/render_command.cpp): what it says of memory; the fields of a
 // render (volume, settings, times, memory) with an empty "frames" array to fill; its text.
