@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
+#include "app/render_ranks.h"
 #include "io/settings_json.h"
 #include "view/scene.h"
 #include "lod/lod_frames.h"
@@ -20,10 +21,11 @@
 #include "renderer/memory_budget.h"
 #include "renderer/process_memory.h"
 #include "renderer/quantile.h"
+#if TCVOL_HAVE_MPI
+#include "parallel/ranks.h"
+#endif
 
 namespace tcvol {
-
-namespace {
 
 nlohmann::json memoryJson(const MemoryReport& m) {
   nlohmann::json j;
@@ -36,8 +38,51 @@ nlohmann::json memoryJson(const MemoryReport& m) {
   return j;
 }
 
+nlohmann::json renderStatsJson(const Scene& scene, const Settings& s, int frames, double orbitDeg, double medianMs,
+                               double readMs, double firstImageMs, const MemoryReport& memory) {
+  nlohmann::json j;
+  j["volume"] = scene.volumeSpec;
+  j["tf"] = scene.tfSpec;
+  j["dims"] = {scene.volume.nx(), scene.volume.ny(), scene.volume.nz()};
+  j["settings"] = settingsJson(s);
+  j["settings"]["frames"] = frames;
+  j["settings"]["orbit_deg"] = orbitDeg;
+  j["median_ms"] = medianMs;
+  j["read_ms"] = readMs;
+  j["first_image_ms"] = firstImageMs;
+  j["memory"] = memoryJson(memory);
+  j["frames"] = nlohmann::json::array();
+  return j;
+}
+
+// A file name that is not UTF-8 is written with U+FFFD in its place.
+std::string dumpStatsJson(const nlohmann::json& j) {
+  return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + '\n';
+}
+
+std::unique_ptr<FrameRenderer> makeFrameRenderer(const Scene& scene, const Settings& s,
+                                                 std::unique_ptr<LodSession>& session) {
+  if (s.level > 0 || s.budgetMs > 0) {
+    // Prepared in the background (lod/lod_session.h): a budget's frames come from the levels
+    // ready so far, a fixed level waits for its own.
+    session = std::make_unique<LodSession>(scene.volume, scene.tf, s, LodHierarchy::Progress{}, QualityFront{},
+                                           ControllerOptions{}, LodSession::Prepare::Background);
+    if (s.budgetMs <= 0 && s.level >= session->hierarchy().levelCount())
+      throw Error("--level " + std::to_string(s.level) + ": this volume has levels 0.." +
+                  std::to_string(session->hierarchy().levelCount() - 1));
+    return std::make_unique<LodFrames>(*session);
+  }
+  if (s.mode == RenderMode::Reference) return std::make_unique<ReferenceFrames>(scene.volume, scene.tf);
+  return std::make_unique<FastFrames>(scene.volume, scene.tf);
+}
+
+namespace {
+
 int runRender(const SceneOptions& opt, Settings s, int frames, double orbitDeg, const std::string& png,
               const std::string& pfm, const std::string& statsPath) {
+#if TCVOL_HAVE_MPI
+  if (Ranks* ranks = Ranks::active()) return runRenderOnRanks(*ranks, opt, s, frames, orbitDeg, png, pfm, statsPath);
+#endif
   if (frames < 1) throw Error("--frames must be at least 1");
   const auto tStart = Clock::now();
   if (!std::isfinite(orbitDeg) || std::abs(orbitDeg) > 360) throw Error("--orbit must be a finite number of degrees within +-360");
@@ -60,21 +105,7 @@ int runRender(const SceneOptions& opt, Settings s, int frames, double orbitDeg, 
   // --level L > 0 or --budget MS > 0: through the levels of detail, at the fixed level or
   // planned by the controller (lod/lod_frames.h); else the fast renderer or the reference.
   std::unique_ptr<LodSession> session;
-  std::unique_ptr<FrameRenderer> renderer;
-  if (s.level > 0 || s.budgetMs > 0) {
-    // Prepared in the background (lod/lod_session.h): a budget's frames come from the levels
-    // ready so far, a fixed level waits for its own.
-    session = std::make_unique<LodSession>(scene.volume, scene.tf, s, LodHierarchy::Progress{}, QualityFront{},
-                                           ControllerOptions{}, LodSession::Prepare::Background);
-    if (s.budgetMs <= 0 && s.level >= session->hierarchy().levelCount())
-      throw Error("--level " + std::to_string(s.level) + ": this volume has levels 0.." +
-                  std::to_string(session->hierarchy().levelCount() - 1));
-    renderer = std::make_unique<LodFrames>(*session);
-  } else if (s.mode == RenderMode::Reference) {
-    renderer = std::make_unique<ReferenceFrames>(scene.volume, scene.tf);
-  } else {
-    renderer = std::make_unique<FastFrames>(scene.volume, scene.tf);
-  }
+  std::unique_ptr<FrameRenderer> renderer = makeFrameRenderer(scene, s, session);
   std::vector<FrameStats> stats;
   Image first, img;
   for (int f = 0; f < frames; ++f) {
@@ -101,21 +132,9 @@ int runRender(const SceneOptions& opt, Settings s, int frames, double orbitDeg, 
   if (!png.empty()) out.add(png, encodePng(first));
   if (!pfm.empty()) out.add(pfm, encodePfm(first));
   if (!statsPath.empty()) {
-    nlohmann::json j;
-    j["volume"] = scene.volumeSpec;
-    j["tf"] = scene.tfSpec;
-    j["dims"] = {scene.volume.nx(), scene.volume.ny(), scene.volume.nz()};
-    j["settings"] = settingsJson(s);
-    j["settings"]["frames"] = frames;
-    j["settings"]["orbit_deg"] = orbitDeg;
-    j["median_ms"] = median;
-    j["read_ms"] = readMs;
-    j["first_image_ms"] = firstImageMs;
-    j["memory"] = memoryJson(renderer->memory());
-    j["frames"] = nlohmann::json::array();
+    nlohmann::json j = renderStatsJson(scene, s, frames, orbitDeg, median, readMs, firstImageMs, renderer->memory());
     for (auto& st : stats) j["frames"].push_back(frameJson(st));
-    // A file name that is not UTF-8 is written with U+FFFD in its place.
-    out.add(statsPath, j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + '\n');
+    out.add(statsPath, dumpStatsJson(j));
   }
   out.commit();
   std::printf("rendered %d frame(s) of %s at %dx%d (%s): median %.2f ms\n", frames, scene.volumeSpec.c_str(), s.width,
