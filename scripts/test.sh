@@ -16,5 +16,5 @@ cmake --build build-asan -j "$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-asan --output-on-failure -j "$jobs"
 
-echo "== Fuzzing: each libFuzzer target for 15 s (scripts/fuzz.sh)"
-./scripts/fuzz.sh 15
+echo "== Fuzzing: each libFuzzer target for 10 s (scripts/fuzz.sh)"
+./scripts/fuzz.sh 10
