@@ -60,9 +60,12 @@ gen() {  # gen COUNT WARMUP_ONLY
     # part warms up on a tenth of its frames): what a long run allocates once (TF points,
     # render sizes, stereo buffers, ImGui state) is in its peak, and the full run is the same
     # script continued.
-    if (warmOnly) n = int(n / 10);
+    # Both runs read the same script (the parsed events take memory too: ~0.5 KB each), the
+    # warm-up one with a quit after its share.
+    warm = int(n / 10);
     count = 0;
     while (count < n) {
+      if (warmOnly && count == warm && !quitted) { print f, "quit"; quitted = 1 }
       r = rand();
       if (r < 0.08) { tab = tabs[1 + int(rand() * ntabs)]; line("click @tab." tab " 0.5 0.5", 4); continue }
       m = split(w[tab], ws, " ");
@@ -103,7 +106,7 @@ nevents=$(grep -vc quit "$work/soak.events" || true)
 # script's end.
 ran() {  # ran EVENTS_FILE
   local want got
-  want=$(( $(tail -1 "$1" | cut -d' ' -f1) + 1 ))
+  want=$(( $(grep -m1 ' quit$' "$1" | cut -d' ' -f1) + 1 ))
   got=$(grep -oE '^(headless|window): [0-9]+' "$work/log" | grep -oE '[0-9]+$' || echo 0)
   [ "$got" = "$want" ] || { echo "soak: ran $got of $want frames of $1" >&2; cat "$work/log" >&2; exit 1; }
 }

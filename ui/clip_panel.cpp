@@ -86,10 +86,10 @@ bool DrawClipPanel(ClipPanelState& st, Settings& s, const glm::dvec3& halfExtent
     Composite mode;
     const char* help;
   } modes[] = {{"blend", "clip.over", Composite::Over, "the TF's colours and opacities composited along each ray"},
-               {"maximum (MIP)", "clip.mip", Composite::Mip,
-                "each pixel: the TF's colour at the largest value along its ray\namong the values the TF makes visible (opacity > 0)"},
-               {"minimum (MinIP)", "clip.minip", Composite::MinIp,
-                "each pixel: the TF's colour at the smallest value along its ray\namong the values the TF makes visible (opacity > 0)"}};
+               {"MIP", "clip.mip", Composite::Mip,
+                "maximum intensity projection: each pixel the TF's colour at the largest value along its ray\namong the values the TF makes visible (opacity > 0)"},
+               {"MinIP", "clip.minip", Composite::MinIp,
+                "minimum intensity projection: each pixel the TF's colour at the smallest value along its ray\namong the values the TF makes visible (opacity > 0)"}};
   for (const auto& m : modes) {
     if (&m != modes) ImGui::SameLine();
     if (ImGui::RadioButton(m.label, s.composite == m.mode) && s.composite != m.mode) {
@@ -114,7 +114,8 @@ bool DrawClipPanel(ClipPanelState& st, Settings& s, const glm::dvec3& halfExtent
   tip("crop nothing");
 
   ImGui::Separator();
-  ImGui::TextDisabled("clip planes (keep the side the normal points to)");
+  ImGui::TextDisabled("clip planes");
+  tip("each plane keeps the side its normal points to");
   const double reach = glm::length(halfExtent);
   for (int k = 0; k < ClipRegion::kMaxPlanes; ++k) {
     ClipPlaneSlot& p = st.slots[k];
