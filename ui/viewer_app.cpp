@@ -30,7 +30,14 @@ static_assert(GLFW_KEY_A == 65 && GLFW_KEY_0 == 48 && GLFW_KEY_F1 == 290 && GLFW
               GLFW_KEY_ESCAPE == 256 && GLFW_KEY_BACKSPACE == 259 && GLFW_KEY_UP == 265 && GLFW_KEY_END == 269);
 
 const char* const kTabs[] = {"tracker", "budget", "tf", "data", "view", "clip", "help"};
-const char* const kTabLabels[] = {"Tracker", "Budget", "TF", "Data", "View", "Clip", "Help"};
+const char* const kTabLabels[] = {"Track", "Budget", "TF", "Data", "View", "Clip", "?"};  // short: all seven fit the panel
+const char* const kTabTips[] = {"the 6-DOF tracker: move and turn the volume",
+                                "the frame-time budget and the level of detail",
+                                "the transfer function over the histogram",
+                                "open a file or a built-in volume",
+                                "camera, stereo, screenshots, camera paths and movies",
+                                "projection (blend, MIP, MinIP), crop box and clip planes",
+                                "help: every shortcut"};
 constexpr int kTabCount = 7;
 
 }  // namespace
@@ -138,6 +145,7 @@ void ViewerApp::drawPanels(float width, float height) {
     for (int i = 0; i < kTabCount; ++i) {
       const bool open = ImGui::BeginTabItem(kTabLabels[i], nullptr, selectTab_ == i ? ImGuiTabItemFlags_SetSelected : 0);
       noteItem((std::string("tab.") + kTabs[i]).c_str());
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", kTabTips[i]);
       if (!open) continue;
       switch (i) {
         case 0:
