@@ -260,11 +260,7 @@ TEST(ClipRegion, ClippedFastMatchesClippedReference) {
         Image r;
         ref.render(rs, cam, sc.tf, r);
         const std::string tag = std::string("clip-") + name + "-" + std::to_string(k) + (shade ? "-shaded" : "");
-        Settings fine = s.withoutAccelerations();
-        fine.emptySkip = fine.simd = true;
-        fine.optimalInterpolation = shade;
-        fine.step = 1.0 / 16;
-        fine.ert = 1.0;
+        const Settings fine = test::convergingSettings(s, shade);
         Image img;
         fast.render(fine, cam, img);
         EXPECT_TRUE(test::psnrAtLeast(img, r, 50, tag + "-fine"));

@@ -48,13 +48,7 @@ TEST_P(Accuracy, FastMatchesReference) {
       Camera cam = Camera::make(s.camera, sc.vol.halfExtent(), s.width, s.height);
       std::string tag = GetParam() + "-" + v.label + (shade ? "-shaded" : "");
 
-      // Tiny step, no early termination, the exact accelerations only: converges to the
-      // reference. With optimal interpolation the lattice is voxel-aligned.
-      Settings fine = s.withoutAccelerations();
-      fine.emptySkip = fine.simd = true;
-      fine.optimalInterpolation = shade;
-      fine.step = 1.0 / 16;
-      fine.ert = 1.0;
+      const Settings fine = test::convergingSettings(s, shade);  // converges to the reference
       Image img;
       fast.render(fine, cam, img);
       EXPECT_TRUE(test::psnrAtLeast(img, ref, 50, tag + "-fine"));

@@ -15,6 +15,7 @@
 #include "renderer/grid.h"
 #include "renderer/image.h"
 #include "renderer/metrics.h"
+#include "renderer/settings.h"
 #include "renderer/transfer_function.h"
 
 namespace tcvol::test {
@@ -66,6 +67,18 @@ inline BuiltinScene builtinScene(const std::string& name) {
   BuiltinScene s{makeBuiltin(name), TransferFunction::fromSpec(name), nullptr};
   s.grid = std::make_shared<Grid>(normalisedGrid(s.vol));
   return s;
+}
+
+// Settings that converge to the reference (docs/rendering-model.md): a tiny step, no early
+// termination, only the exact accelerations; with optimal interpolation (shaded) the lattice
+// is voxel-aligned.
+inline Settings convergingSettings(const Settings& s, bool shade) {
+  Settings fine = s.withoutAccelerations();
+  fine.emptySkip = fine.simd = true;
+  fine.optimalInterpolation = shade;
+  fine.step = 1.0 / 16;
+  fine.ert = 1.0;
+  return fine;
 }
 
 inline bool identical(const Image& a, const Image& b) { return a.width == b.width && a.height == b.height && a.rgba == b.rgba; }
