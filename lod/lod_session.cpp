@@ -104,6 +104,7 @@ void LodSession::waitAll() {
 
 bool LodSession::prepared() const {
   if (!prep_) return true;
+  if (!prep_->failure().empty()) return true;
   if (!allReady()) return false;
   std::lock_guard lock(calMutex_);
   return calibrationTaken_ || !calibrationWanted_;

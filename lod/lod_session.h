@@ -15,6 +15,7 @@
 //   a millisecond); until one is ready, frame() plans nothing (Idle). update(), called before
 //   each plan, installs what the worker finished; frame() calls it.
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "lod/preparation.h"
@@ -57,8 +58,12 @@ class LodSession {
   // Levels ready for the current TF, and whether every level is.
   int readyLevels() const;
   bool allReady() const { return readyLevels() == lod_->levelCount(); }
-  // Every level ready and installed, and the calibration (if any) adopted: nothing left.
+  // Every level ready and installed, and the calibration (if any) adopted, or the background
+  // preparation failed: nothing left that it will do.
   bool prepared() const;
+  // Why the background preparation stopped ("" while it did not: lod/preparation.h); the
+  // frames go on from the levels that are ready.
+  std::string preparationFailure() const { return prep_ ? prep_->failure() : std::string(); }
 
   struct Frame {
     FrameRequest request;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <exception>
+#include <new>
 
 #include "renderer/error.h"
 
@@ -32,6 +33,7 @@ void Preparation::setTransferFunction(const TransferFunction& tf, std::uint64_t 
     std::lock_guard lock(m_);
     tf_ = tf;
     version_ = version;
+    error_ = nullptr;  // a failed job may succeed for another TF, or with memory freed since
     results_.clear();
     std::fill(latest_.begin(), latest_.end(), nullptr);
   }
@@ -155,10 +157,23 @@ void Preparation::waitAll() {
 
 std::vector<Preparation::Result> Preparation::take() {
   std::lock_guard lock(m_);
-  rethrowLocked();
   std::vector<Result> out;
   out.swap(results_);
   return out;
+}
+
+std::string Preparation::failure() const {
+  std::lock_guard lock(m_);
+  if (!error_) return {};
+  try {
+    std::rethrow_exception(error_);
+  } catch (const std::bad_alloc&) {
+    return "out of memory";
+  } catch (const std::exception& e) {
+    return e.what();
+  } catch (...) {
+    return "unknown failure";
+  }
 }
 
 bool Preparation::allReady() const {

@@ -21,6 +21,7 @@
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -58,8 +59,13 @@ class Preparation {
     std::uint64_t version = 0;
     std::shared_ptr<const TfStructures> structures;
   };
-  // The structures finished since the last call (for the current TF only). Never blocks long.
+  // The structures finished since the last call (for the current TF only). Never blocks long
+  // and never throws a job's failure: failure() reports it.
   std::vector<Result> take();
+  // The message of the job that failed ("" while none did; bad_alloc reads "out of memory").
+  // After a failure the worker runs no more jobs until the next TF, which tries again; the
+  // levels ready so far stay usable. waitReady and waitAll throw it.
+  std::string failure() const;
   // Waits until the level's structures for the current TF are finished (Manual: runs the jobs
   // before them here). They are also returned by the next take().
   void waitReady(int level);
@@ -102,7 +108,7 @@ class Preparation {
   std::vector<std::shared_ptr<const TfStructures>> latest_;
   std::vector<Result> results_;
   bool finallyDone_ = false, quit_ = false;
-  std::exception_ptr error_;  // a job failed (out of memory): the worker stops, waits rethrow it
+  std::exception_ptr error_;  // a job failed (out of memory): the worker stops, waits rethrow it, a new TF clears it
   std::thread thread_;
 };
 

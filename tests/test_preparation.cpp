@@ -5,6 +5,7 @@
 // and ends with exactly the images of a session prepared before. Deterministic: the manual
 // mode steps through the jobs, the background mode is only waited on for states.
 #include <memory>
+#include <new>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -78,6 +79,47 @@ TEST(Preparation, LevelZeroFirstThenCoarsestFirstAndStaleResultsDropped) {
   EXPECT_EQ(finallyRuns, 1);
   EXPECT_EQ(levelsOf(prep.take()).size(), static_cast<std::size_t>(stopped - 1));  // levels 1 .. stopped-1
   EXPECT_FALSE(prep.runNext());
+}
+
+TEST(Preparation, AFailedJobIsReportedNotThrownByTakeAndANewTfTriesAgain) {
+  const Volume vol = makeBuiltin("efield");
+  auto lod = LodHierarchy::deferred(std::make_shared<Grid>(normalisedGrid(vol)));
+  Preparation::Options po;
+  po.mode = Preparation::Mode::Manual;
+  int finallyRuns = 0;
+  po.finally = [&](const Preparation&) -> bool {
+    if (++finallyRuns == 1) throw std::bad_alloc();
+    return true;
+  };
+  Preparation prep(lod, TransferFunction::fromSpec("efield"), 1, po);
+  while (prep.runNext()) {
+  }
+  EXPECT_EQ(finallyRuns, 1);
+  EXPECT_EQ(prep.failure(), "out of memory");
+  // The levels finished before the failure are still delivered, and take() does not throw.
+  std::vector<Preparation::Result> got;
+  ASSERT_NO_THROW(got = prep.take());
+  EXPECT_EQ(got.size(), static_cast<std::size_t>(lod->levelCount()));
+  EXPECT_TRUE(prep.allReady());
+  EXPECT_FALSE(prep.runNext());  // nothing more after a failure
+  EXPECT_THROW(prep.waitAll(), std::bad_alloc);
+  // A new TF clears it and runs the jobs again.
+  prep.setTransferFunction(TransferFunction::fromSpec("spheres"), 2);
+  EXPECT_EQ(prep.failure(), "");
+  prep.waitAll();
+  EXPECT_EQ(finallyRuns, 2);
+  EXPECT_TRUE(prep.allReady());
+}
+
+TEST(Preparation, ABackgroundFailureEndsTheWorkersJobs) {
+  const Volume vol = makeBuiltin("efield");
+  auto lod = LodHierarchy::deferred(std::make_shared<Grid>(normalisedGrid(vol)));
+  Preparation::Options po;
+  po.finally = [](const Preparation&) -> bool { throw Error("no room for the calibration"); };
+  Preparation prep(lod, TransferFunction::fromSpec("efield"), 1, po);
+  EXPECT_THROW(prep.waitAll(), Error);  // returns (does not hang) once the job failed
+  EXPECT_EQ(prep.failure(), "no room for the calibration");
+  EXPECT_TRUE(prep.allReady());
 }
 
 TEST(LodSession, BackgroundRendersOnlyReadyLevelsAndEndsWithTheSameImages) {

@@ -190,6 +190,11 @@ void RenderWorker::run() {
       scene_.prepared = session_ && !preparing_;
       scene_.readyLevels = session_ ? session_->readyLevels() : 0;
     }
+    // A failed background job (out of memory building a level) ends the preparation: said
+    // once, the frames go on from the ready levels, and the worker can settle.
+    const std::string failed = session_ ? session_->preparationFailure() : std::string();
+    if (!failed.empty() && failed != reportedFailure_) setError("preparing the levels stopped: " + failed);
+    reportedFailure_ = failed;
     if (fresh) {
       std::lock_guard lock(m_);
       finishedJob_ = job.id;

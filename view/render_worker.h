@@ -191,6 +191,7 @@ class RenderWorker {
   bool settled_ = false;
   bool prepared_ = false;   // the session's background preparation finished a job
   bool preparing_ = false;  // ... and has more to do
+  std::string reportedFailure_;  // the preparation failure last shown (worker thread only)
   SceneInfo scene_;
   bool quit_ = false;
   std::uint64_t cancelUpTo_ = 0;  // cancelOpen
