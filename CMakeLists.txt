@@ -41,6 +41,11 @@ if(TCVOL_FUZZ)
 endif()
 target_compile_definitions(tcvol_options INTERFACE
   TCVOL_ASSET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/assets")
+if(TCVOL_SANITIZE OR TCVOL_FUZZ)
+  # One name for "built with AddressSanitizer" under GCC and clang (GCC's __SANITIZE_ADDRESS__
+  # is not defined by clang 14): skips the checks ASan's own memory makes meaningless.
+  target_compile_definitions(tcvol_options INTERFACE TCVOL_SANITIZED=1)
+endif()
 
 find_package(OpenMP REQUIRED)
 find_package(glm REQUIRED)

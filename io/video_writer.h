@@ -12,7 +12,7 @@
 
 namespace tcvol {
 
-class Image;
+struct Image;
 
 // Whether this build can write (and read back) MP4 files.
 bool videoSupported();

@@ -1,23 +1,29 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages tcvol needs to build, test, view and benchmark.
+# Installs the Debian 12 packages tcvol needs to build, test, view and benchmark
+# (--run: only what building and running the viewer needs).
 # Works as root or as a user with sudo; installs only what is missing.
 set -euo pipefail
 
+# What building and running the viewer needs (scripts/run.sh: install-deps.sh --run) ...
 PACKAGES=(
   build-essential cmake ninja-build pkg-config git
   libgtest-dev libgmock-dev libbenchmark-dev
   libglm-dev libglfw3-dev libimgui-dev libosmesa6-dev libgl-dev
   libteem-dev libnifti2-dev zlib1g-dev
-  openmpi-bin libopenmpi-dev paraview-dev
   libgdcm-dev libtiff-dev libvtk9-dev
   libstb-dev libcli11-dev nlohmann-json3-dev
   libavcodec-dev libavformat-dev libswscale-dev libavutil-dev
   mricron-data libvolpack1-dev
-  xvfb xauth python3 time
-  clang libclang-rt-14-dev libomp-dev
+  python3
 )
+# ... and what only the tests need (the default; scripts/test.sh):
 # openmpi-bin, libopenmpi-dev and paraview-dev (for IceT, its compositing library): tcvol render
-# under mpirun (docs/parallel-ranks.md); paraview-dev is ~100 packages, ~890 MB.
+# under mpirun (docs/parallel-ranks.md; without them the build leaves that part out with a
+# message); paraview-dev is ~100 packages, ~890 MB. clang with its sanitizer runtime and
+# OpenMP: the sanitizer and fuzz build. xvfb: the viewer in a real window; time: the soak.
+if [ "${1:-}" != --run ]; then
+  PACKAGES+=(openmpi-bin libopenmpi-dev paraview-dev clang libclang-rt-14-dev libomp-dev xvfb xauth time)
+fi
 # libvtk9-dev (MetaImage, .vti, NIfTI-2; docs/file-formats.md) brings python3-vtk9 with it;
 # the benchmark's VTK peer needs numpy as well: set TCVOL_WITH_VTK=1 to install it.
 if [ "${TCVOL_WITH_VTK:-0}" = 1 ]; then PACKAGES+=(python3-vtk9 python3-numpy); fi

@@ -2,7 +2,7 @@
 # Installs what is missing, builds (Release) and starts tcvol on a built-in dataset.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-./scripts/install-deps.sh
+./scripts/install-deps.sh --run
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j "$(nproc)"
 if ./build/app/tcvol --help 2>/dev/null | grep -q ' view'; then

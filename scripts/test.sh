@@ -1,5 +1,10 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds (Release and AddressSanitizer+UBSan) and runs every test.
+# Installs what is missing, builds twice and runs every test (README.md, "CI"):
+# 1. Release (GCC): every ctest case, the timing- and memory-sensitive ones included.
+# 2. Sanitizers (clang, AddressSanitizer + UBSan, -O1 with line tables, coverage for
+#    libFuzzer): every case that means something under ASan (the label release-only marks the
+#    others: memory ceilings, soaks, ASan's own address space), then each fuzz target for 10 s
+#    from the same build.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/install-deps.sh
@@ -10,11 +15,13 @@ cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j "$jobs"
 ctest --test-dir build --output-on-failure -j "$jobs"
 
-echo "== AddressSanitizer + UBSan build and tests"
-cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTCVOL_SANITIZE=ON
+echo "== Sanitizer build (clang: AddressSanitizer + UBSan) and tests"
+cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=None -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
+  -DCMAKE_C_FLAGS="-O1 -gline-tables-only" -DCMAKE_CXX_FLAGS="-O1 -gline-tables-only" \
+  -DTCVOL_SANITIZE=ON -DTCVOL_FUZZ=ON
 cmake --build build-asan -j "$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --test-dir build-asan --output-on-failure -j "$jobs"
+  ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE release-only
 
-echo "== Fuzzing: each libFuzzer target for 10 s (scripts/fuzz.sh)"
-./scripts/fuzz.sh 10
+echo "== Fuzzing: each libFuzzer target for 10 s (scripts/fuzz.sh, the sanitizer build)"
+TCVOL_FUZZ_BUILD=build-asan ./scripts/fuzz.sh 10

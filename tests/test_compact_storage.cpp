@@ -162,7 +162,7 @@ TEST(CompactStorage, BoundaryCellsFromBrickRangesEqualTheDefinition) {
 // The memory report of a scene adds up to what the OS measures: the report plus the resident
 // memory before the volume existed is within 15% of the resident memory after a frame.
 TEST(CompactStorage, MemoryReportAddsUpToTheResidentMemory) {
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(TCVOL_SANITIZED)
   GTEST_SKIP() << "ASan's shadow memory and quarantine are resident too: the Release build checks this";
 #endif
   const std::size_t before = residentBytes();

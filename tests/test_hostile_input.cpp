@@ -36,7 +36,7 @@ fs::path freshDir(const std::string& name) {
 
 // "ulimit -v KB;" before a command, or nothing in a sanitizer build (ASan reserves far more
 // address space than such a limit allows, so the binary could not even start).
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(TCVOL_SANITIZED)
 constexpr bool kSanitized = true;
 #else
 constexpr bool kSanitized = false;

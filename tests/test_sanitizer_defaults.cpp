@@ -5,7 +5,7 @@
 // without closing what _nrrdGzOpen allocated. That leak is in the library's error path, so it
 // is suppressed here by teem's function names; the slow unwinder is needed because teem and
 // zlib are built without frame pointers, so the fast one cannot see those names.
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(TCVOL_SANITIZED)
 extern "C" const char* __asan_default_options() { return "fast_unwind_on_malloc=0"; }
 extern "C" const char* __lsan_default_suppressions() {
   return "leak:_nrrdGzOpen\n"

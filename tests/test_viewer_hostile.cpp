@@ -100,7 +100,7 @@ TEST(ViewerHostile, OutputsAreAllOrNone) {
 // Under an address-space limit the viewer either runs or says why and exits 1; it never
 // dies of a signal (ImGui used a failed malloc unchecked: SIGSEGV at ulimit -v 600000).
 TEST(ViewerHostile, ShortMemoryIsAnErrorNotACrash) {
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(TCVOL_SANITIZED)
   GTEST_SKIP() << "ASan reserves more address space than ulimit -v leaves";
 #endif
   for (int kb : {300000, 450000, 600000, 750000, 900000}) {

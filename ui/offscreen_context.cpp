@@ -90,7 +90,7 @@ void* OffscreenContext::getProc(const char* name) { return reinterpret_cast<void
 
 }  // namespace tcvol::ui
 
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(TCVOL_SANITIZED)
 // Mesa's OSMesa keeps the framebuffers it made in a list it never frees (about 500 bytes a
 // process): not our leak, so LeakSanitizer skips allocations made inside libOSMesa.
 extern "C" const char* __lsan_default_suppressions() { return "leak:libOSMesa.so\n"; }

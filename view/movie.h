@@ -16,7 +16,7 @@
 
 namespace tcvol {
 
-class Image;
+struct Image;
 class FrameRenderer;
 
 // The frame rate of the viewer's MP4s and `tcvol movie`'s default.

@@ -17,6 +17,6 @@ struct Scene {
 Scene loadScene(const SceneOptions& opt);
 // Writes through a temporary file renamed into place, so a failure never leaves a partial
 // file nor destroys the one that was there.
-void writeImageAtomically(const class Image& img, const std::string& path, bool pfm);
+void writeImageAtomically(const struct Image& img, const std::string& path, bool pfm);
 
 }  // namespace tcvol
