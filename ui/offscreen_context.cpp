@@ -93,5 +93,6 @@ void* OffscreenContext::getProc(const char* name) { return reinterpret_cast<void
 #if defined(TCVOL_SANITIZED)
 // Mesa's OSMesa keeps the framebuffers it made in a list it never frees (about 500 bytes a
 // process): not our leak, so LeakSanitizer skips allocations made inside libOSMesa.
-extern "C" const char* __lsan_default_suppressions() { return "leak:libOSMesa.so\n"; }
+// LLVM's OpenMP runtime (the clang sanitizer build) keeps its thread teams past exit too.
+extern "C" const char* __lsan_default_suppressions() { return "leak:libOSMesa.so\nleak:libomp.so\n"; }
 #endif
