@@ -30,6 +30,7 @@ add_library(tcvol_io STATIC
   metaimage_format.cpp
   nifti_reader.cpp
   nrrd_reader.cpp
+  parallel_read.cpp
   placement_io.cpp
   raw_reader.cpp
   settings_json.cpp

@@ -4,6 +4,7 @@
 
 #include "io/file_util.h"
 #include "io/format_readers.h"
+#include "io/parallel_read.h"
 
 namespace tcvol {
 
@@ -27,8 +28,8 @@ Volume readRaw(const std::string& path, const RawOptions& opts) {
                 " bytes but the file has " + std::to_string(size) + " bytes");
 
   Volume vol(type, dims, opts.spacing.value_or(glm::dvec3(1, 1, 1)));
-  if (std::fread(vol.bytes(), 1, vol.byteCount(), f.get()) != vol.byteCount())
-    throw Error(what + "short read of the voxel data");
+  // Straight into the volume's (untouched) storage, in parallel chunks (io/parallel_read.h).
+  readFileBlock(::fileno(f.get()), 0, vol.bytes(), vol.byteCount(), what);
   if (opts.bigEndian != hostIsBigEndian())
     swapBytes(vol.bytes(), vol.voxelCount(), voxelTypeSize(type));
   vol.updateStatistics();

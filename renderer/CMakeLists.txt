@@ -3,6 +3,7 @@
 add_library(tcvol_renderer STATIC
   atomic_file.cpp
   boundary_cells.cpp
+  byte_buffer.cpp
   camera.cpp
   clip_region.cpp
   empty_distance.cpp

@@ -13,6 +13,7 @@ namespace {
 
 enum : std::uint8_t { kEmpty = 0, kMixed = 1, kFull = 2 };
 static_assert(BoundaryCells::kBlockCells == 2 && BrickRanges::kBrickCells % 2 == 0, "layers own whole blocks of two cells");
+static_assert(BrickRanges::kBrickCells == 8, "a brick row of cells is one byte of a line's bits");
 
 // Per brick: empty (no opacity in its code range), full (opacity everywhere in it) or mixed.
 std::vector<std::uint8_t> brickStates(const Grid& g, const OpacityBins& bins) {
@@ -31,12 +32,15 @@ std::vector<std::uint8_t> brickStates(const Grid& g, const OpacityBins& bins) {
   return state;
 }
 
-// One brick layer of cells [k0, k1) at a time, as byte flags over the whole x-y extent plus a
-// one-cell apron on every side (outside the grid: empty):
+// One brick layer of cells [k0, k1) at a time, as bits (cell i of a line: bit i % 64 of word
+// i / 64, bits past the grid 0) over the whole x-y extent plus a one-line apron in y and z
+// (outside the grid: empty):
 //   1. non-empty flags: 0 for empty bricks, 1 for full ones, the corners' range looked up only
 //      in mixed bricks (per code: the opaque-prefix count below its lowest and above its
-//      highest TF table entry, so a cell is non-empty when pHi[max] > pLo[min]);
-//   2. "all 27 neighbours non-empty" as a separable erosion (x, y, z: byte ANDs over lines);
+//      highest TF table entry, so a cell is non-empty when pHi[max] > pLo[min]); a brick is
+//      8 cells wide, one byte of a line's bits;
+//   2. "all 27 neighbours non-empty" as a separable erosion (x: shifts with the carry between
+//      words; y, z: word ANDs of neighbouring lines);
 //   3. boundary = non-empty and not eroded, scanned into runs; the 2^3-cell blocks' flags.
 // The layers own disjoint cells and blocks (kBrickCells is a multiple of kBlockCells), so
 // they run in parallel and the result does not depend on the thread count.
@@ -46,7 +50,8 @@ struct LayerBuilder {
   const T* v;
   const std::vector<std::uint8_t>& state;
   std::vector<int> pLo, pHi;  // per code
-  int cx, cy, cz, W, H;       // W x H: a layer's lines with the apron
+  int cx, cy, cz, H;          // H: a layer's lines with the apron
+  std::size_t nw;             // words a line
   std::size_t sy, sz;
 
   LayerBuilder(const Grid& grid, const T* codes, const OpacityBins& bins, const std::vector<std::uint8_t>& st)
@@ -62,27 +67,28 @@ struct LayerBuilder {
     cx = g.cx();
     cy = g.cy();
     cz = g.cz();
-    W = cx + 2;
     H = cy + 2;
+    nw = static_cast<std::size_t>(cx + 63) / 64;
     sy = static_cast<std::size_t>(g.nx);
     sz = sy * static_cast<std::size_t>(g.ny);
   }
 
-  // The first index >= i whose bit is `set` (cx if none); bits past cx are 0.
-  int nextBit(const std::vector<std::uint64_t>& bits, int i, bool set) const {
+  // The first cell >= i whose bit is `set` (cx if none); bits past cx are 0.
+  int nextBit(const std::uint64_t* bits, int i, bool set) const {
     std::size_t w = static_cast<std::size_t>(i) / 64;
+    if (w >= nw) return cx;
     std::uint64_t m = (set ? bits[w] : ~bits[w]) & (~0ull << (i % 64));
     while (m == 0) {
-      if (++w >= bits.size()) return cx;
+      if (++w >= nw) return cx;
       m = set ? bits[w] : ~bits[w];
     }
     return std::min(cx, static_cast<int>(w * 64) + __builtin_ctzll(m));
   }
 
-  std::size_t layerBytes() const { return static_cast<std::size_t>(W) * H * (BrickRanges::kBrickCells + 2); }
+  std::size_t layerWords() const { return nw * static_cast<std::size_t>(H) * (BrickRanges::kBrickCells + 2); }
 
-  // The non-empty flags of cell line (j, k) (inside the grid) into line[0 .. cx).
-  void flagLine(int j, int k, std::uint8_t* line) const {
+  // The non-empty flags of cell line (j, k) (inside the grid) into the zeroed bits[0 .. nw).
+  void flagLine(int j, int k, std::uint64_t* bits) const {
     const int B = BrickRanges::kBrickCells;
     const BrickRanges& R = g.bricks;
     const int cx = this->cx;
@@ -96,104 +102,107 @@ struct LayerBuilder {
       const std::uint8_t s = st[bi];
       if (s == kEmpty) continue;
       const int i0 = bi * B, n = std::min(i0 + B, cx) - i0;
+      std::uint64_t byte = 0;
       if (s == kFull) {
-        std::memset(line + i0, 1, static_cast<std::size_t>(n));
-        continue;
+        byte = (1ull << n) - 1;
+      } else {
+        for (int t = 0; t <= n; ++t) {  // per voxel column: the 4 voxels of (y, z)
+          const int i = i0 + t;
+          cmin[t] = std::min(std::min(r00[i], r01[i]), std::min(r10[i], r11[i]));
+          cmax[t] = std::max(std::max(r00[i], r01[i]), std::max(r10[i], r11[i]));
+        }
+        for (int t = 0; t < n; ++t) {
+          const T mn = std::min(cmin[t], cmin[t + 1]), mx = std::max(cmax[t], cmax[t + 1]);
+          byte |= static_cast<std::uint64_t>(hi[mx] > lo[mn]) << t;
+        }
       }
-      for (int t = 0; t <= n; ++t) {  // per voxel column: the 4 voxels of (y, z)
-        const int i = i0 + t;
-        cmin[t] = std::min(std::min(r00[i], r01[i]), std::min(r10[i], r11[i]));
-        cmax[t] = std::max(std::max(r00[i], r01[i]), std::max(r10[i], r11[i]));
-      }
-      for (int t = 0; t < n; ++t) {
-        const T mn = std::min(cmin[t], cmin[t + 1]), mx = std::max(cmax[t], cmax[t + 1]);
-        line[i0 + t] = hi[mx] > lo[mn];
-      }
+      bits[i0 / 64] |= byte << (i0 % 64);  // a brick's 8 cells never straddle two words
     }
   }
 
   // Layer bk: its runs (k, j, i order) appended to `runs`; counts added; blocks written.
-  void layer(int bk, std::uint8_t* f, std::uint8_t* ex, std::uint8_t* ey, std::vector<std::uint64_t>& lineBits, std::vector<CellRun>& runs,
-             BoundaryCells& b, std::uint64_t& nonEmpty, std::uint64_t& boundary) const {
+  void layer(int bk, std::uint64_t* f, std::uint64_t* ex, std::uint64_t* ey, std::vector<CellRun>& runs, BoundaryCells& b,
+             std::uint64_t& nonEmpty, std::uint64_t& boundary) const {
     const int B = BrickRanges::kBrickCells, BC = BoundaryCells::kBlockCells;
     const BrickRanges& R = g.bricks;
-    // Locals, not members: byte stores may alias anything, which would keep the compiler from
+    // Locals, not members: stores may alias anything, which would keep the compiler from
     // vectorising loops bounded by members.
-    const int cx = this->cx, cy = this->cy, W = this->W, H = this->H;
+    const int cx = this->cx, cy = this->cy, H = this->H;
+    const std::size_t nw = this->nw;
     bool any = false;
     for (int bj = 0; bj < R.by && !any; ++bj)
       for (int bi = 0; bi < R.bx && !any; ++bi) any = state[R.index(bi, bj, bk)] != kEmpty;
     if (!any) return;  // no non-empty cell in the layer: no boundary cell, no block
     const int k0 = bk * B, k1 = std::min(k0 + B, cz), D = k1 - k0 + 2;
-    const std::size_t lineW = static_cast<std::size_t>(W), plane = lineW * H;
-    auto at = [&](std::uint8_t* a, int jj, int kk) { return a + lineW * (static_cast<std::size_t>(jj) + static_cast<std::size_t>(H) * kk); };
-    std::memset(f, 0, plane * D);
+    const std::size_t plane = nw * static_cast<std::size_t>(H);
+    auto at = [&](std::uint64_t* a, int jj, int kk) { return a + nw * (static_cast<std::size_t>(jj) + static_cast<std::size_t>(H) * kk); };
+    std::fill(f, f + plane * static_cast<std::size_t>(D), 0);
     for (int kk = 0; kk < D; ++kk) {
       const int k = k0 - 1 + kk;
       if (k < 0 || k >= cz) continue;
-      for (int j = 0; j < cy; ++j) flagLine(j, k, at(f, j + 1, kk) + 1);
+      for (int j = 0; j < cy; ++j) flagLine(j, k, at(f, j + 1, kk));
     }
     // Erosion along x (every line), then y (lines 1 .. H-2 of every layer line).
     for (int kk = 0; kk < D; ++kk)
       for (int jj = 0; jj < H; ++jj) {
-        const std::uint8_t* __restrict a = at(f, jj, kk);
-        std::uint8_t* __restrict o = at(ex, jj, kk);
-        o[0] = o[W - 1] = 0;
-        for (int c = 1; c < W - 1; ++c) o[c] = a[c - 1] & a[c] & a[c + 1];
+        const std::uint64_t* __restrict a = at(f, jj, kk);
+        std::uint64_t* __restrict o = at(ex, jj, kk);
+        for (std::size_t w = 0; w < nw; ++w) {
+          const std::uint64_t left = (a[w] << 1) | (w > 0 ? a[w - 1] >> 63 : 0);
+          const std::uint64_t right = (a[w] >> 1) | (w + 1 < nw ? a[w + 1] << 63 : 0);
+          o[w] = a[w] & left & right;
+        }
       }
     for (int kk = 0; kk < D; ++kk)
       for (int jj = 1; jj < H - 1; ++jj) {
-        const std::uint8_t *__restrict lo = at(ex, jj - 1, kk), *__restrict mid = at(ex, jj, kk), *__restrict hi = at(ex, jj + 1, kk);
-        std::uint8_t* __restrict o = at(ey, jj, kk);
-        for (int c = 0; c < W; ++c) o[c] = lo[c] & mid[c] & hi[c];
+        const std::uint64_t *__restrict lo = at(ex, jj - 1, kk), *__restrict mid = at(ex, jj, kk), *__restrict hi = at(ex, jj + 1, kk);
+        std::uint64_t* __restrict o = at(ey, jj, kk);
+        for (std::size_t w = 0; w < nw; ++w) o[w] = lo[w] & mid[w] & hi[w];
       }
-    // z, the boundary flags (into ex, no longer needed) and their runs.
+    // z, the boundary bits (into ex, no longer needed) and their runs.
     std::uint64_t ne = 0, bd = 0;
-    std::vector<std::uint64_t>& bits = lineBits;
     for (int kk = 1; kk < D - 1; ++kk)
       for (int jj = 1; jj < H - 1; ++jj) {
-        const std::uint8_t* __restrict fl = at(f, jj, kk) + 1;
-        const std::uint8_t *__restrict e0 = at(ey, jj, kk - 1) + 1, *__restrict e1 = at(ey, jj, kk) + 1,
-                           *__restrict e2 = at(ey, jj, kk + 1) + 1;
-        std::uint8_t* __restrict bl = at(ex, jj, kk) + 1;
-        unsigned sum = 0;
-        for (int i = 0; i < cx; ++i) {
-          sum += fl[i];
-          bl[i] = fl[i] & static_cast<std::uint8_t>((e0[i] & e1[i] & e2[i]) ^ 1);
+        const std::uint64_t* __restrict fl = at(f, jj, kk);
+        const std::uint64_t *__restrict e0 = at(ey, jj, kk - 1), *__restrict e1 = at(ey, jj, kk), *__restrict e2 = at(ey, jj, kk + 1);
+        std::uint64_t* __restrict bl = at(ex, jj, kk);
+        bool anyBoundary = false;
+        for (std::size_t w = 0; w < nw; ++w) {
+          ne += static_cast<std::uint64_t>(__builtin_popcountll(fl[w]));
+          bl[w] = fl[w] & ~(e0[w] & e1[w] & e2[w]);
+          anyBoundary |= bl[w] != 0;
         }
-        ne += sum;
+        if (!anyBoundary) continue;
         const int j = jj - 1, k = k0 + kk - 1;
-        // The line's boundary flags as bits (8 bytes of 0/1 to 8 bits by one multiply), then
-        // the runs from bit scans.
-        std::fill(bits.begin(), bits.end(), 0);
-        int i = 0;
-        for (; i + 8 <= cx; i += 8) {
-          std::uint64_t w;
-          std::memcpy(&w, bl + i, 8);
-          if (w) bits[static_cast<std::size_t>(i) / 64] |= ((w * 0x0102040810204080ull) >> 56) << (i % 64);
-        }
-        for (; i < cx; ++i)
-          if (bl[i]) bits[static_cast<std::size_t>(i) / 64] |= 1ull << (i % 64);
-        for (int at0 = nextBit(bits, 0, true); at0 < cx;) {
-          const int end = nextBit(bits, at0, false);
+        for (int at0 = nextBit(bl, 0, true); at0 < cx;) {
+          const int end = nextBit(bl, at0, false);
           runs.push_back({static_cast<std::uint16_t>(at0), static_cast<std::uint16_t>(j), static_cast<std::uint16_t>(k),
                           static_cast<std::uint16_t>(end - at0)});
           bd += static_cast<std::uint64_t>(end - at0);
-          at0 = end < cx ? nextBit(bits, end, true) : cx;
+          at0 = end < cx ? nextBit(bl, end, true) : cx;
         }
       }
     nonEmpty += ne;
     boundary += bd;
-    // Blocks of BC^3 cells: non-empty when one of their cells is.
+    // Blocks of BC^3 cells: non-empty when one of their cells is. The OR of a block row's
+    // lines, pairs of bits ORed, the even bits gathered: 32 blocks a word.
+    static_assert(BoundaryCells::kBlockCells == 2, "pairs of bits");
     for (int k = k0; k < k1; k += BC)
       for (int j = 0; j < cy; j += BC) {
         std::uint8_t* __restrict out = &b.blockNonEmpty[b.blockIndex(0, j / BC, k / BC)];
-        const int bx = b.bx;
-        for (int dk = 0; dk < BC && k + dk < k1; ++dk)
-          for (int dj = 0; dj < BC && j + dj < cy; ++dj) {
-            const std::uint8_t* __restrict fl = at(f, j + dj + 1, k + dk - k0 + 1) + 1;  // cx + 1 readable: the apron
-            for (int x = 0; x < bx; ++x) out[x] |= fl[2 * x] | fl[2 * x + 1];
-          }
+        for (std::size_t w = 0; w < nw; ++w) {
+          std::uint64_t m = 0;
+          for (int dk = 0; dk < BC && k + dk < k1; ++dk)
+            for (int dj = 0; dj < BC && j + dj < cy; ++dj) m |= at(f, j + dj + 1, k + dk - k0 + 1)[w];
+          if (m == 0) continue;
+          m = (m | (m >> 1)) & 0x5555555555555555ull;  // block t's flag at bit 2t
+          m = (m | (m >> 1)) & 0x3333333333333333ull;
+          m = (m | (m >> 2)) & 0x0F0F0F0F0F0F0F0Full;
+          m = (m | (m >> 4)) & 0x00FF00FF00FF00FFull;
+          m = (m | (m >> 8)) & 0x0000FFFF0000FFFFull;
+          m = (m | (m >> 16)) & 0x00000000FFFFFFFFull;
+          for (; m; m &= m - 1) out[w * 32 + static_cast<std::size_t>(__builtin_ctzll(m))] = 1;
+        }
       }
   }
 };
@@ -214,18 +223,16 @@ BoundaryCells buildWith(const Grid& g, const T* codes, const OpacityBins& bins) 
   std::vector<std::vector<CellRun>> layerRuns(static_cast<std::size_t>(layers));
   // Per-thread layer buffers, allocated before the parallel region.
   const int threads = std::max(1, std::min(omp_get_max_threads(), layers));
-  std::vector<std::vector<std::uint8_t>> buf(static_cast<std::size_t>(threads) * 3);
-  for (auto& v : buf) v.resize(L.layerBytes());
-  std::vector<std::vector<std::uint64_t>> lineBits(static_cast<std::size_t>(threads),
-                                                   std::vector<std::uint64_t>(static_cast<std::size_t>(cx + 63) / 64));
+  std::vector<std::vector<std::uint64_t>> buf(static_cast<std::size_t>(threads) * 3);
+  for (auto& w : buf) w.resize(L.layerWords());
   std::uint64_t nonEmpty = 0, boundary = 0;
   ParallelGuard guard("boundary.cells");  // renderer/parallel_guard.h
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads) reduction(+ : nonEmpty, boundary)
   for (int bk = 0; bk < layers; ++bk) {
     guard.run([&] {
       const std::size_t t = static_cast<std::size_t>(omp_get_thread_num()) * 3;
-      L.layer(bk, buf[t].data(), buf[t + 1].data(), buf[t + 2].data(), lineBits[t / 3], layerRuns[static_cast<std::size_t>(bk)], b,
-              nonEmpty, boundary);
+      L.layer(bk, buf[t].data(), buf[t + 1].data(), buf[t + 2].data(), layerRuns[static_cast<std::size_t>(bk)], b, nonEmpty,
+              boundary);
     });
   }
   guard.rethrow();

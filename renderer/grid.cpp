@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
+
+#include <omp.h>
 
 #include "renderer/error.h"
 #include "renderer/parallel_guard.h"
@@ -9,6 +12,19 @@
 namespace tcvol {
 
 namespace {
+// The brick ranges, one row of bricks (bj, bk) at a time: the element-wise min and max of the
+// row's 9 x 9 voxel lines (a vectorised pass over contiguous bytes), then each brick's range
+// from its 9 columns of those. Min and max are exact, so the result does not depend on the
+// order or the thread count.
+// lo = min(lo, line), hi = max(hi, line), element-wise (restrict parameters: vectorised).
+template <class T>
+void minMaxInto(T* __restrict lo, T* __restrict hi, const T* __restrict line, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) {
+    lo[i] = std::min(lo[i], line[i]);
+    hi[i] = std::max(hi[i], line[i]);
+  }
+}
+
 template <class T>
 void summariseCodes(const T* v, Grid& g) {
   BrickRanges& b = g.bricks;
@@ -20,28 +36,43 @@ void summariseCodes(const T* v, Grid& g) {
   const std::size_t n = static_cast<std::size_t>(b.bx) * b.by * b.bz;
   b.lo.assign(n, 0);
   b.hi.assign(n, 0);
-  const std::size_t sy = static_cast<std::size_t>(g.nx), sz = sy * static_cast<std::size_t>(g.ny);
+  const std::size_t nx = static_cast<std::size_t>(g.nx);
+  const std::size_t sy = nx, sz = sy * static_cast<std::size_t>(g.ny);
+  const int rows = b.by * b.bz;
+  const int threads = std::max(1, std::min(omp_get_max_threads(), rows));
+  std::vector<std::vector<T>> lineLo(static_cast<std::size_t>(threads), std::vector<T>(nx)), lineHi = lineLo;
   ParallelGuard guard("grid.bricks");  // renderer/parallel_guard.h
-#pragma omp parallel for schedule(dynamic, 1) collapse(2)
-  for (int bk = 0; bk < b.bz; ++bk)
-    for (int bj = 0; bj < b.by; ++bj) guard.run([&] {
-      for (int bi = 0; bi < b.bx; ++bi) {
-        const int i0 = bi * B, j0 = bj * B, k0 = bk * B;
-        const int i1 = std::min(i0 + B, g.nx - 1), j1 = std::min(j0 + B, g.ny - 1), k1 = std::min(k0 + B, g.nz - 1);
-        T mn = v[g.index(i0, j0, k0)], mx = mn;
-        for (int k = k0; k <= k1; ++k)
-          for (int j = j0; j <= j1; ++j) {
-            const T* row = v + j * sy + k * sz;
-            for (int i = i0; i <= i1; ++i) {
-              mn = std::min(mn, row[i]);
-              mx = std::max(mx, row[i]);
-            }
-          }
-        const std::size_t idx = b.index(bi, bj, bk);
-        b.lo[idx] = mn;
-        b.hi[idx] = mx;
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+  for (int row = 0; row < rows; ++row) guard.run([&] {
+    const int bj = row % b.by, bk = row / b.by;
+    T* lo = lineLo[static_cast<std::size_t>(omp_get_thread_num())].data();
+    T* hi = lineHi[static_cast<std::size_t>(omp_get_thread_num())].data();
+    const int j0 = bj * B, k0 = bk * B;
+    const int j1 = std::min(j0 + B, g.ny - 1), k1 = std::min(k0 + B, g.nz - 1);
+    bool first = true;
+    for (int k = k0; k <= k1; ++k)
+      for (int j = j0; j <= j1; ++j) {
+        const T* line = v + static_cast<std::size_t>(j) * sy + static_cast<std::size_t>(k) * sz;
+        if (first) {
+          std::copy(line, line + nx, lo);
+          std::copy(line, line + nx, hi);
+          first = false;
+          continue;
+        }
+        minMaxInto(lo, hi, line, nx);
       }
-    });
+    for (int bi = 0; bi < b.bx; ++bi) {
+      const int i0 = bi * B, i1 = std::min(i0 + B, g.nx - 1);
+      T mn = lo[i0], mx = hi[i0];
+      for (int i = i0 + 1; i <= i1; ++i) {
+        mn = std::min(mn, lo[i]);
+        mx = std::max(mx, hi[i]);
+      }
+      const std::size_t idx = b.index(bi, bj, bk);
+      b.lo[idx] = mn;
+      b.hi[idx] = mx;
+    }
+  });
   guard.rethrow();
 }
 }  // namespace
@@ -55,7 +86,7 @@ Grid Grid::zeros(int nx, int ny, int nz, const glm::dvec3& spacing, VoxelCode co
   g.code = code;
   g.scale = code == VoxelCode::U8 ? 1.f / 255.f : 1.f / 65535.f;
   const std::size_t bytes = checkedVolumeBytes({nx, ny, nz}, g.codeBytes());
-  auto store = std::make_shared<std::vector<std::uint8_t>>(bytes, 0);
+  auto store = std::make_shared<ByteBuffer>(bytes);  // zeros without a pass (renderer/byte_buffer.h)
   g.writable_ = store->data();
   g.data_ = store->data();
   g.owner_ = std::move(store);

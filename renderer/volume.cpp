@@ -81,11 +81,11 @@ std::size_t checkedVolumeBytes(const Dims& dims, std::size_t bytesPerVoxel) {
 Volume::Volume(VoxelType type, const Dims& dims, const glm::dvec3& spacing) : type_(type), dims_(dims) {
   std::size_t n = checkedVolumeBytes(dims, voxelTypeSize(type));
   setSpacing(spacing);
-  data_ = std::make_shared<std::vector<std::uint8_t>>(n, 0);
+  data_ = std::make_shared<ByteBuffer>(n);
 }
 
 void Volume::detach() {
-  if (data_.use_count() > 1) data_ = std::make_shared<std::vector<std::uint8_t>>(*data_);
+  if (data_.use_count() > 1) data_ = std::make_shared<ByteBuffer>(*data_);
 }
 
 void Volume::setSpacing(const glm::dvec3& s) {
@@ -133,18 +133,51 @@ void Volume::setRaw(std::size_t idx, double value) {
 
 namespace {
 
-// Min and max of n integers, in one pass the compiler vectorises (a 1 GB u8 volume in well
-// under a second, where a per-voxel raw() took seconds).
+// Min and max of n integers: chunks of one pass the compiler vectorises, in parallel (a 1 GB
+// u8 volume in well under a second, where a per-voxel raw() took seconds). Exact, so the
+// result does not depend on the thread count.
 template <class T>
 void integerRange(const T* p, std::size_t n, double& mn, double& mx) {
   if (n == 0) return;
+  constexpr std::size_t kChunk = std::size_t(1) << 20;
+  const std::int64_t chunks = static_cast<std::int64_t>((n + kChunk - 1) / kChunk);
   T lo = p[0], hi = p[0];
-  for (std::size_t i = 0; i < n; ++i) {
-    lo = p[i] < lo ? p[i] : lo;
-    hi = p[i] > hi ? p[i] : hi;
+#pragma omp parallel for schedule(static) reduction(min : lo) reduction(max : hi) if (chunks > 1)
+  for (std::int64_t c = 0; c < chunks; ++c) {
+    const std::size_t b = static_cast<std::size_t>(c) * kChunk, e = std::min(n, b + kChunk);
+    T l = p[b], h = p[b];
+    for (std::size_t i = b; i < e; ++i) {
+      l = p[i] < l ? p[i] : l;
+      h = p[i] > h ? p[i] : h;
+    }
+    lo = l < lo ? l : lo;
+    hi = h > hi ? h : hi;
   }
   mn = lo;
   mx = hi;
+}
+
+// The same for floats, counting the non-finite values (skipped).
+void floatRange(const float* p, std::size_t n, double& mn, double& mx, std::size_t& bad) {
+  constexpr std::size_t kChunk = std::size_t(1) << 20;
+  const std::int64_t chunks = static_cast<std::int64_t>((n + kChunk - 1) / kChunk);
+  float lo = std::numeric_limits<float>::infinity(), hi = -lo;
+  std::size_t nonFinite = 0;
+#pragma omp parallel for schedule(static) reduction(min : lo) reduction(max : hi) reduction(+ : nonFinite) if (chunks > 1)
+  for (std::int64_t c = 0; c < chunks; ++c) {
+    const std::size_t b = static_cast<std::size_t>(c) * kChunk, e = std::min(n, b + kChunk);
+    for (std::size_t i = b; i < e; ++i) {
+      if (!std::isfinite(p[i])) {
+        ++nonFinite;
+        continue;
+      }
+      lo = std::min(lo, p[i]);
+      hi = std::max(hi, p[i]);
+    }
+  }
+  mn = lo;
+  mx = hi;
+  bad = nonFinite;
 }
 
 }  // namespace
@@ -158,21 +191,7 @@ void Volume::updateStatistics() {
     case VoxelType::U8: integerRange(b, n, mn, mx); break;
     case VoxelType::U16: integerRange(reinterpret_cast<const std::uint16_t*>(b), n, mn, mx); break;
     case VoxelType::I16: integerRange(reinterpret_cast<const std::int16_t*>(b), n, mn, mx); break;
-    case VoxelType::F32: {
-      const float* p = reinterpret_cast<const float*>(b);
-      float lo = std::numeric_limits<float>::infinity(), hi = -lo;
-      for (std::size_t i = 0; i < n; ++i) {
-        if (!std::isfinite(p[i])) {
-          ++bad;
-          continue;
-        }
-        lo = std::min(lo, p[i]);
-        hi = std::max(hi, p[i]);
-      }
-      mn = lo;
-      mx = hi;
-      break;
-    }
+    case VoxelType::F32: floatRange(reinterpret_cast<const float*>(b), n, mn, mx, bad); break;
   }
   if (bad == n) mn = mx = 0;
   dataMin_ = mn;

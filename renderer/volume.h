@@ -11,6 +11,7 @@
 #include <glm/mat3x3.hpp>
 #include <glm/vec3.hpp>
 
+#include "renderer/byte_buffer.h"
 #include "renderer/error.h"
 
 namespace tcvol {
@@ -48,7 +49,8 @@ struct Placement {
 class Volume {
  public:
   Volume() = default;
-  // Zero-filled volume; validates dims (each >= 1) and memory before allocating.
+  // Zero-filled volume; validates dims (each >= 1) and memory before allocating. The zeros
+  // cost nothing (renderer/byte_buffer.h): a reader that writes every byte touches each page once.
   Volume(VoxelType type, const Dims& dims, const glm::dvec3& spacing = {1, 1, 1});
 
   VoxelType type() const { return type_; }
@@ -70,7 +72,7 @@ class Volume {
   const std::uint8_t* bytes() const { return data_->data(); }
   std::size_t byteCount() const { return data_ ? data_->size() : 0; }
   // The shared storage itself, for aliasing without a copy.
-  std::shared_ptr<const std::vector<std::uint8_t>> sharedBytes() const { return data_; }
+  std::shared_ptr<const ByteBuffer> sharedBytes() const { return data_; }
 
   std::size_t index(std::int64_t i, std::int64_t j, std::int64_t k) const {
     return static_cast<std::size_t>(i + dims_[0] * (j + dims_[1] * k));
@@ -110,7 +112,7 @@ class Volume {
   glm::dvec3 spacing_{1, 1, 1};
   Placement placement_;
   void detach();
-  std::shared_ptr<std::vector<std::uint8_t>> data_ = std::make_shared<std::vector<std::uint8_t>>();
+  std::shared_ptr<ByteBuffer> data_ = std::make_shared<ByteBuffer>();
   double lo_ = 0, hi_ = 1, invRange_ = 1;
   bool windowSet_ = false;
   double dataMin_ = 0, dataMax_ = 0;

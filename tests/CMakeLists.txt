@@ -6,6 +6,7 @@ add_executable(tcvol_tests
   test_atomic_file.cpp
   test_bench_config.cpp
   test_bench_runner.cpp
+  test_byte_buffer.cpp
   test_budget_bench.cpp
   test_camera.cpp
   test_camera_path.cpp
@@ -32,6 +33,7 @@ add_executable(tcvol_tests
   test_orbit.cpp
   test_orientation.cpp
   test_parallel_guard.cpp
+  test_parallel_read.cpp
   test_pareto.cpp
   test_peers.cpp
   test_projection.cpp

@@ -2,11 +2,13 @@
 // of 16-bit quantisation against the reference, boundary cells from brick ranges against the
 // per-cell definition, the gradient fast path against the definition, and the memory report
 // against the resident memory the OS measures.
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <random>
 
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include "io/builtin_datasets.h"
 #include "lod/lod_memory_report.h"
@@ -114,6 +116,32 @@ void bruteCells(const Grid& g, const OpacityBins& bins, std::vector<std::uint8_t
         boundary[cell(i, j, k)] = near;
       }
 }
+
+// BoundaryCells::build against the definition: the runs cover exactly the boundary cells, the
+// counts agree, and a block is non-empty exactly when one of its cells is.
+void expectCellsAsDefined(const Grid& g, const TransferFunction& tf) {
+  OpacityBins bins;
+  bins.build(tf);
+  const BoundaryCells b = BoundaryCells::build(g, bins);
+  std::vector<std::uint8_t> nonEmpty, boundary;
+  bruteCells(g, bins, nonEmpty, boundary);
+  std::vector<std::uint8_t> fromRuns(g.cellCount(), 0);
+  for (const CellRun& r : b.runs)
+    for (int c = 0; c < r.count; ++c) fromRuns[static_cast<std::size_t>(r.i0 + c) + g.cx() * (static_cast<std::size_t>(r.j) + static_cast<std::size_t>(g.cy()) * r.k)] = 1;
+  EXPECT_EQ(fromRuns, boundary);
+  std::uint64_t count = 0, boundaryCount = 0;
+  for (auto f : nonEmpty) count += f;
+  for (auto f : boundary) boundaryCount += f;
+  EXPECT_EQ(b.nonEmptyCount, count);
+  EXPECT_EQ(b.cellCount, boundaryCount);
+  std::vector<std::uint8_t> blocks(b.blockNonEmpty.size(), 0);
+  for (int k = 0; k < g.cz(); ++k)
+    for (int j = 0; j < g.cy(); ++j)
+      for (int i = 0; i < g.cx(); ++i)
+        if (nonEmpty[static_cast<std::size_t>(i) + g.cx() * (static_cast<std::size_t>(j) + static_cast<std::size_t>(g.cy()) * k)])
+          blocks[b.blockIndex(i / 2, j / 2, k / 2)] = 1;
+  EXPECT_EQ(b.blockNonEmpty, blocks);
+}
 }  // namespace
 
 TEST(CompactStorage, BoundaryCellsFromBrickRangesEqualTheDefinition) {
@@ -134,29 +162,86 @@ TEST(CompactStorage, BoundaryCellsFromBrickRangesEqualTheDefinition) {
       TransferFunction({{0, 1, 1, 1, 0}, {0.2, 1, 1, 1, 0.3}, {0.4, 1, 1, 1, 0}, {0.6, 1, 1, 1, 0}, {0.7, 1, 1, 1, 0.8}, {1, 1, 1, 1, 0.8}}),
       TransferFunction({{0, 1, 1, 1, 0.1}, {1, 1, 1, 1, 0.1}}),
       TransferFunction({{0, 1, 1, 1, 0}, {1, 1, 1, 1, 0}})};
-  for (const TransferFunction& tf : tfs) {
-    OpacityBins bins;
-    bins.build(tf);
-    const BoundaryCells b = BoundaryCells::build(g, bins);
-    std::vector<std::uint8_t> nonEmpty, boundary;
-    bruteCells(g, bins, nonEmpty, boundary);
-    std::vector<std::uint8_t> fromRuns(g.cellCount(), 0);
-    for (const CellRun& r : b.runs)
-      for (int c = 0; c < r.count; ++c) fromRuns[static_cast<std::size_t>(r.i0 + c) + g.cx() * (static_cast<std::size_t>(r.j) + static_cast<std::size_t>(g.cy()) * r.k)] = 1;
-    EXPECT_EQ(fromRuns, boundary);
-    std::uint64_t count = 0;
-    for (auto f : nonEmpty) count += f;
-    EXPECT_EQ(b.nonEmptyCount, count);
-    // A block is non-empty exactly when one of its cells is.
-    for (int k = 0; k < g.cz(); ++k)
-      for (int j = 0; j < g.cy(); ++j)
-        for (int i = 0; i < g.cx(); ++i)
-          if (nonEmpty[static_cast<std::size_t>(i) + g.cx() * (static_cast<std::size_t>(j) + static_cast<std::size_t>(g.cy()) * k)])
-            ASSERT_TRUE(b.blockNonEmpty[b.blockIndex(i / 2, j / 2, k / 2)]);
-    std::uint64_t blocks = 0;
-    for (auto f : b.blockNonEmpty) blocks += f;
-    EXPECT_LE(blocks, count);
-  }
+  for (const TransferFunction& tf : tfs) expectCellsAsDefined(g, tf);
+}
+
+TEST(CompactStorage, BoundaryCellsEqualTheDefinitionOnWideGridsForAnyThreadCount) {
+  // Lines of several 64-cell words (and one of a partial word), bricks empty, full and mixed
+  // next to each other, 8- and 16-bit codes, the layers shared out to 1, 2 and 3 threads.
+  const int before = omp_get_max_threads();
+  const TransferFunction tf({{0, 1, 1, 1, 0}, {0.25, 1, 1, 1, 0}, {0.35, 1, 1, 1, 0.6}, {0.6, 1, 1, 1, 0}, {0.8, 1, 1, 1, 1}, {1, 1, 1, 1, 1}});
+  const int sizes[][3] = {{150, 21, 19}, {65, 12, 33}, {130, 3, 2}};
+  for (const auto& d : sizes)
+    for (VoxelCode code : {VoxelCode::U8, VoxelCode::U16}) {
+      Grid g = Grid::zeros(d[0], d[1], d[2], {1, 1, 1}, code);
+      std::mt19937 rng(static_cast<unsigned>(d[0] + d[1] + d[2]));
+      std::uniform_real_distribution<float> noise(-0.05f, 0.05f);
+      for (int k = 0; k < g.nz; ++k)
+        for (int j = 0; j < g.ny; ++j)
+          for (int i = 0; i < g.nx; ++i) {
+            const double r = std::hypot(i - 0.45 * d[0], 2.0 * (j - 0.5 * d[1]), 2.0 * (k - 0.5 * d[2]));
+            // Inside a slab (i in [90, 110)) everything is opaque: full bricks there.
+            const float v = i >= 90 && i < 110 ? 0.9f : static_cast<float>(std::exp(-r * r / 900)) + noise(rng);
+            g.set(i, j, k, v);
+          }
+      g.summarise();
+      for (int threads : {1, 2, 3}) {
+        SCOPED_TRACE(std::to_string(d[0]) + "x" + std::to_string(d[1]) + "x" + std::to_string(d[2]) +
+                     (code == VoxelCode::U8 ? " u8, " : " u16, ") + std::to_string(threads) + " threads");
+        omp_set_num_threads(threads);
+        expectCellsAsDefined(g, tf);
+      }
+    }
+  omp_set_num_threads(before);
+}
+
+// Brick ranges by their definition: brick (bi, bj, bk) is the min and max code of the voxels
+// [8 b, min(8 b + 8, n - 1)] on each axis.
+template <class T>
+void bruteBricks(const Grid& g, const T* v, std::vector<std::uint16_t>& lo, std::vector<std::uint16_t>& hi) {
+  const BrickRanges& b = g.bricks;
+  lo.assign(b.lo.size(), 0);
+  hi.assign(b.hi.size(), 0);
+  for (int bk = 0; bk < b.bz; ++bk)
+    for (int bj = 0; bj < b.by; ++bj)
+      for (int bi = 0; bi < b.bx; ++bi) {
+        std::uint32_t mn = ~0u, mx = 0;
+        for (int k = 8 * bk; k <= std::min(8 * bk + 8, g.nz - 1); ++k)
+          for (int j = 8 * bj; j <= std::min(8 * bj + 8, g.ny - 1); ++j)
+            for (int i = 8 * bi; i <= std::min(8 * bi + 8, g.nx - 1); ++i) {
+              mn = std::min<std::uint32_t>(mn, v[g.index(i, j, k)]);
+              mx = std::max<std::uint32_t>(mx, v[g.index(i, j, k)]);
+            }
+        lo[b.index(bi, bj, bk)] = static_cast<std::uint16_t>(mn);
+        hi[b.index(bi, bj, bk)] = static_cast<std::uint16_t>(mx);
+      }
+}
+
+TEST(CompactStorage, BrickRangesEqualTheDefinitionForAnyThreadCount) {
+  // Random codes (each brick's extremes anywhere, on the shared faces too), sizes that are
+  // not multiples of the brick, a single voxel layer on an axis, 8- and 16-bit codes.
+  const int sizes[][3] = {{37, 29, 23}, {9, 9, 9}, {8, 17, 1}, {1, 5, 30}, {70, 1, 1}};
+  const int before = omp_get_max_threads();
+  for (const auto& d : sizes)
+    for (VoxelCode code : {VoxelCode::U8, VoxelCode::U16}) {
+      Grid g = Grid::zeros(d[0], d[1], d[2], {1, 1, 1}, code);
+      std::mt19937 rng(static_cast<unsigned>(d[0] * 1000 + d[1] * 10 + d[2]));
+      std::uniform_int_distribution<std::uint32_t> any(0, g.maxCode());
+      for (std::size_t i = 0; i < g.voxelCount(); ++i) g.setCode(i, any(rng));
+      std::vector<std::uint16_t> lo, hi;
+      for (int threads : {1, 2, 3, 5}) {
+        SCOPED_TRACE(std::to_string(d[0]) + "x" + std::to_string(d[1]) + "x" + std::to_string(d[2]) +
+                     (code == VoxelCode::U8 ? " u8, " : " u16, ") + std::to_string(threads) + " threads");
+        omp_set_num_threads(threads);
+        g.summarise();
+        if (code == VoxelCode::U8) bruteBricks(g, g.u8(), lo, hi);
+        else bruteBricks(g, g.u16(), lo, hi);
+        EXPECT_EQ(g.bricks.lo, lo);
+        EXPECT_EQ(g.bricks.hi, hi);
+        EXPECT_EQ(g.bricks.bx, std::max(1, (g.cx() + 7) / 8));
+      }
+    }
+  omp_set_num_threads(before);
 }
 
 // The memory report of a scene adds up to what the OS measures: the report plus the resident
