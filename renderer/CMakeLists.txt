@@ -10,6 +10,7 @@ add_library(tcvol_renderer STATIC
   fast_renderer.cpp
   frame_renderer.cpp
   grid.cpp
+  huge_pages.cpp
   image.cpp
   input_file.cpp
   memory_budget.cpp

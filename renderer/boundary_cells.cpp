@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "renderer/huge_pages.h"
 #include "renderer/parallel_guard.h"
 
 namespace tcvol {
@@ -21,7 +22,7 @@ std::vector<std::uint8_t> brickStates(const Grid& g, const OpacityBins& bins) {
   std::vector<std::uint8_t> state(r.lo.size());
   const std::int64_t n = static_cast<std::int64_t>(state.size());
   ParallelGuard guard("boundary.bricks");  // renderer/parallel_guard.h
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= (1 << 18))  // a small region costs more than its work
   for (std::int64_t i = 0; i < n; ++i) guard.run([&] {
     const int lo = OpacityBins::entryLo(static_cast<float>(r.lo[i]) * g.scale);
     const int hi = OpacityBins::entryHi(static_cast<float>(r.hi[i]) * g.scale);
@@ -215,7 +216,7 @@ BoundaryCells buildWith(const Grid& g, const T* codes, const OpacityBins& bins) 
   b.bx = (std::max(cx, 1) + BC - 1) / BC;
   b.by = (std::max(cy, 1) + BC - 1) / BC;
   b.bz = (std::max(cz, 1) + BC - 1) / BC;
-  b.blockNonEmpty.assign(static_cast<std::size_t>(b.bx) * b.by * b.bz, 0);
+  assignOnHugePages(b.blockNonEmpty, static_cast<std::size_t>(b.bx) * b.by * b.bz);  // renderer/huge_pages.h
   if (g.cellCount() == 0) return b;
   const std::vector<std::uint8_t> state = brickStates(g, bins);
   const LayerBuilder<T> L(g, codes, bins, state);

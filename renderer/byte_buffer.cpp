@@ -7,6 +7,7 @@
 #include <cstring>
 #include <new>
 
+#include "renderer/huge_pages.h"
 #include "renderer/parallel_guard.h"
 
 namespace tcvol {
@@ -34,9 +35,7 @@ ByteBuffer::ByteBuffer(std::size_t n) : size_(n) {
   if (tail > 0) ::munmap(reinterpret_cast<void*>(aligned + length), tail);
   mapBase_ = reinterpret_cast<void*>(aligned);
   mapLength_ = length;
-#ifdef MADV_HUGEPAGE
-  ::madvise(mapBase_, mapLength_, MADV_HUGEPAGE);  // advice only: without it, 4 KiB pages
-#endif
+  adviseHugePages(mapBase_, mapLength_);  // renderer/huge_pages.h
   data_ = static_cast<std::uint8_t*>(mapBase_);
 }
 

@@ -3,18 +3,26 @@
 #include <algorithm>
 #include <cstring>
 
+#include "renderer/huge_pages.h"
 #include "renderer/parallel_guard.h"
 
 namespace tcvol {
 
 namespace {
 
+// Up to 49 parallel regions run per build (a dilation round has four): on a small grid their
+// fork and barrier cost more than the work, and on a machine shared with other programs a
+// barrier waits for a descheduled thread (ch2better: about a second of a 2.5 s open, on a
+// machine at load 10). Small grids run on the calling thread.
+bool parallelWorth(std::size_t words) { return words >= (std::size_t(1) << 18); }
+
 // The blocks as bits, 64 along x a word, one row of `wx` words per (j, k).
 struct BitGrid {
   int bx = 0, by = 0, bz = 0, wx = 0;
   std::vector<std::uint64_t> w;
   std::uint64_t lastMask = ~0ull;  // the valid bits of a row's last word
-  BitGrid(int x, int y, int z) : bx(x), by(y), bz(z), wx((x + 63) / 64), w(static_cast<std::size_t>(wx) * y * z, 0) {
+  BitGrid(int x, int y, int z) : bx(x), by(y), bz(z), wx((x + 63) / 64) {
+    assignOnHugePages(w, static_cast<std::size_t>(wx) * y * z);  // renderer/huge_pages.h
     if (x % 64) lastMask = (1ull << (x % 64)) - 1;
   }
   std::uint64_t* row(int j, int k) { return w.data() + static_cast<std::size_t>(wx) * (static_cast<std::size_t>(j) + static_cast<std::size_t>(by) * k); }
@@ -24,8 +32,9 @@ struct BitGrid {
 // then z (word ORs of neighbouring rows). in -> out; tmp is scratch of the same size.
 void dilate(BitGrid& in, BitGrid& tmp, BitGrid& out, ParallelGuard& guard) {
   const int wx = in.wx, by = in.by, bz = in.bz;
+  const bool par = parallelWorth(in.w.size());
   const std::uint64_t last = in.lastMask;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (par)
   for (int k = 0; k < bz; ++k) guard.run([&] {
     for (int j = 0; j < by; ++j) {
       const std::uint64_t* a = in.row(j, k);
@@ -39,7 +48,7 @@ void dilate(BitGrid& in, BitGrid& tmp, BitGrid& out, ParallelGuard& guard) {
     }
   });
   guard.rethrow();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (par)
   for (int k = 0; k < bz; ++k) guard.run([&] {
     for (int j = 0; j < by; ++j) {
       const std::uint64_t *m = tmp.row(j, k), *lo = j > 0 ? tmp.row(j - 1, k) : m, *hi = j + 1 < by ? tmp.row(j + 1, k) : m;
@@ -49,7 +58,7 @@ void dilate(BitGrid& in, BitGrid& tmp, BitGrid& out, ParallelGuard& guard) {
   });
   guard.rethrow();
   // z: out -> tmp, then swap so that `out` holds the result.
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (par)
   for (int k = 0; k < bz; ++k) guard.run([&] {
     for (int j = 0; j < by; ++j) {
       const std::uint64_t *m = out.row(j, k), *lo = k > 0 ? out.row(j, k - 1) : m, *hi = k + 1 < bz ? out.row(j, k + 1) : m;
@@ -79,8 +88,9 @@ EmptyDistance EmptyDistance::build(const BoundaryCells& cells) {
   // anew in a step are written to the distances.
   BitGrid reached(cx, cy, cz), tmp(cx, cy, cz), next(cx, cy, cz);
   ParallelGuard guard("empty.dilate");  // renderer/parallel_guard.h
-  e.d.resize(n);
-#pragma omp parallel for schedule(static)
+  assignOnHugePages(e.d, n);
+  const bool par = parallelWorth(reached.w.size());
+#pragma omp parallel for schedule(static) if (par)
   for (int k = 0; k < cz; ++k) guard.run([&] {
     for (int j = 0; j < cy; ++j) {
       const std::size_t base = static_cast<std::size_t>(cx) * (static_cast<std::size_t>(j) + static_cast<std::size_t>(cy) * k);
@@ -97,7 +107,7 @@ EmptyDistance EmptyDistance::build(const BoundaryCells& cells) {
   for (int r = 1; r < kMax; ++r) {
     dilate(reached, tmp, next, guard);
     int grew = 0;
-#pragma omp parallel for schedule(static) reduction(| : grew)
+#pragma omp parallel for schedule(static) reduction(| : grew) if (par)
     for (int k = 0; k < cz; ++k) guard.run([&] {
       for (int j = 0; j < cy; ++j) {
         const std::uint64_t *now = next.row(j, k), *was = reached.row(j, k);

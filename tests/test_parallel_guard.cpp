@@ -86,6 +86,13 @@ TEST(ParallelGuard, TheBenchRegionRethrows) {
 TEST(ParallelGuard, EveryRegionsFailureIsOneLineAndExitOne) {
   const std::string out = "--pfm '" + std::string(TCVOL_TEST_OUTPUT_DIR) + "/parallel-guard.pfm'";
   const std::string efield = "render -v builtin:efield --size 48x48 --threads 2 " + out;
+  const std::string raw = std::string(TCVOL_TEST_OUTPUT_DIR) + "/parallel-guard.raw";
+  {
+    std::FILE* f = std::fopen(raw.c_str(), "wb");
+    ASSERT_NE(f, nullptr);
+    for (int i = 0; i < 16 * 16 * 16; ++i) std::fputc(i * 7 % 251, f);
+    std::fclose(f);
+  }
   const struct {
     const char* region;
     std::string args;
@@ -103,6 +110,7 @@ TEST(ParallelGuard, EveryRegionsFailureIsOneLineAndExitOne) {
       {"reference.render", efield + " --mode reference"},
       {"lod.filter", efield + " --level 1"},
       {"lod.upsample", efield + " --budget 1000"},  // the controller's calibration samples coarser images
+      {"io.read", "render -v '" + raw + "' --dims 16x16x16 --type u8 --size 48x48 --threads 2 " + out},
       {"builtin.phantom", "render -v builtin:phantom:32 --size 48x48 --threads 2 " + out},
   };
   for (const auto& c : cases) {
