@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Memory, open time, TF re-preparation and the worst frame under a budget, for ch2, ch2better
-# and the 1024^3 phantom (docs/renderer.md, "Memory"). Prints and records to
+# and the 1024^3 phantom (docs/renderer.md, "Memory"), and the phantom's open as a raw file. Prints and records to
 # bench/results/memory.txt. Usage: scripts/bench-memory.sh [TCVOL_BINARY] [--quick]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -30,5 +30,16 @@ import json;d=json.load(open('$tmp/b.json'));ms=sorted(f['ms'] for f in d['frame
 within=sum(1 for m in ms if m<=1.1*33)/len(ms)
 print('  budget 33 ms: worst frame %.1f ms, median %.1f ms, %.1f%% within 1.1x the budget, first image %.0f ms'%(ms[-1],ms[len(ms)//2],100*within,d['first_image_ms']))"
   done
+  # The same phantom as a headerless raw file (written once, then in the page cache): the
+  # raw read path's open time (README, "Opening a large volume").
+  n=${big##*:}
+  raw=$tmp/phantom$n.raw
+  "$bin" convert "$big" "$raw" >/dev/null
+  cat "$raw" >/dev/null
+  echo "## $raw (--dims ${n}x${n}x${n} --type u8), load $(uptime | sed 's/.*load average: //')"
+  /usr/bin/time -f "render (one frame, 512x512 shaded): %e s wall, %U s user, %S s sys, peak RSS %M KiB, %R minor faults" \
+    "$bin" render -v "$raw" --dims "${n}x${n}x${n}" --type u8 --size 512x512 --shading --stats "$tmp/raw.json" >/dev/null 2>"$tmp/time3" || true
+  cat "$tmp/time3"
+  python3 -c "import json;d=json.load(open('$tmp/raw.json'));print('  first image %.0f ms after the command started (read %.0f ms)'%(d['first_image_ms'],d['read_ms']))"
   echo "load after: $(uptime | sed 's/.*load average: //')"
 } | tee "$out"
