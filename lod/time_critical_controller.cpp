@@ -153,21 +153,26 @@ void TimeCriticalController::calibrate(const Settings& base,
   Candidate coarseStep = fin;
   coarseStep.step = 2 * fin.step;
   cs.push_back(coarseStep);
-  std::vector<Image> images(cs.size());
+  // Each image is compared with the first as soon as it is rendered: two images alive, not
+  // one per candidate (13 full-size float images were 55 MB of ch2better's peak at 512^2).
+  Image ref, img;
+  auto refValid = [&] { return ref.width == base.width && ref.height == base.height && !ref.rgba.empty(); };
+  std::vector<double> rmse(cs.size(), -1);  // -1: no image of the reference's size came back
   for (std::size_t i = 0; i < cs.size(); ++i) {
     LodFrame f = cs[i].apply(base);
-    render(f, images[i]);  // warm-up: first-use allocations and caches
-    FrameStats st = render(f, images[i]);
+    Image& target = i == 0 ? ref : img;
+    render(f, target);  // warm-up: first-use allocations and caches
+    FrameStats st = render(f, target);
     request(cs[i], base, FrameKind::Interactive, nullptr);
     report(st);
+    if (i > 0 && refValid() && img.width == ref.width && img.height == ref.height) rmse[i] = compareImages(img, ref).rmse;
   }
   model_.commitPrior();
   invalid_ = true;
   calibrated_ = true;
 
   // Measured errors, when the images came back.
-  const Image& ref = images[0];
-  if (ref.width != base.width || ref.height != base.height || ref.rgba.empty()) return;
+  if (!refValid()) return;
   MeasuredErrors e;
   e.valid = true;
   e.defaultStep = fin.step;
@@ -176,12 +181,11 @@ void TimeCriticalController::calibrate(const Settings& base,
   e.level.push_back({1.0, 0.0});
   e.image.push_back({p, 0.0});
   for (std::size_t i = 1; i < cs.size(); ++i) {
-    if (images[i].width != ref.width || images[i].height != ref.height) continue;
-    const double rmse = compareImages(images[i], ref).rmse;
+    if (rmse[i] < 0) continue;
     const Candidate& c = cs[i];
-    if (c.level > 0 && c.downsample == 1) e.level.push_back({levels_[static_cast<std::size_t>(c.level)].spacingRatio, rmse});
-    else if (c.level == 0 && c.downsample > 1) e.image.push_back({c.downsample * p, rmse});
-    else if (c.level == 0 && c.step != fin.step) e.stepError = rmse;
+    if (c.level > 0 && c.downsample == 1) e.level.push_back({levels_[static_cast<std::size_t>(c.level)].spacingRatio, rmse[i]});
+    else if (c.level == 0 && c.downsample > 1) e.image.push_back({c.downsample * p, rmse[i]});
+    else if (c.level == 0 && c.step != fin.step) e.stepError = rmse[i];
   }
   // Sorted, and never less error for a coarser setting (noise in one view).
   for (auto* v : {&e.level, &e.image}) {
