@@ -3,12 +3,14 @@
 add_library(tcvol_renderer STATIC
   atomic_file.cpp
   boundary_cells.cpp
+  byte_buffer.cpp
   camera.cpp
   clip_region.cpp
   empty_distance.cpp
   fast_renderer.cpp
   frame_renderer.cpp
   grid.cpp
+  huge_pages.cpp
   image.cpp
   input_file.cpp
   memory_budget.cpp
