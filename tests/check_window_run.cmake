@@ -1,9 +1,10 @@
 # Runs `tcvol view` in an Xvfb window for FRAMES frames of EVENTS; checks the exit status,
-# the screenshot, the frame count, a resize and an open in the state file.
+# the screenshot, the frame count, a resize and an open in the state file. --sync: each frame
+# waits for its render (the open included), so what the script did does not depend on speed.
 file(MAKE_DIRECTORY ${OUT})
 file(REMOVE ${OUT}/window.png ${OUT}/window.json)
 execute_process(
-  COMMAND ${XVFB_RUN} -a -s "-screen 0 1024x768x24" ${TCVOL} view --size 640x400 --frames ${FRAMES}
+  COMMAND ${XVFB_RUN} -a -s "-screen 0 1024x768x24" ${TCVOL} view --size 640x400 --frames ${FRAMES} --sync
           --events ${EVENTS} --screenshot ${OUT}/window.png --state ${OUT}/window.json
   WORKING_DIRECTORY ${OUT}
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)

@@ -104,6 +104,31 @@ TEST(Stability, TinyVolumeMatchesReference) {
   EXPECT_TRUE(test::psnrAtLeast(renderFast(v, kRamp, s), ref, 50, "tiny-2x2x2"));
 }
 
+// Shaded volumes 2 or 3 voxels thick along one axis: every gradient corner there is on the
+// border, so the traversal must take its one-sided differences (docs/rendering-model.md,
+// section 3) and never read a neighbour past the volume; the shaded image converges to the
+// reference's. Both code widths (8 bits kept, everything else as 16 bits).
+TEST(Stability, ThinVolumesShadedMatchReference) {
+  for (VoxelType type : {VoxelType::U8, VoxelType::U16})
+    for (Dims d : {Dims{2, 7, 6}, Dims{7, 2, 6}, Dims{7, 6, 2}, Dims{3, 7, 6}, Dims{6, 3, 7}, Dims{7, 6, 3}}) {
+      Volume v(type, d);
+      for (int k = 0; k < d[2]; ++k)
+        for (int j = 0; j < d[1]; ++j)
+          for (int i = 0; i < d[0]; ++i)
+            v.setRaw(v.index(i, j, k), ((i * 37 + j * 91 + k * 53) % 11) * (type == VoxelType::U8 ? 23 : 5900));
+      v.updateStatistics();
+      Settings s;
+      s.width = s.height = 24;
+      s.camera = {25, 35, 10, 1, 0, 0};
+      s.shading = true;
+      const std::string name = "thin-shaded-" + std::to_string(d[0]) + "x" + std::to_string(d[1]) + "x" +
+                               std::to_string(d[2]) + (type == VoxelType::U8 ? "-u8" : "-u16");
+      const Settings fine = test::convergingSettings(s, true);
+      Image ref = renderRef(v, kRamp, fine);
+      EXPECT_TRUE(test::psnrAtLeast(renderFast(v, kRamp, fine), ref, 50, name)) << name;
+    }
+}
+
 TEST(Stability, ExtremeSpacingAndValues) {
   // Microscopic spacing, huge raw values, strong anisotropy: the image does not depend on
   // the units, only on the shape.
