@@ -6,9 +6,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <memory>
 
 #include "io/settings_json.h"
+#include "io/volume_part.h"
 #include "lod/lod_frames.h"
 #include "parallel/icet_compositor.h"
 #include "parallel/kd_split.h"
@@ -55,6 +57,50 @@ void markTerminated(Image& partial, double ert) {
     if (partial.rgba[i] >= e) partial.rgba[i] = 1.f;
 }
 
+// The voxels a rank reads for its part (parallel/kd_split.h, partVoxels).
+VoxelBox voxelsOfPart(const KdPart& part, const Dims& whole) {
+  const PartVoxels v = partVoxels(part, {static_cast<int>(whole[0]), static_cast<int>(whole[1]), static_cast<int>(whole[2])});
+  VoxelBox b;
+  for (int a = 0; a < 3; ++a) {
+    b.lo[a] = v.lo[a];
+    b.hi[a] = v.hi[a];
+  }
+  return b;
+}
+
+// Half the box of the whole volume's voxel centres, as Volume::halfExtent has it.
+glm::dvec3 wholeHalfExtent(const VolumePart& w) {
+  return {(w.whole[0] - 1) * 0.5 * w.spacing.x, (w.whole[1] - 1) * 0.5 * w.spacing.y, (w.whole[2] - 1) * 0.5 * w.spacing.z};
+}
+
+// Fast and brute frames of one rank's part: the part's grid at its offset in the whole grid,
+// the camera of the whole volume's box (renderer/frame_renderer.h's FastFrames, for a part).
+class PartFrames final : public FrameRenderer {
+ public:
+  PartFrames(const Volume& part, const VolumePart& where, const TransferFunction& tf)
+      : vol_(part), fast_(partRenderer(part, where, tf)), halfExtent_(wholeHalfExtent(where)) {}
+  FrameStats render(const Settings& s, Image& out) override {
+    FrameStats st = fast_.render(s, Camera::make(s.camera, halfExtent_, s.width, s.height), out);
+    st.boundaryCells = fast_.boundaryCells().cellCount;
+    return st;
+  }
+  MemoryReport memory() const override { return memoryReport(vol_, fast_); }
+
+ private:
+  static FastRenderer partRenderer(const Volume& part, const VolumePart& where, const TransferFunction& tf) {
+    auto g = std::make_shared<Grid>(normalisedGrid(part));
+    for (int a = 0; a < 3; ++a) {
+      g->offset[a] = static_cast<int>(where.box.lo[a]);
+      g->whole[a] = static_cast<int>(where.whole[a]);
+    }
+    auto structures = TfStructures::build(*g, tf);
+    return FastRenderer(std::move(g), std::move(structures));
+  }
+  const Volume& vol_;
+  FastRenderer fast_;
+  glm::dvec3 halfExtent_;
+};
+
 }  // namespace
 
 int runRenderOnRanks(Ranks& R, const SceneOptions& opt, Settings s, int frames, double orbitDeg, const std::string& png,
@@ -78,24 +124,60 @@ int runRenderOnRanks(Ranks& R, const SceneOptions& opt, Settings s, int frames, 
                                                                      std::to_string(s.height) + " frame on " +
                                                                      std::to_string(threads) + " threads");
   });
+  // Each rank reads only its part of the volume for fast and brute frames (docs/parallel-ranks.md,
+  // "What each rank holds"); the reference renderer and the levels of detail take the whole.
+  const bool byParts = s.mode != RenderMode::Reference && s.level == 0 && s.budgetMs <= 0 && !opt.rightHanded;
+  const std::size_t me = static_cast<std::size_t>(R.rank());
+  auto splitOf = [&](const Dims& d) {
+    auto cells = [](std::int64_t n) { return static_cast<int>(n > 1 ? n - 1 : 0); };
+    return splitCells({cells(d[0]), cells(d[1]), cells(d[2])}, R.size(), BrickRanges::kBrickCells);
+  };
   Scene scene;
-  R.step([&] { scene = loadScene(opt); });
+  KdSplit split;
+  VolumePart where;
+  R.step([&] {
+    if (!byParts) {
+      scene = loadScene(opt);
+      split = splitOf(scene.volume.dims());
+      return;
+    }
+    where = readVolumePart(opt.volume, opt.raw(), [&](const Dims& whole) {
+      split = splitOf(whole);
+      return voxelsOfPart(split.parts[me], whole);
+    });
+    scene.volumeSpec = opt.volume;
+    scene.volume = std::move(where.volume);
+    scene.tfSpec = opt.tf.empty() ? defaultTransferFunction(opt.volume) : opt.tf;
+    scene.tf = TransferFunction::fromSpec(scene.tfSpec);
+  });
+  if (byParts) {
+    // The window is the whole volume's: its data range is the range over the parts (they
+    // cover it), the default window of i16 and f32 volumes (renderer/volume.h) and --data-window's.
+    const Volume& v = scene.volume;
+    const bool finite = v.voxelCount() > v.nonFiniteCount();
+    const double inf = std::numeric_limits<double>::infinity();
+    const double lo = -R.max(finite ? -v.dataMin() : inf), hi = R.max(finite ? v.dataMax() : -inf);
+    const double nonFinite = R.max(static_cast<double>(v.nonFiniteCount()));
+    R.step([&] {
+      applyWindowOptions(scene.volume, opt, lo, hi);
+      const bool typeWindow = v.type() == VoxelType::U8 || v.type() == VoxelType::U16;
+      if (opt.window.empty() && !opt.dataWindow && !typeWindow && hi > lo) scene.volume.setWindow(lo, hi);
+    });
+    if (root && nonFinite > 0)
+      std::fprintf(stderr, "tcvol: warning: non-finite voxels (NaN/Inf) in '%s' are treated as 0\n", opt.volume.c_str());
+  }
   const double readMs = R.max(msSince(tStart));
 
-  KdSplit split;
   bool hasSamples = true;
   std::unique_ptr<LodSession> session;
   std::unique_ptr<FrameRenderer> renderer;
   R.step([&] {
-    const auto& v = scene.volume;
-    auto cells = [](std::int64_t n) { return static_cast<int>(n > 1 ? n - 1 : 0); };
-    split = splitCells({cells(v.nx()), cells(v.ny()), cells(v.nz())}, R.size(), BrickRanges::kBrickCells);
-    hasSamples = restrictToPart(s, split, split.parts[static_cast<std::size_t>(R.rank())]);
-    renderer = makeFrameRenderer(scene, s, session);
+    hasSamples = restrictToPart(s, split, split.parts[me]);
+    if (!byParts) renderer = makeFrameRenderer(scene, s, session);
+    else if (!split.parts[me].empty()) renderer = std::make_unique<PartFrames>(scene.volume, where, scene.tf);
   });
-
   IceTCompositor compositor(CompositeFormat::Float);
-  const glm::dvec3 halfExtent = scene.volume.halfExtent();
+  const glm::dvec3 halfExtent = byParts ? wholeHalfExtent(where) : scene.volume.halfExtent();
   struct Frame {
     FrameStats stats;  // rank 0's, with ms the composited frame's
     std::vector<double> rankMs;
@@ -134,6 +216,11 @@ int runRenderOnRanks(Ranks& R, const SceneOptions& opt, Settings s, int frames, 
   }
   if (session) session->waitAll();
   const std::vector<double> peakRss = R.gather(static_cast<double>(peakResidentBytes()));
+  // What each rank read: its voxel box and how (at offsets, or the whole volume cropped).
+  std::vector<std::vector<double>> boxes;
+  for (int a = 0; a < 3; ++a) boxes.push_back(R.gather(static_cast<double>(where.box.lo[a])));
+  for (int a = 0; a < 3; ++a) boxes.push_back(R.gather(static_cast<double>(where.box.hi[a])));
+  const std::vector<double> atOffsets = R.gather(where.atOffsets ? 1 : 0);
   std::vector<double> ms;
   for (auto& fr : out) ms.push_back(fr.stats.ms);
   const double median = tcvol::median(ms);
@@ -145,13 +232,23 @@ int runRenderOnRanks(Ranks& R, const SceneOptions& opt, Settings s, int frames, 
     if (!pfm.empty()) files.add(pfm, encodePfm(first));
     if (!statsPath.empty()) {
       // Rank 0's memory; every rank's peak RSS under "parts".
-      nlohmann::json j = renderStatsJson(scene, s, frames, orbitDeg, median, readMs, firstImageMs, renderer->memory());
+      nlohmann::json j = renderStatsJson(scene, s, frames, orbitDeg, median, readMs, firstImageMs,
+                                         renderer ? renderer->memory() : MemoryReport{});
       j["ranks"] = R.size();
+      if (byParts) j["dims"] = where.whole;
       j["composite"] = {{"library", "IceT"}, {"strategy", compositor.strategyName()}, {"format", "rgba-float"}};
       j["parts"] = nlohmann::json::array();
       for (std::size_t r = 0; r < split.parts.size(); ++r) {
         auto p = partJson(split.parts[r]);
         p["peak_rss_bytes"] = peakRss[r];
+        if (byParts) {
+          auto at = [&](int k) { return static_cast<std::int64_t>(boxes[static_cast<std::size_t>(k)][r]); };
+          p["voxels_lo"] = {at(0), at(1), at(2)};
+          p["voxels_hi"] = {at(3), at(4), at(5)};
+          p["read"] = atOffsets[r] > 0 ? "offsets" : "whole, cropped";
+        } else {
+          p["read"] = "whole";
+        }
         j["parts"].push_back(p);
       }
       for (auto& fr : out) {

@@ -38,6 +38,7 @@ add_library(tcvol_io STATIC
   video_writer.cpp
   volume_info.cpp
   volume_io.cpp
+  volume_part.cpp
   volume_writers.cpp
   vtk_formats.cpp)
 tcvol_layer_headers(tcvol_io io)

@@ -1,5 +1,6 @@
 #include "parallel/kd_split.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
@@ -72,6 +73,16 @@ KdSplit splitCells(const std::array<int, 3>& cells, int ranks, int brickCells) {
   for (int a = 0; a < 3; ++a) all.hi[a] = std::max(cells[a], 0);
   build(s, all, 0, ranks, brickCells);
   return s;
+}
+
+PartVoxels partVoxels(const KdPart& part, const std::array<int, 3>& voxels) {
+  PartVoxels v;
+  if (part.empty()) return v;
+  for (int a = 0; a < 3; ++a) {
+    v.lo[a] = std::max(0, part.lo[a] - 2);
+    v.hi[a] = std::min(voxels[a], part.hi[a] + 3);
+  }
+  return v;
 }
 
 std::vector<int> visibilityOrder(const KdSplit& split, const glm::dvec3& w) {

@@ -40,6 +40,18 @@ struct KdSplit {
 // the node is not split, and a node with none on any axis gives its second half no cells.
 KdSplit splitCells(const std::array<int, 3>& cells, int ranks, int brickCells);
 
+// The voxels a rank holds for its part (docs/parallel-ranks.md, "What each rank holds"):
+// [lo, hi) on each axis, the part's voxels lo .. hi widened by 2 on each side within the
+// grid of `voxels` (trilinear samples in cells [lo, hi) read voxels lo .. hi, their central-
+// difference gradients one more on each side, and the optimal lattice's layer samples around
+// a sample up to one cell further across). With parts split at brick boundaries (multiples of
+// the brick size, even) lo is even, as a grid part's offset must be (renderer/grid.h). An
+// empty part holds no voxel (lo == hi == 0).
+struct PartVoxels {
+  std::array<int, 3> lo{0, 0, 0}, hi{0, 0, 0};
+};
+PartVoxels partVoxels(const KdPart& part, const std::array<int, 3>& voxels);
+
 // The ranks front to back for rays along w (a parallel projection: one order for the whole
 // image, docs/parallel-ranks.md "Visibility order"): at each split the half the rays enter
 // first comes first (low cells first when w points to +axis). w[axis] == 0: rays run parallel

@@ -6,6 +6,7 @@
 // central differences from the codes where a shaded sample is visible. Per brick of
 // kBrickCells^3 cells the grid keeps the range of its codes, so the emptiness of a new TF is
 // decided brick by brick and the fine pass runs only inside mixed bricks.
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -62,9 +63,23 @@ struct Grid {
   int cy() const { return ny > 1 ? ny - 1 : 0; }
   int cz() const { return nz > 1 ? nz - 1 : 0; }
   std::size_t cellCount() const { return static_cast<std::size_t>(cx()) * cy() * cz(); }
-  // World position of voxel (0,0,0); the grid is centred on the origin.
-  glm::dvec3 origin() const { return {-(nx - 1) * 0.5 * spacing.x, -(ny - 1) * 0.5 * spacing.y, -(nz - 1) * 0.5 * spacing.z}; }
-  glm::dvec3 halfExtent() const { return -origin(); }
+  // A part of a larger grid (docs/parallel-ranks.md, "What each rank holds"): voxel (0,0,0) of
+  // this grid is voxel `offset` of a whole grid of `whole` voxels, whose box, world frame and
+  // sample lattice it keeps. whole {0,0,0}: this grid is the whole (offset 0).
+  std::array<int, 3> offset{0, 0, 0}, whole{0, 0, 0};
+  bool isPart() const { return whole[0] > 0; }
+  std::array<int, 3> wholeDims() const { return isPart() ? whole : std::array<int, 3>{nx, ny, nz}; }
+  // World position of the whole grid's voxel (0,0,0): the whole grid is centred on the origin.
+  glm::dvec3 wholeOrigin() const {
+    const auto w = wholeDims();
+    return {-(w[0] - 1) * 0.5 * spacing.x, -(w[1] - 1) * 0.5 * spacing.y, -(w[2] - 1) * 0.5 * spacing.z};
+  }
+  // World position of this grid's voxel (0,0,0).
+  glm::dvec3 origin() const {
+    return isPart() ? wholeOrigin() + glm::dvec3(offset[0], offset[1], offset[2]) * spacing : wholeOrigin();
+  }
+  // Half the whole grid's box of voxel centres.
+  glm::dvec3 halfExtent() const { return -wholeOrigin(); }
 
   // A writable grid of zeros (tests, the LOD filter). Dims are checked against memory.
   static Grid zeros(int nx, int ny, int nz, const glm::dvec3& spacing, VoxelCode code = VoxelCode::U16);

@@ -1,7 +1,9 @@
 #include "renderer/traversal.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -811,13 +813,29 @@ TraversalCounts traverseImage(const TraversalParams& p, const DepthBuffers* dept
   }
   F.gcv = v4{F.gc[0], F.gc[1], F.gc[2], 0.f};
   F.tf = p.table->rgba.data();
-  F.n[0] = g.nx;
-  F.n[1] = g.ny;
-  F.n[2] = g.nz;
+  const std::array<int, 3> whole = g.wholeDims();
+  F.n[0] = whole[0];
+  F.n[1] = whole[1];
+  F.n[2] = whole[2];
   F.vs[0] = 1;
   F.vs[1] = static_cast<std::size_t>(g.nx);
   F.vs[2] = static_cast<std::size_t>(g.nx) * g.ny;
-  F.origin = g.origin();
+  F.origin = g.wholeOrigin();
+  if (g.isPart()) {
+    // A part of a larger grid (renderer/grid.h): the frame indexes the whole grid's voxels
+    // and blocks, its codes and empty distances seen through the part's offset (even, so that
+    // blocks align), so that the part casts the whole grid's lattice with the whole grid's
+    // border rules. The part holds every voxel its samples read (docs/parallel-ranks.md).
+    const auto& o = g.offset;
+    if ((o[0] | o[1] | o[2]) & 1) throw Error("internal: a grid part's offset must be even");
+    auto shifted = [](const void* ptr, std::size_t bytes) {
+      return reinterpret_cast<const void*>(reinterpret_cast<std::uintptr_t>(ptr) - bytes);
+    };
+    F.codes = shifted(F.codes, (o[0] + F.vs[1] * o[1] + F.vs[2] * o[2]) * g.codeBytes());
+    if (F.dist)
+      F.dist = static_cast<const std::uint8_t*>(
+          shifted(F.dist, (o[0] >> kBlockShift) * F.ds[0] + (o[1] >> kBlockShift) * F.ds[1] + (o[2] >> kBlockShift) * F.ds[2]));
+  }
   F.invSpacing = 1.0 / g.spacing;
   F.halfExtent = g.halfExtent();
   F.w = p.camera.w;

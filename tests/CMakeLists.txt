@@ -20,6 +20,7 @@ add_executable(tcvol_tests
   test_frame_stats.cpp
   test_histogram.cpp
   test_kd_split.cpp
+  test_grid_part.cpp
   test_hostile_input.cpp
   test_hostile_readers.cpp
   test_lod_hierarchy.cpp
@@ -38,6 +39,7 @@ add_executable(tcvol_tests
   test_quality_front.cpp
   test_quantile.cpp
   test_readers.cpp
+  test_volume_part.cpp
   test_recent_files.cpp
   test_reference_cache.cpp
   test_render_accuracy.cpp
@@ -94,6 +96,12 @@ if(TCVOL_MPI AND NOT TCVOL_SANITIZE)
              COMMAND ${CMAKE_COMMAND} -DTCVOL=$<TARGET_FILE:tcvol> "-DMPIRUN=${TCVOL_MPIRUN}" -DNP=${np}
                      -DWORK=${CMAKE_BINARY_DIR}/test-output/cli-ranks-${np} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_ranks.cmake)
     set_tests_properties(ranks.compositor.np${np} cli.ranks.np${np} PROPERTIES TIMEOUT 120 ENVIRONMENT "${TCVOL_MPI_ENV}")
+  endforeach()
+  foreach(np 1 3)
+    add_test(NAME cli.ranks.parts.np${np}
+             COMMAND ${CMAKE_COMMAND} -DTCVOL=$<TARGET_FILE:tcvol> "-DMPIRUN=${TCVOL_MPIRUN}" -DNP=${np}
+                     -DWORK=${CMAKE_BINARY_DIR}/test-output/cli-ranks-parts-${np} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_ranks_parts.cmake)
+    set_tests_properties(cli.ranks.parts.np${np} PROPERTIES TIMEOUT 120 ENVIRONMENT "${TCVOL_MPI_ENV}")
   endforeach()
   add_test(NAME cli.ranks.failures
            COMMAND ${CMAKE_COMMAND} -DTCVOL=$<TARGET_FILE:tcvol> "-DMPIRUN=${TCVOL_MPIRUN}"

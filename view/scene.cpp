@@ -9,19 +9,23 @@
 
 namespace tcvol {
 
-Scene loadScene(const SceneOptions& opt) {
-  Scene s;
-  s.volumeSpec = opt.volume;
-  s.volume = loadVolume(opt.volume, opt.raw());
+void applyWindowOptions(Volume& vol, const SceneOptions& opt, double dataMin, double dataMax) {
   if (!opt.window.empty()) {
     double lo, hi;
     char c = 0, extra = 0;
     std::istringstream in(opt.window);
     if (!(in >> lo >> c >> hi) || c != ',' || (in >> extra)) throw Error("--window must be LO,HI, got '" + opt.window + "'");
-    s.volume.setWindow(lo, hi);
-  } else if (opt.dataWindow && s.volume.dataMax() > s.volume.dataMin()) {
-    s.volume.setWindow(s.volume.dataMin(), s.volume.dataMax());
+    vol.setWindow(lo, hi);
+  } else if (opt.dataWindow && dataMax > dataMin) {
+    vol.setWindow(dataMin, dataMax);
   }
+}
+
+Scene loadScene(const SceneOptions& opt) {
+  Scene s;
+  s.volumeSpec = opt.volume;
+  s.volume = loadVolume(opt.volume, opt.raw());
+  applyWindowOptions(s.volume, opt, s.volume.dataMin(), s.volume.dataMax());
   if (opt.rightHanded && mirrorToRightHanded(s.volume))
     std::fprintf(stderr, "tcvol: note: '%s' is stored left-handed; the viewer mirrors it along i to show the anatomy\n",
                  opt.volume.c_str());

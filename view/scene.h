@@ -15,6 +15,9 @@ struct Scene {
 };
 
 Scene loadScene(const SceneOptions& opt);
+// The window options of `opt` on `vol` (loadScene): --window, else the data's range
+// [dataMin, dataMax] when opt.dataWindow (the whole volume's, for a part read by a rank).
+void applyWindowOptions(Volume& vol, const SceneOptions& opt, double dataMin, double dataMax);
 // Writes through a temporary file renamed into place, so a failure never leaves a partial
 // file nor destroys the one that was there.
 void writeImageAtomically(const class Image& img, const std::string& path, bool pfm);
