@@ -152,7 +152,8 @@ int runRenderOnRanks(Ranks& R, const SceneOptions& opt, Settings s, int frames, 
   });
   if (byParts) {
     // The window is the whole volume's: its data range is the range over the parts (they
-    // cover it), the default window of i16 and f32 volumes (renderer/volume.h) and --data-window's.
+    // cover it): the default window of i16 and f32 volumes (renderer/volume.h), and the data
+    // window of SceneOptions.dataWindow.
     const Volume& v = scene.volume;
     const bool finite = v.voxelCount() > v.nonFiniteCount();
     const double inf = std::numeric_limits<double>::infinity();

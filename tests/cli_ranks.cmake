@@ -8,6 +8,7 @@
 # -DTCVOL=... -DMPIRUN=... -DNP=... -DWORK=...
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
+include(${CMAKE_CURRENT_LIST_DIR}/cli_ranks_compare.cmake)
 set(cases
   "spheres_oblique|-v builtin:spheres --azimuth 30 --elevation 20"
   "spheres_shaded_no_ert|-v builtin:spheres --azimuth 200 --elevation -35 --shading --ert 1"
@@ -22,33 +23,13 @@ foreach(c ${cases})
   math(EXPR bar "${bar} + 1")
   string(SUBSTRING "${c}" ${bar} -1 args)
   separate_arguments(parts UNIX_COMMAND "${args}")
-  execute_process(COMMAND ${TCVOL} render ${parts} ${common} --pfm ${WORK}/${name}.single.pfm
-                  RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_QUIET)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "${name}: single-process render failed (${rc}): ${err}")
-  endif()
-  execute_process(COMMAND ${MPIRUN} -np ${NP} ${TCVOL} render ${parts} ${common} --pfm ${WORK}/${name}.ranks.pfm
-                          --stats ${WORK}/${name}.json
-                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "${name}: render on ${NP} ranks failed (${rc}): ${out} ${err}")
-  endif()
-  execute_process(COMMAND ${TCVOL} compare ${WORK}/${name}.ranks.pfm ${WORK}/${name}.single.pfm
-                  RESULT_VARIABLE rc OUTPUT_VARIABLE cmp ERROR_VARIABLE err)
-  if(NOT rc EQUAL 0 OR NOT cmp MATCHES "psnr ([0-9.]+|inf) dB max ([0-9.e+-]+)")
-    message(FATAL_ERROR "${name}: compare failed (${rc}): ${cmp} ${err}")
-  endif()
-  set(psnr ${CMAKE_MATCH_1})
-  set(maxerr ${CMAKE_MATCH_2})
-  string(STRIP "${cmp}" cmp)
-  file(SHA256 ${WORK}/${name}.single.pfm a)
-  file(SHA256 ${WORK}/${name}.ranks.pfm b)
+  ranks_render_compare(${name} ${parts} ${common})
   set(bitwise "")
-  if(a STREQUAL b)
+  if(same)
     set(bitwise " (bit for bit)")
   endif()
   message(STATUS "${name} on ${NP} ranks: ${cmp}${bitwise}")
-  if(NP EQUAL 1 AND NOT a STREQUAL b)
+  if(NP EQUAL 1 AND NOT same)
     message(SEND_ERROR "${name}: one rank must give the single-process image bit for bit")
   endif()
   if(args MATCHES "--ert 1")

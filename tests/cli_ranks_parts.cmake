@@ -7,6 +7,7 @@
 # -DTCVOL=... -DMPIRUN=... -DNP=... -DWORK=...
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
+include(${CMAKE_CURRENT_LIST_DIR}/cli_ranks_compare.cmake)
 foreach(conv "builtin:marschner-lobb|ml.raw" "builtin:phantom:48|ph.raw" "builtin:spheres|sp.nii"
              "builtin:marschner-lobb|ml.nii.gz")
   string(REPLACE "|" ";" conv "${conv}")
@@ -34,28 +35,9 @@ foreach(c ${cases})
   list(GET c 3 how)
   separate_arguments(vol UNIX_COMMAND "${vol}")
   separate_arguments(view UNIX_COMMAND "${view}")
-  execute_process(COMMAND ${TCVOL} render ${vol} ${view} ${common} --pfm ${WORK}/${name}.single.pfm
-                  RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_QUIET)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "${name}: single-process render failed (${rc}): ${err}")
-  endif()
-  execute_process(COMMAND ${MPIRUN} -np ${NP} ${TCVOL} render ${vol} ${view} ${common} --pfm ${WORK}/${name}.ranks.pfm
-                          --stats ${WORK}/${name}.json
-                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "${name}: render on ${NP} ranks failed (${rc}): ${out} ${err}")
-  endif()
-  execute_process(COMMAND ${TCVOL} compare ${WORK}/${name}.ranks.pfm ${WORK}/${name}.single.pfm
-                  RESULT_VARIABLE rc OUTPUT_VARIABLE cmp ERROR_VARIABLE err)
-  if(NOT rc EQUAL 0 OR NOT cmp MATCHES "psnr ([0-9.]+|inf) dB")
-    message(FATAL_ERROR "${name}: compare failed (${rc}): ${cmp} ${err}")
-  endif()
-  set(psnr ${CMAKE_MATCH_1})
-  string(STRIP "${cmp}" cmp)
-  file(SHA256 ${WORK}/${name}.single.pfm a)
-  file(SHA256 ${WORK}/${name}.ranks.pfm b)
+  ranks_render_compare(${name} ${vol} ${view} ${common})
   message(STATUS "${name} on ${NP} ranks: ${cmp}")
-  if(NP EQUAL 1 AND NOT a STREQUAL b)
+  if(NP EQUAL 1 AND NOT same)
     message(SEND_ERROR "${name}: one rank must give the single-process image bit for bit")
   endif()
   if(NOT psnr STREQUAL "inf" AND psnr LESS 60)

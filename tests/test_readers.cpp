@@ -16,6 +16,7 @@
 #include "io/volume_info.h"
 #include "io/volume_io.h"
 #include "io/volume_writers.h"
+#include "test_util.h"
 
 using namespace tcvol;
 namespace fs = std::filesystem;
@@ -30,19 +31,7 @@ const VoxelType kAllTypes[] = {VoxelType::U8, VoxelType::U16, VoxelType::I16, Vo
 
 // A volume whose voxels all differ from their neighbours and span the type's range.
 Volume makePattern(VoxelType type, const Dims& dims = {7, 5, 3}, glm::dvec3 spacing = {0.5, 1.25, 2}) {
-  Volume v(type, dims, spacing);
-  for (std::size_t i = 0; i < v.voxelCount(); ++i) {
-    double x = 0;
-    switch (type) {
-      case VoxelType::U8: x = static_cast<double>((i * 37 + 11) % 256); break;
-      case VoxelType::U16: x = static_cast<double>((i * 4099 + 7) % 65536); break;
-      case VoxelType::I16: x = static_cast<double>((i * 4099 + 7) % 65536) - 32768; break;
-      case VoxelType::F32: x = (static_cast<double>(i) * 0.37 - 5.5) * 1.5e3; break;
-    }
-    v.setRaw(i, x);
-  }
-  v.updateStatistics();
-  return v;
+  return test::patternVolume(type, dims, spacing);
 }
 
 RawOptions rawOpts(std::optional<Dims> dims = {}, std::optional<VoxelType> type = {},

@@ -46,6 +46,24 @@ inline ::testing::AssertionResult psnrAtLeast(const Image& img, const Image& ref
                                        << "); images in " << dir.string();
 }
 
+// A volume whose voxels all differ from their neighbours and span the type's range (the
+// readers' round trips and the part reader's crops).
+inline Volume patternVolume(VoxelType type, const Dims& dims, const glm::dvec3& spacing) {
+  Volume v(type, dims, spacing);
+  for (std::size_t i = 0; i < v.voxelCount(); ++i) {
+    double x = 0;
+    switch (type) {
+      case VoxelType::U8: x = static_cast<double>((i * 37 + 11) % 256); break;
+      case VoxelType::U16: x = static_cast<double>((i * 4099 + 7) % 65536); break;
+      case VoxelType::I16: x = static_cast<double>((i * 4099 + 7) % 65536) - 32768; break;
+      case VoxelType::F32: x = (static_cast<double>(i) * 0.37 - 5.5) * 1.5e3; break;
+    }
+    v.setRaw(i, x);
+  }
+  v.updateStatistics();
+  return v;
+}
+
 // An nx x ny x nz grid of zeros with the given voxel spacing.
 // 16-bit codes; set() voxels, then summarise() before rendering.
 inline Grid zeroGrid(int nx, int ny, int nz, glm::dvec3 spacing) { return Grid::zeros(nx, ny, nz, spacing); }

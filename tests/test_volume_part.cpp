@@ -24,22 +24,7 @@ namespace {
 const VoxelType kTypes[] = {VoxelType::U8, VoxelType::U16, VoxelType::I16, VoxelType::F32};
 const Dims kDims{21, 13, 11};
 
-// Every voxel differs from its neighbours and the range spans the type's.
-Volume pattern(VoxelType type, const Dims& dims = kDims) {
-  Volume v(type, dims, {0.5, 1.25, 2});
-  for (std::size_t i = 0; i < v.voxelCount(); ++i) {
-    double x = 0;
-    switch (type) {
-      case VoxelType::U8: x = static_cast<double>((i * 37 + 11) % 256); break;
-      case VoxelType::U16: x = static_cast<double>((i * 4099 + 7) % 65536); break;
-      case VoxelType::I16: x = static_cast<double>((i * 4099 + 7) % 65536) - 32768; break;
-      case VoxelType::F32: x = (static_cast<double>(i) * 0.37 - 5.5) * 1.5e3; break;
-    }
-    v.setRaw(i, x);
-  }
-  v.updateStatistics();
-  return v;
-}
+Volume pattern(VoxelType type) { return test::patternVolume(type, kDims, {0.5, 1.25, 2}); }
 
 // Boxes: the whole, the low and high corners (at the borders), one inside, one spanning whole
 // rows (one read per slab), one voxel thick, and the overlap of a rank's part (docs/parallel-ranks.md).
