@@ -101,6 +101,61 @@ class PartFrames final : public FrameRenderer {
   glm::dvec3 halfExtent_;
 };
 
+// The time budget across ranks (docs/parallel-ranks.md, "The time budget on ranks"): one plan
+// a frame for every rank. Rank 0's quality front (best first, without adaptive image
+// sampling, which ranks refuse) is every rank's list of candidates; each rank predicts each
+// with its own controller's cost model, calibrated on its part's frames; the ranks take the
+// maximum (the slowest rank's prediction) and add the last frame's compositing time; the best
+// candidate whose sum fits the budget, else the cheapest, is every rank's. So every rank
+// renders the same level, step and early termination.
+class RankBudget {
+ public:
+  RankBudget(const Ranks& R, const TimeCriticalController& ctl) {
+    std::vector<double> flat;
+    if (R.rank() == 0)
+      for (const Candidate& c : ctl.front().candidates)
+        if (c.imageRegion == 1)
+          flat.insert(flat.end(), {double(c.level), c.step, c.ert, c.downsample, c.colorThreshold, c.expectedError});
+    R.broadcast(flat);
+    for (std::size_t i = 0; i + 6 <= flat.size(); i += 6) {
+      Candidate c;
+      c.level = static_cast<int>(flat[i]);
+      c.step = flat[i + 1];
+      c.ert = flat[i + 2];
+      c.downsample = flat[i + 3];
+      c.colorThreshold = flat[i + 4];
+      c.expectedError = flat[i + 5];
+      candidates_.push_back(c);
+    }
+    if (candidates_.empty()) throw Error("internal: no candidate for the budget on ranks");
+  }
+  struct Plan {
+    Candidate candidate;
+    double predictedMs = 0;  // the slowest rank's prediction plus the compositing
+  };
+  // ctl: null on a rank without samples (it predicts nothing). Collective.
+  Plan plan(const Ranks& R, const TimeCriticalController* ctl, const Settings& base, double compositeMs) const {
+    std::vector<double> mine(candidates_.size(), 0.0);
+    if (ctl)
+      for (std::size_t i = 0; i < candidates_.size(); ++i) mine[i] = ctl->predict(candidates_[i], base);
+    const std::vector<double> slowest = R.max(mine);
+    std::size_t pick = 0;
+    bool fits = false;
+    for (std::size_t i = 0; i < candidates_.size() && !fits; ++i)
+      if (slowest[i] + compositeMs <= base.budgetMs) {
+        pick = i;
+        fits = true;
+      }
+    if (!fits)
+      for (std::size_t i = 1; i < candidates_.size(); ++i)
+        if (slowest[i] < slowest[pick]) pick = i;
+    return {candidates_[pick], slowest[pick] + compositeMs};
+  }
+
+ private:
+  std::vector<Candidate> candidates_;
+};
+
 }  // namespace
 
 int runRenderOnRanks(Ranks& R, const SceneOptions& opt, Settings s, int frames, double orbitDeg, const std::string& png,
@@ -112,7 +167,6 @@ int runRenderOnRanks(Ranks& R, const SceneOptions& opt, Settings s, int frames, 
     if (frames < 1) throw Error("--frames must be at least 1");
     if (!std::isfinite(orbitDeg) || std::abs(orbitDeg) > 360)
       throw Error("--orbit must be a finite number of degrees within +-360");
-    if (s.budgetMs > 0) throw Error("--budget does not run on several processes yet (docs/parallel-ranks.md)");
     // Adaptive image sampling interpolates a pixel from its region's corners when they are
     // alike: each rank would decide that from its own part, not from the composited image.
     if (s.imageRegion > 1 && R.size() > 1) throw Error("--image-region > 1 does not run on several processes (docs/parallel-ranks.md)");
@@ -174,9 +228,17 @@ int runRenderOnRanks(Ranks& R, const SceneOptions& opt, Settings s, int frames, 
   std::unique_ptr<FrameRenderer> renderer;
   R.step([&] {
     hasSamples = restrictToPart(s, split, split.parts[me]);
-    if (!byParts) renderer = makeFrameRenderer(scene, s, session);
+    if (s.budgetMs > 0) {
+      // Every level and the calibration before the first frame, so that every rank plans from
+      // the same levels (lod/lod_session.h, Prepare::Before).
+      session = std::make_unique<LodSession>(scene.volume, scene.tf, s, LodHierarchy::Progress{}, QualityFront{},
+                                             ControllerOptions{}, LodSession::Prepare::Before);
+      renderer = std::make_unique<LodFrames>(*session);
+    } else if (!byParts) renderer = makeFrameRenderer(scene, s, session);
     else if (!split.parts[me].empty()) renderer = std::make_unique<PartFrames>(scene.volume, where, scene.tf);
   });
+  std::unique_ptr<RankBudget> budget;
+  if (s.budgetMs > 0) R.step([&] { budget = std::make_unique<RankBudget>(R, session->controller()); });
   IceTCompositor compositor(CompositeFormat::Float);
   const glm::dvec3 halfExtent = byParts ? wholeHalfExtent(where) : scene.volume.halfExtent();
   struct Frame {
@@ -184,7 +246,10 @@ int runRenderOnRanks(Ranks& R, const SceneOptions& opt, Settings s, int frames, 
     std::vector<double> rankMs;
     double compositeMs = 0;
     double samples = 0;
+    std::vector<double> rankLevel;  // the level each rank rendered (budget)
+    double planMs = 0;              // the agreed plan's prediction (budget)
   };
+  double lastCompositeMs = 0;
   std::vector<Frame> out;
   Image first, partial, img;
   double firstImageMs = 0;
@@ -195,17 +260,28 @@ int runRenderOnRanks(Ranks& R, const SceneOptions& opt, Settings s, int frames, 
     R.barrier();  // the frame starts together on every rank
     const auto t0 = Clock::now();
     Frame fr;
+    LodFrame planned;
+    if (budget) {
+      RankBudget::Plan p;
+      R.step([&] { p = budget->plan(R, hasSamples ? &session->controller() : nullptr, fs, lastCompositeMs); });
+      planned = p.candidate.apply(fs);
+      fr.planMs = p.predictedMs;
+    }
     R.step([&] {
-      if (hasSamples) fr.stats = renderer->render(fs, partial);
-      else partial = Image(fs.width, fs.height);  // nothing of the volume here: transparent
-      if (fs.mode != RenderMode::Reference) markTerminated(partial, fs.ert);  // the reference never stops early
+      if (!hasSamples) partial = Image(fs.width, fs.height);  // nothing of the volume here: transparent
+      else if (budget) fr.stats = session->renderer().render(planned, partial);
+      else fr.stats = renderer->render(fs, partial);
+      const Settings& used = budget ? planned.settings : fs;
+      if (used.mode != RenderMode::Reference) markTerminated(partial, used.ert);  // the reference never stops early
     });
+    if (budget) fr.rankLevel = R.gather(static_cast<double>(planned.settings.level));
     const double rankMs = msSince(t0);
     const Camera cam = Camera::make(fs.camera, halfExtent, fs.width, fs.height);
     const std::vector<int> order = visibilityOrder(split, cam.w);
     const auto tc = Clock::now();
     R.step([&] { compositor.composite(partial, order, s.background, img); });
     fr.compositeMs = R.max(msSince(tc));
+    lastCompositeMs = fr.compositeMs;
     fr.rankMs = R.gather(rankMs);
     fr.samples = R.sum(static_cast<double>(fr.stats.samples));
     fr.stats.ms = R.max(msSince(t0));
@@ -257,6 +333,12 @@ int runRenderOnRanks(Ranks& R, const SceneOptions& opt, Settings s, int frames, 
         fj["samples"] = static_cast<std::uint64_t>(fr.samples);  // every rank's
         fj["rank_ms"] = fr.rankMs;
         fj["composite_ms"] = fr.compositeMs;
+        if (budget) {
+          fj["rank_level"] = nlohmann::json::array();
+          for (double l : fr.rankLevel) fj["rank_level"].push_back(static_cast<int>(l));
+          fj["plan_ms"] = fr.planMs;
+          fj["level"] = static_cast<int>(fr.rankLevel.empty() ? 0 : fr.rankLevel[0]);
+        }
         j["frames"].push_back(fj);
       }
       files.add(statsPath, dumpStatsJson(j));

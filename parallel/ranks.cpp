@@ -70,6 +70,19 @@ double Ranks::sum(double v) const {
   return r;
 }
 
+std::vector<double> Ranks::max(const std::vector<double>& v) const {
+  std::vector<double> r(v.size());
+  MPI_Allreduce(v.data(), r.data(), static_cast<int>(v.size()), MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+  return r;
+}
+
+void Ranks::broadcast(std::vector<double>& v) const {
+  unsigned long long n = v.size();
+  MPI_Bcast(&n, 1, MPI_UNSIGNED_LONG_LONG, 0, MPI_COMM_WORLD);
+  v.resize(static_cast<std::size_t>(n));
+  MPI_Bcast(v.data(), static_cast<int>(n), MPI_DOUBLE, 0, MPI_COMM_WORLD);
+}
+
 void Ranks::barrier() const { MPI_Barrier(MPI_COMM_WORLD); }
 
 }  // namespace tcvol

@@ -55,6 +55,10 @@ class Ranks {
   std::vector<double> gather(double v) const;
   double max(double v) const;
   double sum(double v) const;
+  // The element-wise maximum of every rank's `v` (the same length on every rank), on every rank.
+  std::vector<double> max(const std::vector<double>& v) const;
+  // Rank 0's `v` on every rank (resized to its length).
+  void broadcast(std::vector<double>& v) const;
   void barrier() const;
 
  private:

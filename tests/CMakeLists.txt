@@ -97,6 +97,12 @@ if(TCVOL_MPI AND NOT TCVOL_SANITIZE)
                      -DWORK=${CMAKE_BINARY_DIR}/test-output/cli-ranks-${np} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_ranks.cmake)
     set_tests_properties(ranks.compositor.np${np} cli.ranks.np${np} PROPERTIES TIMEOUT 120 ENVIRONMENT "${TCVOL_MPI_ENV}")
   endforeach()
+  foreach(np 2 3)
+    add_test(NAME cli.ranks.budget.np${np}
+             COMMAND ${CMAKE_COMMAND} -DTCVOL=$<TARGET_FILE:tcvol> "-DMPIRUN=${TCVOL_MPIRUN}" -DNP=${np}
+                     -DWORK=${CMAKE_BINARY_DIR}/test-output/cli-ranks-budget-${np} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_ranks_budget.cmake)
+    set_tests_properties(cli.ranks.budget.np${np} PROPERTIES TIMEOUT 180 ENVIRONMENT "${TCVOL_MPI_ENV}")
+  endforeach()
   foreach(np 1 3)
     add_test(NAME cli.ranks.parts.np${np}
              COMMAND ${CMAKE_COMMAND} -DTCVOL=$<TARGET_FILE:tcvol> "-DMPIRUN=${TCVOL_MPIRUN}" -DNP=${np}

@@ -1,7 +1,7 @@
 # A rank that fails makes every rank stop with one message from rank 0 and a non-zero exit
 # status, never a hang (ctest's TIMEOUT fails a hang): a bad flag (every rank), a missing file
 # (every rank), an unwritable output (rank 0 alone, the others waiting in the collective
-# check), a budget and adaptive image sampling (not on ranks yet), a command that does not
+# check), adaptive image sampling (not on ranks), a command that does not
 # run on ranks, one rank (not rank 0) out of memory while reading. No output file is left behind.
 # -DTCVOL=... -DMPIRUN=... -DWORK=...
 file(REMOVE_RECURSE ${WORK})
@@ -26,7 +26,6 @@ expect_one_failure(unwritable_output 3 ${r} -v builtin:spheres --out ${WORK}/no-
 if(NOT msg MATCHES "rank 0 of 3")
   message(SEND_ERROR "unwritable_output: the message does not name rank 0: ${msg}")
 endif()
-expect_one_failure(budget 2 ${r} -v builtin:spheres --budget 30)
 expect_one_failure(image_region 2 ${r} -v builtin:spheres --image-region 3)
 expect_one_failure(other_command 2 info builtin:spheres)
 if(NOT msg MATCHES "only .tcvol render. runs on several processes")
