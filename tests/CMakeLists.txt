@@ -97,17 +97,15 @@ if(TCVOL_MPI AND NOT TCVOL_SANITIZE)
                      -DWORK=${CMAKE_BINARY_DIR}/test-output/cli-ranks-${np} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_ranks.cmake)
     set_tests_properties(ranks.compositor.np${np} cli.ranks.np${np} PROPERTIES TIMEOUT 120 ENVIRONMENT "${TCVOL_MPI_ENV}")
   endforeach()
-  foreach(np 2 3)
-    add_test(NAME cli.ranks.budget.np${np}
+  # Files read in parts (cli_ranks_parts.cmake) and the budget on ranks (cli_ranks_budget.cmake).
+  foreach(case parts:1 parts:3 budget:2 budget:3)
+    string(REPLACE ":" ";" case ${case})
+    list(GET case 0 kind)
+    list(GET case 1 np)
+    add_test(NAME cli.ranks.${kind}.np${np}
              COMMAND ${CMAKE_COMMAND} -DTCVOL=$<TARGET_FILE:tcvol> "-DMPIRUN=${TCVOL_MPIRUN}" -DNP=${np}
-                     -DWORK=${CMAKE_BINARY_DIR}/test-output/cli-ranks-budget-${np} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_ranks_budget.cmake)
-    set_tests_properties(cli.ranks.budget.np${np} PROPERTIES TIMEOUT 180 ENVIRONMENT "${TCVOL_MPI_ENV}")
-  endforeach()
-  foreach(np 1 3)
-    add_test(NAME cli.ranks.parts.np${np}
-             COMMAND ${CMAKE_COMMAND} -DTCVOL=$<TARGET_FILE:tcvol> "-DMPIRUN=${TCVOL_MPIRUN}" -DNP=${np}
-                     -DWORK=${CMAKE_BINARY_DIR}/test-output/cli-ranks-parts-${np} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_ranks_parts.cmake)
-    set_tests_properties(cli.ranks.parts.np${np} PROPERTIES TIMEOUT 120 ENVIRONMENT "${TCVOL_MPI_ENV}")
+                     -DWORK=${CMAKE_BINARY_DIR}/test-output/cli-ranks-${kind}-${np} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_ranks_${kind}.cmake)
+    set_tests_properties(cli.ranks.${kind}.np${np} PROPERTIES TIMEOUT 180 ENVIRONMENT "${TCVOL_MPI_ENV}")
   endforeach()
   add_test(NAME cli.ranks.failures
            COMMAND ${CMAKE_COMMAND} -DTCVOL=$<TARGET_FILE:tcvol> "-DMPIRUN=${TCVOL_MPIRUN}"
