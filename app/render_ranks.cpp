@@ -6,9 +6,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <memory>
 
 #include "io/settings_json.h"
+#include "io/volume_part.h"
 #include "lod/lod_frames.h"
 #include "parallel/icet_compositor.h"
 #include "parallel/kd_split.h"
@@ -55,6 +57,105 @@ void markTerminated(Image& partial, double ert) {
     if (partial.rgba[i] >= e) partial.rgba[i] = 1.f;
 }
 
+// The voxels a rank reads for its part (parallel/kd_split.h, partVoxels).
+VoxelBox voxelsOfPart(const KdPart& part, const Dims& whole) {
+  const PartVoxels v = partVoxels(part, {static_cast<int>(whole[0]), static_cast<int>(whole[1]), static_cast<int>(whole[2])});
+  VoxelBox b;
+  for (int a = 0; a < 3; ++a) {
+    b.lo[a] = v.lo[a];
+    b.hi[a] = v.hi[a];
+  }
+  return b;
+}
+
+// Half the box of the whole volume's voxel centres, as Volume::halfExtent has it.
+glm::dvec3 wholeHalfExtent(const VolumePart& w) {
+  return {(w.whole[0] - 1) * 0.5 * w.spacing.x, (w.whole[1] - 1) * 0.5 * w.spacing.y, (w.whole[2] - 1) * 0.5 * w.spacing.z};
+}
+
+// Fast and brute frames of one rank's part: the part's grid at its offset in the whole grid,
+// the camera of the whole volume's box (renderer/frame_renderer.h's FastFrames, for a part).
+class PartFrames final : public FrameRenderer {
+ public:
+  PartFrames(const Volume& part, const VolumePart& where, const TransferFunction& tf)
+      : vol_(part), fast_(partRenderer(part, where, tf)), halfExtent_(wholeHalfExtent(where)) {}
+  FrameStats render(const Settings& s, Image& out) override {
+    FrameStats st = fast_.render(s, Camera::make(s.camera, halfExtent_, s.width, s.height), out);
+    st.boundaryCells = fast_.boundaryCells().cellCount;
+    return st;
+  }
+  MemoryReport memory() const override { return memoryReport(vol_, fast_); }
+
+ private:
+  static FastRenderer partRenderer(const Volume& part, const VolumePart& where, const TransferFunction& tf) {
+    auto g = std::make_shared<Grid>(normalisedGrid(part));
+    for (int a = 0; a < 3; ++a) {
+      g->offset[a] = static_cast<int>(where.box.lo[a]);
+      g->whole[a] = static_cast<int>(where.whole[a]);
+    }
+    auto structures = TfStructures::build(*g, tf);
+    return FastRenderer(std::move(g), std::move(structures));
+  }
+  const Volume& vol_;
+  FastRenderer fast_;
+  glm::dvec3 halfExtent_;
+};
+
+// The time budget across ranks (docs/parallel-ranks.md, "The time budget on ranks"): one plan
+// a frame for every rank. Rank 0's quality front (best first, without adaptive image
+// sampling, which ranks refuse) is every rank's list of candidates; each rank predicts each
+// with its own controller's cost model, calibrated on its part's frames; the ranks take the
+// maximum (the slowest rank's prediction) and add the last frame's compositing time; the best
+// candidate whose sum fits the budget, else the cheapest, is every rank's. So every rank
+// renders the same level, step and early termination.
+class RankBudget {
+ public:
+  RankBudget(const Ranks& R, const TimeCriticalController& ctl) {
+    std::vector<double> flat;
+    if (R.rank() == 0)
+      for (const Candidate& c : ctl.front().candidates)
+        if (c.imageRegion == 1)
+          flat.insert(flat.end(), {double(c.level), c.step, c.ert, c.downsample, c.colorThreshold, c.expectedError});
+    R.broadcast(flat);
+    for (std::size_t i = 0; i + 6 <= flat.size(); i += 6) {
+      Candidate c;
+      c.level = static_cast<int>(flat[i]);
+      c.step = flat[i + 1];
+      c.ert = flat[i + 2];
+      c.downsample = flat[i + 3];
+      c.colorThreshold = flat[i + 4];
+      c.expectedError = flat[i + 5];
+      candidates_.push_back(c);
+    }
+    if (candidates_.empty()) throw Error("internal: no candidate for the budget on ranks");
+  }
+  struct Plan {
+    Candidate candidate;
+    double predictedMs = 0;  // the slowest rank's prediction plus the compositing
+  };
+  // ctl: null on a rank without samples (it predicts nothing). Collective.
+  Plan plan(const Ranks& R, const TimeCriticalController* ctl, const Settings& base, double compositeMs) const {
+    std::vector<double> mine(candidates_.size(), 0.0);
+    if (ctl)
+      for (std::size_t i = 0; i < candidates_.size(); ++i) mine[i] = ctl->predict(candidates_[i], base);
+    const std::vector<double> slowest = R.max(mine);
+    std::size_t pick = 0;
+    bool fits = false;
+    for (std::size_t i = 0; i < candidates_.size() && !fits; ++i)
+      if (slowest[i] + compositeMs <= base.budgetMs) {
+        pick = i;
+        fits = true;
+      }
+    if (!fits)
+      for (std::size_t i = 1; i < candidates_.size(); ++i)
+        if (slowest[i] < slowest[pick]) pick = i;
+    return {candidates_[pick], slowest[pick] + compositeMs};
+  }
+
+ private:
+  std::vector<Candidate> candidates_;
+};
+
 }  // namespace
 
 int runRenderOnRanks(Ranks& R, const SceneOptions& opt, Settings s, int frames, double orbitDeg, const std::string& png,
@@ -66,7 +167,6 @@ int runRenderOnRanks(Ranks& R, const SceneOptions& opt, Settings s, int frames, 
     if (frames < 1) throw Error("--frames must be at least 1");
     if (!std::isfinite(orbitDeg) || std::abs(orbitDeg) > 360)
       throw Error("--orbit must be a finite number of degrees within +-360");
-    if (s.budgetMs > 0) throw Error("--budget does not run on several processes yet (docs/parallel-ranks.md)");
     // Adaptive image sampling interpolates a pixel from its region's corners when they are
     // alike: each rank would decide that from its own part, not from the composited image.
     if (s.imageRegion > 1 && R.size() > 1) throw Error("--image-region > 1 does not run on several processes (docs/parallel-ranks.md)");
@@ -78,30 +178,78 @@ int runRenderOnRanks(Ranks& R, const SceneOptions& opt, Settings s, int frames, 
                                                                      std::to_string(s.height) + " frame on " +
                                                                      std::to_string(threads) + " threads");
   });
+  // Each rank reads only its part of the volume for fast and brute frames (docs/parallel-ranks.md,
+  // "What each rank holds"); the reference renderer and the levels of detail take the whole.
+  const bool byParts = s.mode != RenderMode::Reference && s.level == 0 && s.budgetMs <= 0 && !opt.rightHanded;
+  const std::size_t me = static_cast<std::size_t>(R.rank());
+  auto splitOf = [&](const Dims& d) {
+    auto cells = [](std::int64_t n) { return static_cast<int>(n > 1 ? n - 1 : 0); };
+    return splitCells({cells(d[0]), cells(d[1]), cells(d[2])}, R.size(), BrickRanges::kBrickCells);
+  };
   Scene scene;
-  R.step([&] { scene = loadScene(opt); });
+  KdSplit split;
+  VolumePart where;
+  R.step([&] {
+    if (!byParts) {
+      scene = loadScene(opt);
+      split = splitOf(scene.volume.dims());
+      return;
+    }
+    where = readVolumePart(opt.volume, opt.raw(), [&](const Dims& whole) {
+      split = splitOf(whole);
+      return voxelsOfPart(split.parts[me], whole);
+    });
+    scene.volumeSpec = opt.volume;
+    scene.volume = std::move(where.volume);
+    scene.tfSpec = opt.tf.empty() ? defaultTransferFunction(opt.volume) : opt.tf;
+    scene.tf = TransferFunction::fromSpec(scene.tfSpec);
+  });
+  if (byParts) {
+    // The window is the whole volume's: its data range is the range over the parts (they
+    // cover it): the default window of i16 and f32 volumes (renderer/volume.h), and the data
+    // window of SceneOptions.dataWindow.
+    const Volume& v = scene.volume;
+    const bool finite = v.voxelCount() > v.nonFiniteCount();
+    const double inf = std::numeric_limits<double>::infinity();
+    const double lo = -R.max(finite ? -v.dataMin() : inf), hi = R.max(finite ? v.dataMax() : -inf);
+    const double nonFinite = R.max(static_cast<double>(v.nonFiniteCount()));
+    R.step([&] {
+      applyWindowOptions(scene.volume, opt, lo, hi);
+      const bool typeWindow = v.type() == VoxelType::U8 || v.type() == VoxelType::U16;
+      if (opt.window.empty() && !opt.dataWindow && !typeWindow && hi > lo) scene.volume.setWindow(lo, hi);
+    });
+    if (root && nonFinite > 0)
+      std::fprintf(stderr, "tcvol: warning: non-finite voxels (NaN/Inf) in '%s' are treated as 0\n", opt.volume.c_str());
+  }
   const double readMs = R.max(msSince(tStart));
 
-  KdSplit split;
   bool hasSamples = true;
   std::unique_ptr<LodSession> session;
   std::unique_ptr<FrameRenderer> renderer;
   R.step([&] {
-    const auto& v = scene.volume;
-    auto cells = [](std::int64_t n) { return static_cast<int>(n > 1 ? n - 1 : 0); };
-    split = splitCells({cells(v.nx()), cells(v.ny()), cells(v.nz())}, R.size(), BrickRanges::kBrickCells);
-    hasSamples = restrictToPart(s, split, split.parts[static_cast<std::size_t>(R.rank())]);
-    renderer = makeFrameRenderer(scene, s, session);
+    hasSamples = restrictToPart(s, split, split.parts[me]);
+    if (s.budgetMs > 0) {
+      // Every level and the calibration before the first frame, so that every rank plans from
+      // the same levels (lod/lod_session.h, Prepare::Before).
+      session = std::make_unique<LodSession>(scene.volume, scene.tf, s, LodHierarchy::Progress{}, QualityFront{},
+                                             ControllerOptions{}, LodSession::Prepare::Before);
+      renderer = std::make_unique<LodFrames>(*session);
+    } else if (!byParts) renderer = makeFrameRenderer(scene, s, session);
+    else if (!split.parts[me].empty()) renderer = std::make_unique<PartFrames>(scene.volume, where, scene.tf);
   });
-
+  std::unique_ptr<RankBudget> budget;
+  if (s.budgetMs > 0) R.step([&] { budget = std::make_unique<RankBudget>(R, session->controller()); });
   IceTCompositor compositor(CompositeFormat::Float);
-  const glm::dvec3 halfExtent = scene.volume.halfExtent();
+  const glm::dvec3 halfExtent = byParts ? wholeHalfExtent(where) : scene.volume.halfExtent();
   struct Frame {
     FrameStats stats;  // rank 0's, with ms the composited frame's
     std::vector<double> rankMs;
     double compositeMs = 0;
     double samples = 0;
+    std::vector<double> rankLevel;  // the level each rank rendered (budget)
+    double planMs = 0;              // the agreed plan's prediction (budget)
   };
+  double lastCompositeMs = 0;
   std::vector<Frame> out;
   Image first, partial, img;
   double firstImageMs = 0;
@@ -112,17 +260,28 @@ int runRenderOnRanks(Ranks& R, const SceneOptions& opt, Settings s, int frames, 
     R.barrier();  // the frame starts together on every rank
     const auto t0 = Clock::now();
     Frame fr;
+    LodFrame planned;
+    if (budget) {
+      RankBudget::Plan p;
+      R.step([&] { p = budget->plan(R, hasSamples ? &session->controller() : nullptr, fs, lastCompositeMs); });
+      planned = p.candidate.apply(fs);
+      fr.planMs = p.predictedMs;
+    }
     R.step([&] {
-      if (hasSamples) fr.stats = renderer->render(fs, partial);
-      else partial = Image(fs.width, fs.height);  // nothing of the volume here: transparent
-      if (fs.mode != RenderMode::Reference) markTerminated(partial, fs.ert);  // the reference never stops early
+      if (!hasSamples) partial = Image(fs.width, fs.height);  // nothing of the volume here: transparent
+      else if (budget) fr.stats = session->renderer().render(planned, partial);
+      else fr.stats = renderer->render(fs, partial);
+      const Settings& used = budget ? planned.settings : fs;
+      if (used.mode != RenderMode::Reference) markTerminated(partial, used.ert);  // the reference never stops early
     });
+    if (budget) fr.rankLevel = R.gather(static_cast<double>(planned.settings.level));
     const double rankMs = msSince(t0);
     const Camera cam = Camera::make(fs.camera, halfExtent, fs.width, fs.height);
     const std::vector<int> order = visibilityOrder(split, cam.w);
     const auto tc = Clock::now();
     R.step([&] { compositor.composite(partial, order, s.background, img); });
     fr.compositeMs = R.max(msSince(tc));
+    lastCompositeMs = fr.compositeMs;
     fr.rankMs = R.gather(rankMs);
     fr.samples = R.sum(static_cast<double>(fr.stats.samples));
     fr.stats.ms = R.max(msSince(t0));
@@ -134,6 +293,11 @@ int runRenderOnRanks(Ranks& R, const SceneOptions& opt, Settings s, int frames, 
   }
   if (session) session->waitAll();
   const std::vector<double> peakRss = R.gather(static_cast<double>(peakResidentBytes()));
+  // What each rank read: its voxel box and how (at offsets, or the whole volume cropped).
+  std::vector<std::vector<double>> boxes;
+  for (int a = 0; a < 3; ++a) boxes.push_back(R.gather(static_cast<double>(where.box.lo[a])));
+  for (int a = 0; a < 3; ++a) boxes.push_back(R.gather(static_cast<double>(where.box.hi[a])));
+  const std::vector<double> atOffsets = R.gather(where.atOffsets ? 1 : 0);
   std::vector<double> ms;
   for (auto& fr : out) ms.push_back(fr.stats.ms);
   const double median = tcvol::median(ms);
@@ -145,13 +309,23 @@ int runRenderOnRanks(Ranks& R, const SceneOptions& opt, Settings s, int frames, 
     if (!pfm.empty()) files.add(pfm, encodePfm(first));
     if (!statsPath.empty()) {
       // Rank 0's memory; every rank's peak RSS under "parts".
-      nlohmann::json j = renderStatsJson(scene, s, frames, orbitDeg, median, readMs, firstImageMs, renderer->memory());
+      nlohmann::json j = renderStatsJson(scene, s, frames, orbitDeg, median, readMs, firstImageMs,
+                                         renderer ? renderer->memory() : MemoryReport{});
       j["ranks"] = R.size();
+      if (byParts) j["dims"] = where.whole;
       j["composite"] = {{"library", "IceT"}, {"strategy", compositor.strategyName()}, {"format", "rgba-float"}};
       j["parts"] = nlohmann::json::array();
       for (std::size_t r = 0; r < split.parts.size(); ++r) {
         auto p = partJson(split.parts[r]);
         p["peak_rss_bytes"] = peakRss[r];
+        if (byParts) {
+          auto at = [&](int k) { return static_cast<std::int64_t>(boxes[static_cast<std::size_t>(k)][r]); };
+          p["voxels_lo"] = {at(0), at(1), at(2)};
+          p["voxels_hi"] = {at(3), at(4), at(5)};
+          p["read"] = atOffsets[r] > 0 ? "offsets" : "whole, cropped";
+        } else {
+          p["read"] = "whole";
+        }
         j["parts"].push_back(p);
       }
       for (auto& fr : out) {
@@ -159,6 +333,12 @@ int runRenderOnRanks(Ranks& R, const SceneOptions& opt, Settings s, int frames, 
         fj["samples"] = static_cast<std::uint64_t>(fr.samples);  // every rank's
         fj["rank_ms"] = fr.rankMs;
         fj["composite_ms"] = fr.compositeMs;
+        if (budget) {
+          fj["rank_level"] = nlohmann::json::array();
+          for (double l : fr.rankLevel) fj["rank_level"].push_back(static_cast<int>(l));
+          fj["plan_ms"] = fr.planMs;
+          fj["level"] = static_cast<int>(fr.rankLevel.empty() ? 0 : fr.rankLevel[0]);
+        }
         j["frames"].push_back(fj);
       }
       files.add(statsPath, dumpStatsJson(j));
