@@ -17,10 +17,13 @@ add_library(tcvol_renderer STATIC
   process_memory.cpp
   projection.cpp
   quantile.cpp
+  ray_packet.cpp
   reference_renderer.cpp
   settings.cpp
   transfer_function.cpp
   traversal.cpp
   volume.cpp)
 tcvol_layer_headers(tcvol_renderer renderer)
+# The packet kernel's 32-byte vectors never cross a call (renderer/ray_packet.cpp).
+set_source_files_properties(ray_packet.cpp PROPERTIES COMPILE_OPTIONS -Wno-psabi)
 target_link_libraries(tcvol_renderer PUBLIC tcvol_options glm::glm OpenMP::OpenMP_CXX PRIVATE PkgConfig::STB)

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <string>
 
 #include "renderer/error.h"
@@ -23,6 +24,17 @@ int resolveThreads(int requested) {
 }
 
 namespace {
+// Ray packets with --simd (the default): the AVX2 build where the CPU has it. TCVOL_PACKETS=off
+// or =portable overrides it, for measuring (docs/renderer.md, "Ray packets"); the image is the
+// same for every choice.
+Packets packetsFor(const Settings& s) {
+  if (!s.simd) return Packets::Off;
+  const char* e = std::getenv("TCVOL_PACKETS");
+  if (e && std::string(e) == "off") return Packets::Off;
+  if (e && std::string(e) == "portable") return Packets::Portable;
+  return Packets::Auto;
+}
+
 void checkGrid(const Grid& g) {
   if (!g.summarised()) throw Error("internal: a grid whose brick ranges are not current (call Grid::summarise)");
   if (g.cx() > kMaxCells || g.cy() > kMaxCells || g.cz() > kMaxCells)
@@ -122,6 +134,7 @@ FrameStats FastRenderer::traverse(const Settings& s, const Camera& cam, const De
   std::copy(s.background, s.background + 3, p.background);
   p.clip = s.clip;
   p.composite = s.composite;
+  p.packets = packetsFor(s);
 
   auto tt = Clock::now();
   TraversalCounts c = traverseImage(p, depth, out, threads);
@@ -130,6 +143,7 @@ FrameStats FastRenderer::traverse(const Settings& s, const Camera& cam, const De
   st.samplesNeeded = c.samplesNeeded;
   st.castPixels = c.castPixels;
   st.viablePixels = c.viablePixels;
+  st.packetRays = c.packetRays;
   st.ms = msSince(t0);
   return st;
 }

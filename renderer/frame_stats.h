@@ -17,6 +17,7 @@ struct FrameStats {
   std::uint64_t viablePixels = 0;   // pixels whose [Zn, Zf] is not empty
   std::uint64_t castPixels = 0;     // pixels whose ray was cast (adaptive image sampling casts fewer)
   std::uint64_t boundaryCells = 0;  // boundary cells projected
+  std::uint64_t packetRays = 0;     // of castPixels, those cast in ray packets (renderer/ray_packet.h)
   int level = 0;
 
   // Accumulation, for the views of a stereo frame: every time and count summed, the level
@@ -32,6 +33,7 @@ struct FrameStats {
     viablePixels += f.viablePixels;
     castPixels += f.castPixels;
     boundaryCells += f.boundaryCells;
+    packetRays += f.packetRays;
     level = f.level;
     return *this;
   }
@@ -49,6 +51,7 @@ struct FrameStats {
     s.viablePixels /= u;
     s.castPixels /= u;
     s.boundaryCells /= u;
+    s.packetRays /= u;
     return s;
   }
 };

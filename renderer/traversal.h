@@ -31,6 +31,13 @@ struct SampleLattice {
 };
 SampleLattice chooseLattice(const Camera& cam, const Grid& g, const Settings& s);
 
+// Ray packets (renderer/ray_packet.h; docs/renderer.md, "Ray packets"): Off casts one ray at a
+// time; Portable forces the baseline x86-64 build of the packet kernel; Auto takes its AVX2
+// build where the CPU has AVX2 and casts one ray at a time elsewhere. Frames the packet path does not take (the plain lattice, MIP
+// and MinIP, a clip region, adaptive image sampling) are cast one ray at a time whatever this
+// says. Every choice gives the same image, bit for bit.
+enum class Packets { Off, Portable, Auto };
+
 struct TraversalParams {
   const Grid* grid = nullptr;
   const EmptyDistance* emptyDistance = nullptr;  // enables empty-space skipping
@@ -49,6 +56,7 @@ struct TraversalParams {
   // Samples outside it are dropped (renderer/clip_region.h); the lattice stays the whole box's.
   ClipRegion clip;
   Composite composite = Composite::Over;  // MIP / MinIP: no shading, no early termination
+  Packets packets = Packets::Off;
 };
 
 struct TraversalCounts {
@@ -57,6 +65,7 @@ struct TraversalCounts {
                                     // (with empty-cell skipping off: every sample visited)
   std::uint64_t castPixels = 0;    // rays cast
   std::uint64_t viablePixels = 0;  // pixels with a non-empty [Zn, Zf] (all pixels in the box: brute)
+  std::uint64_t packetRays = 0;    // of castPixels, those cast by the packet path
 };
 
 // Casts every pixel (depth == nullptr: brute force over the whole box) or only the viable

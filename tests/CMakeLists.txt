@@ -37,6 +37,7 @@ add_executable(tcvol_tests
   test_projection.cpp
   test_quality_front.cpp
   test_quantile.cpp
+  test_ray_packets.cpp
   test_readers.cpp
   test_recent_files.cpp
   test_reference_cache.cpp

@@ -1,0 +1,458 @@
+// The packet kernel (renderer/ray_packet.h), included twice by renderer/ray_packet.cpp: once
+// for baseline x86-64 and once under `#pragma GCC target("avx2")`, each in its own namespace
+// (TCVOL_PACKET_NS). TCVOL_PACKET_AVX2 picks the 256-bit builtins for the mask and the square
+// root. Every lane does the operations of castOptimal (renderer/traversal.cpp) on its ray, in
+// the same order, with -ffp-contract=off (no fused multiply-add): the same floats.
+namespace TCVOL_PACKET_NS {
+
+typedef float v8f __attribute__((vector_size(32)));
+typedef int v8i __attribute__((vector_size(32)));
+typedef float v4f __attribute__((vector_size(16)));
+constexpr int L = kPacketLanes;
+
+[[gnu::always_inline]] inline v8f splat(float x) { return v8f{} + x; }
+[[gnu::always_inline]] inline v8i splati(int x) { return v8i{} + x; }
+
+// Lane l's bit is set where m's lane is true (all ones).
+[[gnu::always_inline]] inline unsigned bitsOf(v8i m) {
+#if TCVOL_PACKET_AVX2
+  return static_cast<unsigned>(__builtin_ia32_movmskps256(reinterpret_cast<v8f>(m)));
+#elif defined(__x86_64__) || defined(__i386__)
+  v4f lo, hi;
+  __builtin_memcpy(&lo, &m, 16);
+  __builtin_memcpy(&hi, reinterpret_cast<const char*>(&m) + 16, 16);
+  return static_cast<unsigned>(__builtin_ia32_movmskps(lo)) | static_cast<unsigned>(__builtin_ia32_movmskps(hi)) << 4;
+#else
+  unsigned b = 0;
+  for (int l = 0; l < L; ++l) b |= static_cast<unsigned>(m[l] != 0) << l;
+  return b;
+#endif
+}
+// The lane mask of bits b.
+[[gnu::always_inline]] inline v8i maskOf(unsigned b) {
+  const v8i lane = {1, 2, 4, 8, 16, 32, 64, 128};
+  return (splati(static_cast<int>(b)) & lane) != 0;
+}
+[[gnu::always_inline]] inline v8f sqrt8(v8f x) {
+#if TCVOL_PACKET_AVX2
+  return __builtin_ia32_sqrtps256(x);
+#elif defined(__x86_64__) || defined(__i386__)
+  v4f lo, hi;
+  __builtin_memcpy(&lo, &x, 16);
+  __builtin_memcpy(&hi, reinterpret_cast<const char*>(&x) + 16, 16);
+  lo = __builtin_ia32_sqrtps(lo);
+  hi = __builtin_ia32_sqrtps(hi);
+  v8f r;
+  __builtin_memcpy(&r, &lo, 16);
+  __builtin_memcpy(reinterpret_cast<char*>(&r) + 16, &hi, 16);
+  return r;
+#else
+  for (int l = 0; l < L; ++l) x[l] = std::sqrt(x[l]);
+  return x;
+#endif
+}
+
+// cellOf() lane by lane: std::min(p, hi) is (hi < p ? hi : p), std::max(c, 0) is (c < 0 ? 0 : c).
+[[gnu::always_inline]] inline void cellOf8(v8f p, int n, v8i& i, v8f& f) {
+  const v8f hi = splat(static_cast<float>(n - 2)), zero = splat(0.f);
+  v8f c = hi < p ? hi : p;
+  c = c < zero ? zero : c;
+  i = __builtin_convertvector(c, v8i);
+  f = p - __builtin_convertvector(i, v8f);
+}
+
+// bilinear() lane by lane on one layer: lane l's cell at voxel index idx[l] (32 bits: the
+// packet path takes grids of fewer than 2^31 voxels).
+template <class T>
+[[gnu::always_inline]] inline v8f bilinear8(const T* v, v8i idx, std::size_t vU, std::size_t vV, v8f fu, v8f fv) {
+  alignas(32) int at[L];
+  __builtin_memcpy(at, &idx, 32);
+  const std::size_t vUV = vU + vV;
+  const v8i c00 = {v[at[0]], v[at[1]], v[at[2]], v[at[3]], v[at[4]], v[at[5]], v[at[6]], v[at[7]]};
+  const v8i c10 = {v[at[0] + vU], v[at[1] + vU], v[at[2] + vU], v[at[3] + vU],
+                   v[at[4] + vU], v[at[5] + vU], v[at[6] + vU], v[at[7] + vU]};
+  const v8i c01 = {v[at[0] + vV], v[at[1] + vV], v[at[2] + vV], v[at[3] + vV],
+                   v[at[4] + vV], v[at[5] + vV], v[at[6] + vV], v[at[7] + vV]};
+  const v8i c11 = {v[at[0] + vUV], v[at[1] + vUV], v[at[2] + vUV], v[at[3] + vUV],
+                   v[at[4] + vUV], v[at[5] + vUV], v[at[6] + vUV], v[at[7] + vUV]};
+  const v8f f00 = __builtin_convertvector(c00, v8f), f10 = __builtin_convertvector(c10, v8f);
+  const v8f f01 = __builtin_convertvector(c01, v8f), f11 = __builtin_convertvector(c11, v8f);
+  const v8f a = f00 + fu * (f10 - f00);
+  const v8f b = f01 + fu * (f11 - f01);
+  return a + fv * (b - a);
+}
+
+// Where a lane's layer sample is, for its gradient (LayerSample of castOptimal).
+struct LaneLayer {
+  std::size_t base = 0;
+  int c[3] = {0, 0, 0};
+  float fu = 0, fv = 0;
+  bool hasGrad = false;
+  alignas(16) float g[4] = {0, 0, 0, 0};
+};
+
+struct Lanes {
+  v8f R = {}, G = {}, B = {}, A = {};
+  unsigned done = 0;
+};
+
+// composite() for the lanes in `act`: classify, shade (grad(l, g) fills lane l's gradient),
+// composite; lanes reaching the ERT are added to done.
+template <bool Shade, class Grad>
+[[gnu::always_inline]] inline void compositeLanes(const Frame& F, unsigned act, v8f val, Grad&& grad, Lanes& acc) {
+  const v8f zero = splat(0.f), one = splat(1.f);
+  v8f tv = val * F.scale;
+  tv = tv < zero ? zero : tv;
+  tv = one < tv ? one : tv;
+  tv = tv * static_cast<float>(TfTable::kBins);
+  v8i bi = __builtin_convertvector(tv, v8i);
+  const v8i lastBin = splati(TfTable::kBins - 1);
+  bi = bi > lastBin ? lastBin : bi;
+  const v8f bf = tv - __builtin_convertvector(bi, v8f);
+  alignas(32) int bin[L];
+  __builtin_memcpy(bin, &bi, 32);
+  alignas(32) float e3[L] = {}, e7[L] = {};
+  for (unsigned b = act; b; b &= b - 1) {
+    const int l = __builtin_ctz(b);
+    const float* e = F.tf + bin[l] * 4;
+    e3[l] = e[3];
+    e7[l] = e[7];
+  }
+  v8f lo3, hi3;
+  __builtin_memcpy(&lo3, e3, 32);
+  __builtin_memcpy(&hi3, e7, 32);
+  const v8f alpha = lo3 + bf * (hi3 - lo3);
+  const unsigned vis = act & bitsOf(alpha > zero);
+  if (!vis) return;
+  alignas(32) float ch[6][L] = {};
+  alignas(16) float gl[3][L] = {};
+  for (unsigned b = vis; b; b &= b - 1) {
+    const int l = __builtin_ctz(b);
+    const float* e = F.tf + bin[l] * 4;
+    for (int c = 0; c < 3; ++c) {
+      ch[c][l] = e[c];
+      ch[c + 3][l] = e[c + 4];
+    }
+    if constexpr (Shade) {
+      alignas(16) float g[4];
+      grad(l, g);
+      gl[0][l] = g[0];
+      gl[1][l] = g[1];
+      gl[2][l] = g[2];
+    }
+  }
+  v8f c[3];
+  for (int k = 0; k < 3; ++k) {
+    v8f lo, hi;
+    __builtin_memcpy(&lo, ch[k], 32);
+    __builtin_memcpy(&hi, ch[k + 3], 32);
+    c[k] = lo + bf * (hi - lo);
+  }
+  if constexpr (Shade) {
+    v8f gx, gy, gz;
+    __builtin_memcpy(&gx, gl[0], 32);
+    __builtin_memcpy(&gy, gl[1], 32);
+    __builtin_memcpy(&gz, gl[2], 32);
+    const v8f len = sqrt8(gx * gx + gy * gy + gz * gz);
+    const v8i lit = len >= 1e-6f;
+    v8f dot = gx * F.light.x + gy * F.light.y + gz * F.light.z;
+    dot = dot < zero ? -dot : dot;
+    const v8f ndl = dot / len;
+    const v8f n2 = ndl * ndl, n4 = n2 * n2, n8 = n4 * n4, n16 = n8 * n8;
+    const v8f spec = 0.2f * (n16 * n4);
+    const v8f diff = 0.3f + 0.7f * ndl;
+    for (int k = 0; k < 3; ++k) c[k] = lit ? c[k] * diff + spec : c[k];
+  }
+  const v8i vm = maskOf(vis);
+  const v8f wgt = (one - acc.A) * alpha;
+  acc.R = vm ? acc.R + wgt * c[0] : acc.R;
+  acc.G = vm ? acc.G + wgt * c[1] : acc.G;
+  acc.B = vm ? acc.B + wgt * c[2] : acc.B;
+  acc.A = vm ? acc.A + wgt : acc.A;
+  acc.done |= vis & bitsOf(acc.A >= F.ert);
+}
+
+template <class T, bool Shade, bool Adaptive, bool Skip>
+void castPacket(const Frame& F, PacketRays& R, Counts& cnt) {
+  const T* v = static_cast<const T*>(F.codes);
+  const int A = F.lat.axis, U = (A + 1) % 3, V = (A + 2) % 3;
+  const long m = F.lat.perLayer;
+  const long N = F.n[A];
+  const double d = F.lat.delta;
+  const bool up = F.dw[A] > 0;
+  const double c0 = up ? 0.0 : N - 1.0;
+  const long nMax = m * (N - 1);
+  // Each lane's sample range and in-plane start, as castOptimal computes them.
+  alignas(32) int first[L], last[L];
+  alignas(32) float bu0[L], bv0[L];
+  unsigned live = 0;
+  long nStart = nMax + 1;
+  for (int l = 0; l < L; ++l) {
+    first[l] = 1;
+    last[l] = 0;
+    bu0[l] = bv0[l] = 0;
+    if (!R.live[l]) continue;
+    const glm::dvec3 p0 = (R.o[l] - F.origin) * F.invSpacing;
+    const double tA = (c0 - p0[A]) / F.dw[A];
+    const long nFirst = std::max(0L, static_cast<long>(std::ceil((R.tLo[l] - tA) / d)));
+    const long nLast = std::min(nMax, static_cast<long>(std::floor((R.tHi[l] - tA) / d)));
+    if (nLast < nFirst) continue;
+    first[l] = static_cast<int>(nFirst);
+    last[l] = static_cast<int>(nLast);
+    bu0[l] = static_cast<float>(p0[U] + tA * F.dw[U]);
+    bv0[l] = static_cast<float>(p0[V] + tA * F.dw[V]);
+    live |= 1u << l;
+    nStart = std::min(nStart, nFirst);
+  }
+  if (!live) return;
+  v8i vFirst, vLast;
+  v8f bu, bv;
+  __builtin_memcpy(&vFirst, first, 32);
+  __builtin_memcpy(&vLast, last, 32);
+  __builtin_memcpy(&bu, bu0, 32);
+  __builtin_memcpy(&bv, bv0, 32);
+  const float su = static_cast<float>(d * F.dw[U]), sv = static_cast<float>(d * F.dw[V]);
+  const std::size_t vA = F.vs[A], vU = F.vs[U], vV = F.vs[V];
+  const int viU = static_cast<int>(vU), viV = static_cast<int>(vV);
+  const std::size_t dA = F.ds[A], dU = F.ds[U], dV = F.ds[V];
+  const int nU = F.n[U], nV = F.n[V];
+  const float invM = 1.f / static_cast<float>(m);
+  const std::uint8_t* dist = F.dist;
+  const float dens = F.dens;
+  constexpr int kB = BoundaryCells::kBlockCells;
+
+  Lanes acc;
+  v8i skipUntil = splati(-1);  // a lane skips the samples up to here (empty space)
+  v8i leftN = splati(-1), rightN = splati(-1);
+  v8f leftVal = {}, rightVal = {};
+  LaneLayer left[Shade ? L : 1], right[Shade ? L : 1];
+  std::uint64_t taken = 0, needed = 0;
+
+  FaceTable* faces = nullptr;
+  if constexpr (Shade) {
+    if (!cnt.faces) cnt.faces.reset(new FaceTable);
+    faces = cnt.faces.get();
+  }
+  auto gradAt = [&](std::size_t base, const int c[3], float gu, float gv, float* out) {
+    interpCorners<true>(F, faces->get(F, v, base, c, U, V), gu, gv, out);
+  };
+  auto layerGrad = [&](LaneLayer& ls) {
+    if (!ls.hasGrad) gradAt(ls.base, ls.c, ls.fu, ls.fv, ls.g);
+    ls.hasGrad = true;
+  };
+  // Lane l's layer sample on voxel layer Lr at its cell (iu, iv), fractions (fu, fv).
+  auto keepLayer = [&](LaneLayer& ls, long Lr, int iu, int iv, float fu, float fv) {
+    ls.base = static_cast<std::size_t>(Lr) * vA + static_cast<std::size_t>(iu) * vU + static_cast<std::size_t>(iv) * vV;
+    ls.c[A] = static_cast<int>(Lr);
+    ls.c[U] = iu;
+    ls.c[V] = iv;
+    ls.fu = fu;
+    ls.fv = fv;
+    ls.hasGrad = false;
+  };
+
+  long n = nStart, k = 0, r = 0, layer = 0, lower = 0;
+  std::size_t layerBlock = 0, lowerBlock = 0;
+  auto offsets = [&] {
+    layer = up ? k : N - 1 - k;
+    lower = up ? k : N - 2 - k;
+    if constexpr (Skip) {
+      layerBlock = static_cast<std::size_t>(std::min(layer, N - 2) >> kBlockShift) * dA;
+      lowerBlock = static_cast<std::size_t>(lower >> kBlockShift) * dA;
+    }
+  };
+  auto enter = [&](long at) {
+    k = at / m;
+    r = at - k * m;
+    offsets();
+  };
+  enter(n);
+  for (;; ++n, ++r) {
+    if (r == m) {
+      ++k;
+      r = 0;
+      offsets();
+    }
+    const v8i vn = splati(static_cast<int>(n));
+    const unsigned alive = live & ~acc.done & bitsOf(vn <= vLast);
+    if (!alive) break;
+    unsigned act = alive & bitsOf((vn >= vFirst) & (vn > skipUntil));
+    if (!act) {
+      // No lane takes this sample: go to the first one a lane takes (its start, or the end of
+      // its empty-space jump).
+      alignas(32) int su0[L];
+      __builtin_memcpy(su0, &skipUntil, 32);
+      long next = nMax + 1;
+      for (unsigned b = alive; b; b &= b - 1) {
+        const int l = __builtin_ctz(b);
+        next = std::min(next, static_cast<long>(std::max(first[l], su0[l] + 1)));
+      }
+      n = next;
+      enter(n);
+      --n;  // the loop's ++n, ++r land on it
+      --r;
+      continue;
+    }
+    const float fn = static_cast<float>(n);
+    v8i iu, iv;
+    v8f fu, fv;
+    cellOf8(bu + fn * su, nU, iu, fu);
+    cellOf8(bv + fn * sv, nV, iv, fv);
+    alignas(32) int iuA[L], ivA[L];
+    __builtin_memcpy(iuA, &iu, 32);
+    __builtin_memcpy(ivA, &iv, 32);
+    const v8i inPlane = iu * viU + iv * viV;
+    if constexpr (Skip) {
+      const std::size_t blk = r == 0 ? layerBlock : lowerBlock;
+      alignas(32) int D[L] = {};
+      for (unsigned b = act; b; b &= b - 1) {
+        const int l = __builtin_ctz(b);
+        D[l] = dist[blk + static_cast<std::size_t>(iuA[l] >> kBlockShift) * dU + static_cast<std::size_t>(ivA[l] >> kBlockShift) * dV];
+      }
+      v8i vD;
+      __builtin_memcpy(&vD, D, 32);
+      const unsigned empty = bitsOf(vD != 0);
+      if (empty) {
+        // castOptimal: a sample at empty distance D >= 2 skips the next m ((D - 1) b - 1).
+        const v8i jump = splati(static_cast<int>(n)) + static_cast<int>(m) * ((vD - 1) * kB - 1);
+        skipUntil = vD >= 2 ? jump : skipUntil;
+        act &= ~empty;
+        if (!act) continue;
+      }
+    }
+    needed += static_cast<unsigned>(__builtin_popcount(act));
+    const v8i actM = maskOf(act);
+    if (r == 0) {
+      const unsigned reuse = act & bitsOf(rightN == vn);
+      const unsigned fresh = act & ~reuse;
+      if (fresh) {
+        const v8f val = bilinear8(v, inPlane + static_cast<int>(layer * vA), vU, vV, fu, fv);
+        leftVal = maskOf(fresh) ? val : leftVal;
+        taken += static_cast<unsigned>(__builtin_popcount(fresh));
+        if constexpr (Shade)
+          for (unsigned b = fresh; b; b &= b - 1) {
+            const int l = __builtin_ctz(b);
+            keepLayer(left[l], layer, iuA[l], ivA[l], fu[l], fv[l]);
+          }
+      }
+      if (reuse) {
+        leftVal = maskOf(reuse) ? rightVal : leftVal;
+        if constexpr (Shade)
+          for (unsigned b = reuse; b; b &= b - 1) {
+            const int l = __builtin_ctz(b);
+            left[l] = right[l];
+          }
+      }
+      leftN = actM ? vn : leftN;
+      compositeLanes<Shade>(
+          F, act, leftVal,
+          [&](int l, float* g) {
+            layerGrad(left[l]);
+            std::copy(left[l].g, left[l].g + 4, g);
+          },
+          acc);
+      continue;
+    }
+    const float fr = static_cast<float>(r) * invM;
+    const long nextLayer = n - r + m;
+    unsigned adapt = 0;
+    if constexpr (Adaptive) {
+      const unsigned cand = act & bitsOf((leftN == splati(static_cast<int>(n - r))) & (splati(static_cast<int>(nextLayer)) <= vLast));
+      if (cand) {
+        const v8i vNext = splati(static_cast<int>(nextLayer));
+        const unsigned need = cand & bitsOf(rightN != vNext);
+        if (need) {
+          // The next layer sample, at its own in-plane position.
+          const float fnl = static_cast<float>(nextLayer);
+          v8i ju, jv;
+          v8f gu, gv;
+          cellOf8(bu + fnl * su, nU, ju, gu);
+          cellOf8(bv + fnl * sv, nV, jv, gv);
+          alignas(32) int juA[L], jvA[L];
+          __builtin_memcpy(juA, &ju, 32);
+          __builtin_memcpy(jvA, &jv, 32);
+          const long nextL = up ? k + 1 : N - 2 - k;
+          const v8f val = bilinear8(v, ju * viU + jv * viV + static_cast<int>(nextL * vA), vU, vV, gu, gv);
+          const v8i needM = maskOf(need);
+          rightVal = needM ? val : rightVal;
+          rightN = needM ? vNext : rightN;
+          taken += static_cast<unsigned>(__builtin_popcount(need));
+          if constexpr (Shade)
+            for (unsigned b = need; b; b &= b - 1) {
+              const int l = __builtin_ctz(b);
+              keepLayer(right[l], nextL, juA[l], jvA[l], gu[l], gv[l]);
+            }
+        }
+        v8f diff = rightVal - leftVal;
+        diff = diff < splat(0.f) ? -diff : diff;
+        adapt = cand & bitsOf(diff < dens);
+      }
+    }
+    const unsigned tri = act & ~adapt;
+    taken += static_cast<unsigned>(__builtin_popcount(tri));
+    const float f = up ? fr : 1.f - fr;
+    v8f val = {};
+    if (tri) {
+      const v8i b0 = inPlane + static_cast<int>(lower * vA);
+      const v8f s0 = bilinear8(v, b0, vU, vV, fu, fv);
+      const v8f s1 = bilinear8(v, b0 + static_cast<int>(vA), vU, vV, fu, fv);
+      val = s0 + f * (s1 - s0);
+    }
+    if (adapt) val = maskOf(adapt) ? leftVal + fr * (rightVal - leftVal) : val;
+    compositeLanes<Shade>(
+        F, act, val,
+        [&](int l, float* g) {
+          if (adapt >> l & 1) {
+            layerGrad(left[l]);
+            layerGrad(right[l]);
+            lerp4<true>(left[l].g, right[l].g, fr, g);
+            return;
+          }
+          alignas(16) float g0[4], g1[4];
+          int c[3];
+          c[A] = static_cast<int>(lower);
+          c[U] = iuA[l];
+          c[V] = ivA[l];
+          const std::size_t b0 = static_cast<std::size_t>(lower) * vA + static_cast<std::size_t>(iuA[l]) * vU +
+                                 static_cast<std::size_t>(ivA[l]) * vV;
+          gradAt(b0, c, fu[l], fv[l], g0);
+          c[A] += 1;
+          gradAt(b0 + vA, c, fu[l], fv[l], g1);
+          lerp4<true>(g0, g1, f, g);
+        },
+        acc);
+  }
+  for (int l = 0; l < L; ++l) {
+    R.acc[l].C[0] = acc.R[l];
+    R.acc[l].C[1] = acc.G[l];
+    R.acc[l].C[2] = acc.B[l];
+    R.acc[l].A = acc.A[l];
+  }
+  cnt.samples += taken;
+  cnt.needed += needed;
+}
+
+template <class T, bool Adaptive, bool Skip>
+void castWith(const Frame& F, bool shading, PacketRays& R, Counts& cnt) {
+  if (shading) castPacket<T, true, Adaptive, Skip>(F, R, cnt);
+  else castPacket<T, false, Adaptive, Skip>(F, R, cnt);
+}
+
+template <class T>
+void castFor(const Frame& F, bool shading, PacketRays& R, Counts& cnt) {
+  const bool skip = F.dist != nullptr;
+  if (F.adaptive) {
+    if (skip) castWith<T, true, true>(F, shading, R, cnt);
+    else castWith<T, true, false>(F, shading, R, cnt);
+  } else {
+    if (skip) castWith<T, false, true>(F, shading, R, cnt);
+    else castWith<T, false, false>(F, shading, R, cnt);
+  }
+}
+
+void cast(const Frame& F, bool shading, bool u16, PacketRays& R, Counts& cnt) {
+  if (u16) castFor<std::uint16_t>(F, shading, R, cnt);
+  else castFor<std::uint8_t>(F, shading, R, cnt);
+}
+
+}  // namespace TCVOL_PACKET_NS

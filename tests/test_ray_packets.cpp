@@ -1,0 +1,158 @@
+// Ray packets (renderer/ray_packet.h): a packet of 8 rays gives each ray bitwise the pixel the
+// one-ray path gives it, with the same sample counts, in both builds of the kernel (portable
+// and, where the CPU has it, AVX2), for any thread count; frames the packet path does not
+// take are cast one ray at a time.
+#include <cstdlib>
+#include <memory>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "io/builtin_datasets.h"
+#include "renderer/fast_renderer.h"
+#include "renderer/ray_packet.h"
+#include "tests/test_util.h"
+
+using namespace tcvol;
+
+namespace {
+
+// The packet choice is read from TCVOL_PACKETS by the renderer (renderer/fast_renderer.cpp);
+// this sets it for one render and restores the previous value.
+struct PacketsEnv {
+  std::string old;
+  bool had = false;
+  explicit PacketsEnv(const char* value) {
+    if (const char* e = std::getenv("TCVOL_PACKETS")) old = e, had = true;
+    if (value) setenv("TCVOL_PACKETS", value, 1);
+    else unsetenv("TCVOL_PACKETS");
+  }
+  ~PacketsEnv() {
+    if (had) setenv("TCVOL_PACKETS", old.c_str(), 1);
+    else unsetenv("TCVOL_PACKETS");
+  }
+};
+
+struct Scene {
+  Volume vol;
+  std::unique_ptr<FastRenderer> fast;
+  Scene(Volume v, const TransferFunction& tf) : vol(std::move(v)) {
+    fast = std::make_unique<FastRenderer>(std::make_shared<Grid>(normalisedGrid(vol)));
+    fast->setTransferFunction(tf);
+  }
+  // A built-in with its preset (the phantom has none of its own: the grey ramp).
+  explicit Scene(const std::string& name)
+      : Scene(makeBuiltin(name), TransferFunction::fromSpec(name == "phantom" ? "grey-ramp" : name)) {}
+  // packets: TCVOL_PACKETS's value (nullptr: unset, the default choice).
+  Image render(const Settings& s, const char* packets, FrameStats& st) {
+    PacketsEnv env(packets);
+    Image img;
+    st = fast->render(s, Camera::make(s.camera, vol.halfExtent(), s.width, s.height), img);
+    return img;
+  }
+};
+
+void expectSameCounts(const FrameStats& a, const FrameStats& b, const std::string& what) {
+  EXPECT_EQ(a.samples, b.samples) << what;
+  EXPECT_EQ(a.samplesNeeded, b.samplesNeeded) << what;
+  EXPECT_EQ(a.castPixels, b.castPixels) << what;
+  EXPECT_EQ(a.viablePixels, b.viablePixels) << what;
+}
+
+const CameraParams kViews[] = {{0, 0, 0, 1, 0, 0},        {90, 0, 0, 1, 0, 0},   {180, 0, 0, 1, 0, 0},
+                               {0, 90, 0, 1, 0, 0},       {0, -90, 0, 1, 0, 0},  {45, 35.26, 0, 1, 0, 0},
+                               {-120, -30, 20, 1.3, 2, 1}, {200, 60, -45, 1, 0, 0}, {30, 20, 0, 3.5, -3, 2}};
+
+// Every view, shaded and not, ERT on and off, adaptive depth on (the default threshold and a
+// large one that lerps most samples) and off, fast (empty-space skipping on) and brute force,
+// 1 and 2 threads: the packet image and counts equal the one-ray path's, for both builds.
+void checkScene(Scene& sc, const std::string& name) {
+  const bool avx2 = traversal_detail::packetAvx2Available();
+  int i = 0;
+  for (const CameraParams& v : kViews) {
+    for (int variant = 0; variant < 4; ++variant) {
+      Settings s;  // the defaults: optimal interpolation, adaptive depth, empty skipping, SIMD
+      s.width = 45;  // not a multiple of the 8 lanes: the last packet of a row is partial
+      s.height = 37;
+      s.camera = v;
+      s.shading = (variant & 1) != 0;
+      s.ert = (i % 3 == 0) ? 1.0 : 0.99;
+      s.threads = 1 + (i % 2);
+      if (variant == 2) s.adaptiveDepth = false;
+      if (variant == 3) s.densityThreshold = 0.3;
+      if (i % 4 == 3) s.mode = RenderMode::Brute;
+      if (i % 5 == 4) s.emptySkip = false;
+      ++i;
+      const std::string what = name + " view " + std::to_string(i) + " variant " + std::to_string(variant);
+      FrameStats one, portable, best;
+      const Image ref = sc.render(s, "off", one);
+      EXPECT_EQ(one.packetRays, 0u) << what;
+      const Image a = sc.render(s, "portable", portable);
+      EXPECT_TRUE(test::identical(a, ref)) << what << " (portable)";
+      expectSameCounts(portable, one, what + " (portable)");
+      EXPECT_EQ(portable.packetRays, portable.castPixels) << what;
+      EXPECT_GT(portable.packetRays, 0u) << what;
+      const Image b = sc.render(s, nullptr, best);
+      EXPECT_TRUE(test::identical(b, ref)) << what << (avx2 ? " (AVX2)" : " (portable, no AVX2)");
+      expectSameCounts(best, one, what + " (default)");
+      EXPECT_EQ(best.packetRays, avx2 ? best.castPixels : 0u) << what;  // the default: packets only with AVX2
+      // Without --simd the frame is cast one ray at a time.
+      Settings scalar = s;
+      scalar.simd = false;
+      FrameStats sst;
+      EXPECT_TRUE(test::identical(sc.render(scalar, nullptr, sst), ref)) << what << " (simd off)";
+      EXPECT_EQ(sst.packetRays, 0u) << what;
+    }
+  }
+}
+
+class PacketsPerDataset : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(PacketsPerDataset, PacketPixelsEqualOneRayPixelsBitForBit) {
+  Scene sc(GetParam());
+  checkScene(sc, GetParam());
+}
+
+INSTANTIATE_TEST_SUITE_P(Builtins, PacketsPerDataset, ::testing::Values("efield", "marschner-lobb", "spheres", "phantom"));
+
+// 16-bit codes: a u16 volume with its type's window keeps 16-bit codes (renderer/grid.h).
+TEST(RayPackets, SixteenBitCodesEqualOneRayPixels) {
+  Volume src = makeBuiltin("efield");
+  Volume vol(VoxelType::U16, src.dims());
+  for (std::size_t i = 0; i < src.voxelCount(); ++i)
+    vol.setRaw(i, src.raw(i) * 257.0 + static_cast<double>(i % 7));  // every code distinct in its low bits
+  Scene sc(std::move(vol), TransferFunction::fromSpec("efield"));
+  ASSERT_EQ(sc.fast->grid().code, VoxelCode::U16);
+  checkScene(sc, "efield-u16");
+}
+
+// Frames the packet path does not take are cast one ray at a time, whatever the choice.
+TEST(RayPackets, OtherFramesAreCastOneRayAtATime) {
+  Scene sc("spheres");
+  Settings base;
+  base.width = base.height = 32;
+  base.camera = {30, 20, 0, 1, 0, 0};
+  auto check = [&](const Settings& s, const char* what) {
+    FrameStats st;
+    sc.render(s, "portable", st);
+    EXPECT_GT(st.castPixels, 0u) << what;
+    EXPECT_EQ(st.packetRays, 0u) << what;
+  };
+  Settings s = base;
+  s.optimalInterpolation = false;
+  check(s, "plain lattice");
+  s = base;
+  s.composite = Composite::Mip;
+  check(s, "MIP");
+  s = base;
+  s.imageRegion = 3;
+  check(s, "adaptive image sampling");
+  s = base;
+  s.clip.hi = {0.6, 1, 1};
+  check(s, "clip region");
+  FrameStats st;
+  sc.render(base, "portable", st);
+  EXPECT_EQ(st.packetRays, st.castPixels);
+}
+
+}  // namespace
