@@ -110,49 +110,39 @@ template <bool Shade, class Grad>
   bi = bi > lastBin ? lastBin : bi;
   const v8f bf = tv - __builtin_convertvector(bi, v8f);
   alignas(32) int bin[L];
-  __builtin_memcpy(bin, &bi, 32);
-  alignas(32) float e3[L] = {}, e7[L] = {};
-  for (unsigned b = act; b; b &= b - 1) {
-    const int l = __builtin_ctz(b);
-    const float* e = F.tf + bin[l] * 4;
-    e3[l] = e[3];
-    e7[l] = e[7];
-  }
-  v8f lo3, hi3;
-  __builtin_memcpy(&lo3, e3, 32);
-  __builtin_memcpy(&hi3, e7, 32);
+  const v8i at = maskOf(act) ? bi * 4 : splati(0);  // lanes not taking the sample read entry 0
+  __builtin_memcpy(bin, &at, 32);
+  const float* t = F.tf;
+  const v8f lo3 = {t[bin[0] + 3], t[bin[1] + 3], t[bin[2] + 3], t[bin[3] + 3], t[bin[4] + 3], t[bin[5] + 3], t[bin[6] + 3], t[bin[7] + 3]};
+  const v8f hi3 = {t[bin[0] + 7], t[bin[1] + 7], t[bin[2] + 7], t[bin[3] + 7], t[bin[4] + 7], t[bin[5] + 7], t[bin[6] + 7], t[bin[7] + 7]};
   const v8f alpha = lo3 + bf * (hi3 - lo3);
   const unsigned vis = act & bitsOf(alpha > zero);
   if (!vis) return;
-  alignas(32) float ch[6][L] = {};
-  alignas(16) float gl[3][L] = {};
-  for (unsigned b = vis; b; b &= b - 1) {
-    const int l = __builtin_ctz(b);
-    const float* e = F.tf + bin[l] * 4;
-    for (int c = 0; c < 3; ++c) {
-      ch[c][l] = e[c];
-      ch[c + 3][l] = e[c + 4];
-    }
-    if constexpr (Shade) {
+  v8f gx = {}, gy = {}, gz = {};
+  if constexpr (Shade) {
+    alignas(16) float gl[3][L] = {};
+    for (unsigned b = vis; b; b &= b - 1) {
+      const int l = __builtin_ctz(b);
       alignas(16) float g[4];
       grad(l, g);
       gl[0][l] = g[0];
       gl[1][l] = g[1];
       gl[2][l] = g[2];
     }
-  }
-  v8f c[3];
-  for (int k = 0; k < 3; ++k) {
-    v8f lo, hi;
-    __builtin_memcpy(&lo, ch[k], 32);
-    __builtin_memcpy(&hi, ch[k + 3], 32);
-    c[k] = lo + bf * (hi - lo);
-  }
-  if constexpr (Shade) {
-    v8f gx, gy, gz;
     __builtin_memcpy(&gx, gl[0], 32);
     __builtin_memcpy(&gy, gl[1], 32);
     __builtin_memcpy(&gz, gl[2], 32);
+  }
+  // The colour, lerped between the entries (every lane reads its own entry; only the lanes in
+  // vis count).
+  v8f c[3];
+  for (int k = 0; k < 3; ++k) {
+    const v8f lo = {t[bin[0] + k], t[bin[1] + k], t[bin[2] + k], t[bin[3] + k], t[bin[4] + k], t[bin[5] + k], t[bin[6] + k], t[bin[7] + k]};
+    const v8f hi = {t[bin[0] + k + 4], t[bin[1] + k + 4], t[bin[2] + k + 4], t[bin[3] + k + 4],
+                    t[bin[4] + k + 4], t[bin[5] + k + 4], t[bin[6] + k + 4], t[bin[7] + k + 4]};
+    c[k] = lo + bf * (hi - lo);
+  }
+  if constexpr (Shade) {
     const v8f len = sqrt8(gx * gx + gy * gy + gz * gz);
     const v8i lit = len >= 1e-6f;
     v8f dot = gx * F.light.x + gy * F.light.y + gz * F.light.z;
@@ -215,6 +205,7 @@ void castPacket(const Frame& F, PacketRays& R, Counts& cnt) {
   const std::size_t vA = F.vs[A], vU = F.vs[U], vV = F.vs[V];
   const int viU = static_cast<int>(vU), viV = static_cast<int>(vV);
   const std::size_t dA = F.ds[A], dU = F.ds[U], dV = F.ds[V];
+  const int diU = static_cast<int>(dU), diV = static_cast<int>(dV);
   const int nU = F.n[U], nV = F.n[V];
   const float invM = 1.f / static_cast<float>(m);
   const std::uint8_t* dist = F.dist;
@@ -303,14 +294,12 @@ void castPacket(const Frame& F, PacketRays& R, Counts& cnt) {
     __builtin_memcpy(ivA, &iv, 32);
     const v8i inPlane = iu * viU + iv * viV;
     if constexpr (Skip) {
-      const std::size_t blk = r == 0 ? layerBlock : lowerBlock;
-      alignas(32) int D[L] = {};
-      for (unsigned b = act; b; b &= b - 1) {
-        const int l = __builtin_ctz(b);
-        D[l] = dist[blk + static_cast<std::size_t>(iuA[l] >> kBlockShift) * dU + static_cast<std::size_t>(ivA[l] >> kBlockShift) * dV];
-      }
-      v8i vD;
-      __builtin_memcpy(&vD, D, 32);
+      const int blk = static_cast<int>(r == 0 ? layerBlock : lowerBlock);
+      const v8i bidx = (iu >> kBlockShift) * diU + (iv >> kBlockShift) * diV + blk;
+      alignas(32) int bi[L];
+      __builtin_memcpy(bi, &bidx, 32);
+      const v8i d8 = {dist[bi[0]], dist[bi[1]], dist[bi[2]], dist[bi[3]], dist[bi[4]], dist[bi[5]], dist[bi[6]], dist[bi[7]]};
+      const v8i vD = maskOf(act) ? d8 : splati(0);
       const unsigned empty = bitsOf(vD != 0);
       if (empty) {
         // castOptimal: a sample at empty distance D >= 2 skips the next m ((D - 1) b - 1).
