@@ -421,26 +421,48 @@ void castRay(const Frame& F, bool shading, const glm::dvec3& o, double tLo, doub
   else castPlain<T, true, false>(F, o, tLo, tHi, tIn, acc, cnt);
 }
 
-// One pixel: its ray, clipped to the box and to [Zn, Zf]. A pixel is viable when its
-// [Zn, Zf] is not empty (every pixel, for brute force).
-void castPixel(const Frame& F, const TraversalParams& p, const DepthBuffers* depth, int x, int y, float* out,
-               Counts& cnt) {
-  Accum acc;
-  double tIn, tOut, tLo = -1e300, tHi = 1e300;
+// The ray of pixel (x, y), clipped to the box and to [Zn, Zf]; counts the pixel as viable when
+// its [Zn, Zf] is not empty (every pixel, for brute force) and as cast when `go`.
+struct PixelRay {
+  bool go = false;
+  glm::dvec3 o;
+  double tLo = -1e300, tHi = 1e300, tIn = 0;
+};
+PixelRay pixelRay(const Frame& F, const TraversalParams& p, const DepthBuffers* depth, int x, int y, Counts& cnt) {
+  PixelRay r;
+  double tOut;
   bool go = true;
   if (depth) {
     const std::size_t i = static_cast<std::size_t>(y) * depth->width + x;
     go = depth->zn[i] <= depth->zf[i];
-    tLo = depth->zn[i];
-    tHi = depth->zf[i];
+    r.tLo = depth->zn[i];
+    r.tHi = depth->zf[i];
   }
   cnt.viable += go;
-  const glm::dvec3 o = p.camera.rayOrigin(x + 0.5, y + 0.5);
-  go = go && F.n[0] > 1 && F.n[1] > 1 && F.n[2] > 1 && intersectBox(o, F.w, F.halfExtent, tIn, tOut);
-  if (go) {
-    tLo = std::max(tLo, tIn);
-    tHi = std::min(tHi, tOut);
+  r.o = p.camera.rayOrigin(x + 0.5, y + 0.5);
+  r.go = go && F.n[0] > 1 && F.n[1] > 1 && F.n[2] > 1 && intersectBox(r.o, F.w, F.halfExtent, r.tIn, tOut);
+  if (r.go) {
+    r.tLo = std::max(r.tLo, r.tIn);
+    r.tHi = std::min(r.tHi, tOut);
     ++cnt.cast;
+  }
+  return r;
+}
+
+// A ray's colour over the background.
+void writePixel(const Accum& acc, const float* background, float* out) {
+  for (int c = 0; c < 3; ++c) out[c] = acc.C[c] + (1.f - acc.A) * background[c];
+  out[3] = acc.A;
+}
+
+// One pixel: its ray cast one ray at a time.
+void castPixel(const Frame& F, const TraversalParams& p, const DepthBuffers* depth, int x, int y, float* out,
+               Counts& cnt) {
+  Accum acc;
+  const PixelRay ray = pixelRay(F, p, depth, x, y, cnt);
+  if (ray.go) {
+    const glm::dvec3& o = ray.o;
+    const double tLo = ray.tLo, tHi = ray.tHi, tIn = ray.tIn;
     const bool u8 = p.grid->code == VoxelCode::U8;
     if (F.composite == Composite::Over) {
       if (u8) castRay<std::uint8_t>(F, p.shading, o, tLo, tHi, tIn, acc, cnt);
@@ -463,45 +485,27 @@ void castPixel(const Frame& F, const TraversalParams& p, const DepthBuffers* dep
       }
     }
   }
-  for (int c = 0; c < 3; ++c) out[c] = acc.C[c] + (1.f - acc.A) * p.background[c];
-  out[3] = acc.A;
+  writePixel(acc, p.background, out);
 }
 
-// Pixels x0 .. x0 + count - 1 of row y (count <= kPacketLanes) as one ray packet: each lane
-// set up as castPixel sets up its ray, the packet cast, each pixel written as castPixel writes it.
+// Pixels x0 .. x0 + count - 1 of row y (count <= kPacketLanes) as one ray packet: each lane's
+// ray and pixel as castPixel's.
 void castPacketPixels(const Frame& F, const TraversalParams& p, const DepthBuffers* depth, int x0, int count, int y,
                       bool avx2, Image& out, Counts& cnt) {
   PacketRays rays;
   bool any = false;
   for (int l = 0; l < count; ++l) {
-    const int x = x0 + l;
-    double tIn, tOut, tLo = -1e300, tHi = 1e300;
-    bool go = true;
-    if (depth) {
-      const std::size_t i = static_cast<std::size_t>(y) * depth->width + x;
-      go = depth->zn[i] <= depth->zf[i];
-      tLo = depth->zn[i];
-      tHi = depth->zf[i];
-    }
-    cnt.viable += go;
-    const glm::dvec3 o = p.camera.rayOrigin(x + 0.5, y + 0.5);
-    go = go && F.n[0] > 1 && F.n[1] > 1 && F.n[2] > 1 && intersectBox(o, F.w, F.halfExtent, tIn, tOut);
-    if (!go) continue;
+    const PixelRay ray = pixelRay(F, p, depth, x0 + l, y, cnt);
+    if (!ray.go) continue;
     rays.live[l] = true;
-    rays.o[l] = o;
-    rays.tLo[l] = std::max(tLo, tIn);
-    rays.tHi[l] = std::min(tHi, tOut);
-    ++cnt.cast;
+    rays.o[l] = ray.o;
+    rays.tLo[l] = ray.tLo;
+    rays.tHi[l] = ray.tHi;
     ++cnt.packed;
     any = true;
   }
   if (any) castOptimalPacket(F, p.shading, p.grid->code == VoxelCode::U16, avx2, rays, cnt);
-  for (int l = 0; l < count; ++l) {
-    const Accum& acc = rays.acc[l];
-    float* q = out.pixel(x0 + l, y);
-    for (int c = 0; c < 3; ++c) q[c] = acc.C[c] + (1.f - acc.A) * p.background[c];
-    q[3] = acc.A;
-  }
+  for (int l = 0; l < count; ++l) writePixel(rays.acc[l], p.background, out.pixel(x0 + l, y));
 }
 
 bool viableAt(const DepthBuffers* depth, int x, int y) {
