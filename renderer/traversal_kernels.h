@@ -165,7 +165,9 @@ inline void cornerDiffs(const Frame& F, const T* v, std::size_t base, const int 
   const int A = 3 - U - V;
   out.base = base;
   // Interior: 1 <= c[U], c[U] + 2 <= n[U] - 1 (likewise V), 1 <= c[A] <= n[A] - 2.
-  auto within = [](int x, int hi) { return static_cast<unsigned>(x - 1) <= static_cast<unsigned>(hi - 1); };
+  // (Not the unsigned x - 1 <= hi - 1: for hi <= 0, a grid of 2 or 3 voxels along the axis,
+  // hi - 1 wraps and every cell would pass, reading outside the codes.)
+  auto within = [](int x, int hi) { return x >= 1 && x <= hi; };
   if (within(c[U], F.n[U] - 3) && within(c[V], F.n[V] - 3) && within(c[A], F.n[A] - 2)) [[likely]] {
     // Every corner is interior on every axis: central differences only, converted to floats
     // four at a time (exact: differences of codes).
