@@ -126,6 +126,22 @@ TEST(RayPackets, SixteenBitCodesEqualOneRayPixels) {
   checkScene(sc, "efield-u16");
 }
 
+// Grids of 2 and 3 voxels along an axis: the gradient's corner faces take their border path
+// there (under ASan this also checks that no lane reads outside the codes).
+TEST(RayPackets, TinyGridsEqualOneRayPixels) {
+  for (const Dims& d : {Dims{3, 3, 3}, Dims{2, 5, 7}, Dims{9, 4, 3}}) {
+    Volume vol(VoxelType::U8, d);
+    std::uint32_t x = 12345;
+    for (std::size_t i = 0; i < vol.voxelCount(); ++i) {
+      x = x * 1103515245u + 12345u;
+      vol.setRaw(i, static_cast<double>((x >> 16) & 255u));
+    }
+    vol.updateStatistics();
+    Scene sc(std::move(vol), TransferFunction::fromSpec("grey-ramp"));
+    checkScene(sc, "tiny " + std::to_string(d[0]) + "x" + std::to_string(d[1]) + "x" + std::to_string(d[2]));
+  }
+}
+
 // Frames the packet path does not take are cast one ray at a time, whatever the choice.
 TEST(RayPackets, OtherFramesAreCastOneRayAtATime) {
   Scene sc("spheres");
