@@ -19,14 +19,22 @@ namespace tcvol::traversal_detail {
 #undef TCVOL_PACKET_AVX2
 
 #if defined(__x86_64__) || defined(__i386__)
+#if defined(__clang__)  // clang ignores GCC's target pragma; its attribute reaches the lambdas too
+#pragma clang attribute push(__attribute__((target("avx2"))), apply_to = function)
+#else
 #pragma GCC push_options
 #pragma GCC target("avx2")
+#endif
 #define TCVOL_PACKET_NS avx2
 #define TCVOL_PACKET_AVX2 1
 #include "renderer/ray_packet_kernel.inc"
 #undef TCVOL_PACKET_NS
 #undef TCVOL_PACKET_AVX2
+#if defined(__clang__)
+#pragma clang attribute pop
+#else
 #pragma GCC pop_options
+#endif
 #endif
 
 bool packetAvx2Available() {
