@@ -106,8 +106,12 @@ TEST(Stability, TinyVolumeMatchesReference) {
 
 // Shaded volumes 2 or 3 voxels thick along one axis: every gradient corner there is on the
 // border, so the traversal must take its one-sided differences (docs/rendering-model.md,
-// section 3) and never read a neighbour past the volume; the shaded image converges to the
-// reference's. Both code widths (8 bits kept, everything else as 16 bits).
+// section 3) and never read a neighbour past the volume (the sanitizer build catches such a
+// read). Both code widths (8 bits kept, everything else as 16 bits). With trilinear samples
+// the fast image equals the reference's (measured 141-151 dB); optimal interpolation
+// approximates the trilinear samples between voxel layers, which on this high-frequency
+// pattern is 43-54 dB from the reference even where the volume is not thin (7x6x6), so its
+// bar is 40 dB.
 TEST(Stability, ThinVolumesShadedMatchReference) {
   for (VoxelType type : {VoxelType::U8, VoxelType::U16})
     for (Dims d : {Dims{2, 7, 6}, Dims{7, 2, 6}, Dims{7, 6, 2}, Dims{3, 7, 6}, Dims{6, 3, 7}, Dims{7, 6, 3}}) {
@@ -123,9 +127,14 @@ TEST(Stability, ThinVolumesShadedMatchReference) {
       s.shading = true;
       const std::string name = "thin-shaded-" + std::to_string(d[0]) + "x" + std::to_string(d[1]) + "x" +
                                std::to_string(d[2]) + (type == VoxelType::U8 ? "-u8" : "-u16");
-      const Settings fine = test::convergingSettings(s, true);
-      Image ref = renderRef(v, kRamp, fine);
-      EXPECT_TRUE(test::psnrAtLeast(renderFast(v, kRamp, fine), ref, 50, name)) << name;
+      for (bool optimal : {false, true}) {
+        Settings fine = test::convergingSettings(s, true);
+        fine.optimalInterpolation = optimal;
+        Image ref = renderRef(v, kRamp, fine);
+        EXPECT_TRUE(test::psnrAtLeast(renderFast(v, kRamp, fine), ref, optimal ? 40 : 100,
+                                      name + (optimal ? "-optimal" : "-trilinear")))
+            << name;
+      }
     }
 }
 
