@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds twice and runs every test (README.md, "CI"):
+# Installs what is missing, builds twice and runs every test (README.md, "Set up a fresh Debian 12 machine"):
 # 1. Release (GCC): every ctest case, the timing- and memory-sensitive ones included.
 # 2. Sanitizers (clang, AddressSanitizer + UBSan, -O1 with line tables, coverage for
-#    libFuzzer): every case that means something under ASan (the label release-only marks the
-#    others: memory ceilings, soaks, ASan's own address space), then each fuzz target for 10 s
-#    from the same build.
+#    libFuzzer): every case that means something under ASan (the soak and the MPI ranks are
+#    not registered there, the memory-ceiling cases skip themselves), then each fuzz target
+#    for 10 s from the same build.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/install-deps.sh
@@ -21,7 +21,7 @@ cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=None -DCMAKE_C_COMPILER=cla
   -DTCVOL_SANITIZE=ON -DTCVOL_FUZZ=ON
 cmake --build build-asan -j "$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE release-only
+  ctest --test-dir build-asan --output-on-failure -j "$jobs"
 
 echo "== Fuzzing: each libFuzzer target for 10 s (scripts/fuzz.sh, the sanitizer build)"
 TCVOL_FUZZ_BUILD=build-asan ./scripts/fuzz.sh 10
