@@ -396,7 +396,8 @@ FrameRequest TimeCriticalController::refinement(const Settings& base) {
     projected_ = piece.p1;
   }
   if (projected_ >= 1) {
-    int rows = static_cast<int>(std::floor(std::max(0.0, allowance) / perRow)) / align * align;
+    // At most the image's rows (a tiny per-row cost would overflow an int).
+    int rows = static_cast<int>(std::min<double>(H, std::floor(std::max(0.0, allowance) / perRow))) / align * align;
     if (projectionDone) rows = std::max(rows, minRows);
     if (rows > 0) {
       piece.y0 = nextRow_;
