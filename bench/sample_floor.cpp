@@ -6,6 +6,7 @@
 
 #include <immintrin.h>
 
+#include "renderer/avx2_region.h"
 #include "renderer/clock.h"
 
 namespace tcvol::bench {
@@ -214,12 +215,7 @@ void runSimdT(const FloorScene& s, float* out) {
 // (u8: the bytes at b - 2 .. b + 1, so nothing past the voxels is read), TF entries and corner
 // differences in 32-bit float gathers. The arithmetic is runSimdT's, operation for operation.
 // Compiled for AVX2 (the lambdas too), called only where the CPU has it.
-#if defined(__clang__)  // clang ignores GCC's target pragma; its attribute reaches the lambdas too
-#pragma clang attribute push(__attribute__((target("avx2"))), apply_to = function)
-#else
-#pragma GCC push_options
-#pragma GCC target("avx2")
-#endif
+TCVOL_AVX2_BEGIN
 template <class T>
 void runAvx2T(const FloorScene& s, float* out) {
   const auto* bytes = static_cast<const unsigned char*>(s.codes);
@@ -335,11 +331,7 @@ void runAvx2T(const FloorScene& s, float* out) {
     storeRays(out, r0, s.rays, lr, lg, lb, la);
   }
 }
-#if defined(__clang__)
-#pragma clang attribute pop
-#else
-#pragma GCC pop_options
-#endif
+TCVOL_AVX2_END
 
 }  // namespace
 

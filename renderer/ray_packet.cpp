@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdint>
 
+#include "renderer/avx2_region.h"
+
 // The kernel twice (renderer/ray_packet_kernel.inc): baseline x86-64, and AVX2 for the CPUs
 // that have it. Both builds do the same IEEE operations lane by lane (no FMA: the project
 // compiles with -ffp-contract=off, and the AVX2 build enables AVX2 only, not FMA), so they
@@ -19,22 +21,13 @@ namespace tcvol::traversal_detail {
 #undef TCVOL_PACKET_AVX2
 
 #if defined(__x86_64__) || defined(__i386__)
-#if defined(__clang__)  // clang ignores GCC's target pragma; its attribute reaches the lambdas too
-#pragma clang attribute push(__attribute__((target("avx2"))), apply_to = function)
-#else
-#pragma GCC push_options
-#pragma GCC target("avx2")
-#endif
+TCVOL_AVX2_BEGIN
 #define TCVOL_PACKET_NS avx2
 #define TCVOL_PACKET_AVX2 1
 #include "renderer/ray_packet_kernel.inc"
 #undef TCVOL_PACKET_NS
 #undef TCVOL_PACKET_AVX2
-#if defined(__clang__)
-#pragma clang attribute pop
-#else
-#pragma GCC pop_options
-#endif
+TCVOL_AVX2_END
 #endif
 
 bool packetAvx2Available() {
