@@ -67,8 +67,11 @@ void expectPartsAreCrops(const std::string& spec, const RawOptions& raw, bool at
   }
 }
 
+// A folder of the running test's own: ctest runs each test as its own process, two at a time,
+// so a folder shared by the suite would be emptied by one test under another's feet.
 fs::path dir() {
-  static const fs::path d = test::freshDir("volume-part");
+  static const fs::path d =
+      test::freshDir(std::string("volume-part-") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
   return d;
 }
 
