@@ -17,6 +17,14 @@ option(TCVOL_NATIVE "Tune for this machine's CPU (-march=native)" OFF)
 # and IceT (Debian's paraview-dev ships it) are found; OFF builds everything else.
 option(TCVOL_MPI "Build tcvol render under mpirun (needs MPI and IceT)" ON)
 option(TCVOL_FUZZ "Build the libFuzzer targets of tests/fuzz (needs clang; implies ASan + UBSan)" OFF)
+# Unity build: CMake compiles the sources of a target in batches of 8 as one translation
+# unit, so the heavy headers (GoogleTest, CLI11, nlohmann/json, glm) are parsed and their
+# inline code generated once a batch instead of once a file: about a third of the compile
+# time of a full build (docs/status.md, "CI time"). The renderer's hot kernels and the viewer
+# (its GL entry-point macros) are compiled file by file (their CMakeLists turn it off).
+option(TCVOL_UNITY_BUILD "Compile each target's sources in batches (faster full builds)" ON)
+set(CMAKE_UNITY_BUILD ${TCVOL_UNITY_BUILD})
+set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
 
 # Warnings and fixed floating-point behaviour, shared by every target of ours.
 add_library(tcvol_options INTERFACE)

@@ -26,6 +26,9 @@ add_library(tcvol_renderer STATIC
   traversal.cpp
   volume.cpp)
 tcvol_layer_headers(tcvol_renderer renderer)
+# File by file: the sample kernels' code (and so the benchmarks) must not depend on which
+# files a unity batch happens to put together.
+set_target_properties(tcvol_renderer PROPERTIES UNITY_BUILD OFF)
 # The packet kernel's 32-byte vectors never cross a call (renderer/ray_packet.cpp).
 set_source_files_properties(ray_packet.cpp PROPERTIES COMPILE_OPTIONS -Wno-psabi)
 target_link_libraries(tcvol_renderer PUBLIC tcvol_options glm::glm OpenMP::OpenMP_CXX PRIVATE PkgConfig::STB)

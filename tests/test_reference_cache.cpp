@@ -25,7 +25,8 @@ ReferenceKey baseKey() {
   return k;
 }
 
-std::filesystem::path freshDir(const std::string& name) {
+// A folder path that does not exist yet (the cache makes it).
+std::filesystem::path absentDir(const std::string& name) {
   auto d = test::outputDir() / name;
   std::filesystem::remove_all(d);
   return d;
@@ -65,7 +66,7 @@ TEST(ReferenceCache, VolumeHashSeesTheContents) {
 }
 
 TEST(ReferenceCache, RendersOnceThenLoads) {
-  ReferenceCache cache(freshDir("reference-cache").string());
+  ReferenceCache cache(absentDir("reference-cache").string());
   ReferenceKey k = baseKey();
   int renders = 0;
   auto render = [&] {

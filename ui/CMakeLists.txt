@@ -46,5 +46,8 @@ add_library(tcvol_ui STATIC
   widget_rects.cpp
   $<TARGET_OBJECTS:tcvol_imgui_backends>)
 tcvol_layer_headers(tcvol_ui ui)
+# File by file: ui/gl.h renames the GL entry points with macros that clash with <GL/gl.h> in
+# another file of the same batch.
+set_target_properties(tcvol_ui tcvol_imgui_backends PROPERTIES UNITY_BUILD OFF)
 target_include_directories(tcvol_ui PRIVATE /usr/include/imgui/backends ${TCVOL_OSMESA_INCLUDE})
 target_link_libraries(tcvol_ui PUBLIC tcvol_view PRIVATE glfw PkgConfig::IMGUI Threads::Threads ${CMAKE_DL_LIBS})
