@@ -54,7 +54,7 @@ Command addMovieCommand(CLI::App& app) {
   addSettingsOptions(*movie, st->settings, st->size, st->mode);
   movie->add_option("--path", st->path, "camera path file (docs/viewer.md) or a name in assets/paths (orbit, flyby, sixdof); its cameras replace --azimuth .. --pan-y")->required();
   movie->add_option("--out", st->out,
-                    videoSupported() ? "a new folder for frame-NNNNN.png, or FILE.mp4" : "a new folder for frame-NNNNN.png (this build has no MP4)")
+                    videoBuilt() ? "a new folder for frame-NNNNN.png, or FILE.mp4" : "a new folder for frame-NNNNN.png (this build has no MP4)")
       ->required();
   movie->add_option("--fps", st->fps, "frames per second of an MP4")->check(CLI::Range(1, 240))->default_val(kMovieFps);
   return {movie, [st] {

@@ -51,15 +51,25 @@ target_link_libraries(tcvol_io PUBLIC tcvol_renderer nlohmann_json::nlohmann_jso
           ${GDCM_MSFF_LIBRARY} ${GDCM_DSED_LIBRARY} ${GDCM_COMMON_LIBRARY} TIFF::TIFF
           VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOImage VTK::IOXML VTK::metaio)
 # MP4 movies (io/video_writer.h) through ffmpeg's libraries, when they are installed
-# (scripts/install-deps.sh installs them; libvtk9-dev depends on them anyway).
+# (scripts/install-deps.sh installs them; libvtk9-dev depends on them anyway). They live in
+# a loadable module of their own (io/video_module.h), loaded at the first movie: linked
+# into tcvol they made every command load about 130 more shared libraries at start.
 option(TCVOL_WITH_FFMPEG "Write MP4 movies with libavcodec/libavformat/libswscale when found" ON)
 if(TCVOL_WITH_FFMPEG)
   pkg_check_modules(FFMPEG IMPORTED_TARGET libavcodec libavformat libswscale libavutil)
 endif()
 if(FFMPEG_FOUND)
+  add_library(tcvol_video MODULE video_module.cpp)
+  set_target_properties(tcvol_video PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib
+                                               CXX_VISIBILITY_PRESET hidden)
+  target_include_directories(tcvol_video PRIVATE ${CMAKE_SOURCE_DIR})
+  target_link_libraries(tcvol_video PRIVATE tcvol_options PkgConfig::FFMPEG)
   target_compile_definitions(tcvol_io PUBLIC TCVOL_HAVE_FFMPEG=1)
-  target_link_libraries(tcvol_io PRIVATE PkgConfig::FFMPEG)
-  message(STATUS "tcvol: MP4 movies through ffmpeg's libraries")
+  set_source_files_properties(video_writer.cpp PROPERTIES
+    COMPILE_DEFINITIONS "TCVOL_VIDEO_MODULE=\"$<TARGET_FILE:tcvol_video>\"")
+  # Whatever links tcvol_io can write movies: build the module with it.
+  add_dependencies(tcvol_io tcvol_video)
+  message(STATUS "tcvol: MP4 movies through ffmpeg's libraries (the module ${CMAKE_BINARY_DIR}/lib/libtcvol_video.so)")
 else()
   message(STATUS "tcvol: no ffmpeg libraries: movies are PNG folders only")
 endif()

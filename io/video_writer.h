@@ -14,8 +14,11 @@ namespace tcvol {
 
 struct Image;
 
-// Whether this build can write (and read back) MP4 files.
+// Whether this build can write (and read back) MP4 files: loads the video module
+// (io/video_module.h) if it is not loaded yet.
 bool videoSupported();
+// Whether this build has the video module at all, without loading it (help texts, labels).
+bool videoBuilt();
 
 class VideoWriter {
  public:

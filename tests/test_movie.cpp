@@ -169,3 +169,22 @@ TEST(ViewerMovie, ATakenOutputIsAMessageAndTheFolderIsKept) {
 
 }  // namespace
 }  // namespace tcvol
+
+// ffmpeg's libraries are a loadable module (docs/architecture.md, "Loadable modules"): a
+// command that writes no movie never loads them; one that writes an MP4 loads the module.
+TEST(VideoModule, FfmpegIsLoadedOnlyByAMovieThatNeedsIt) {
+  const test::CliRun version = test::runTcvol("render -v builtin:efield --size 16x16 --out '" +
+                                              (freshDir("video-module-none") / "x.png").string() + "'", "LD_DEBUG=files");
+  ASSERT_EQ(version.rc, 0) << version.out;
+  EXPECT_NE(version.out.find("libstdc++"), std::string::npos) << "LD_DEBUG printed nothing:\n" << version.out;
+  EXPECT_EQ(version.out.find("libavformat"), std::string::npos) << version.out;
+  EXPECT_EQ(version.out.find("libtcvol_video"), std::string::npos) << version.out;
+  if (!videoSupported()) GTEST_SKIP() << "built without ffmpeg's libraries";
+  const fs::path dir = freshDir("video-module");
+  std::ofstream(dir / "one.path") << "0 0 0 1 0 0\n";
+  const test::CliRun movie = test::runTcvol("movie -v builtin:efield --size 16x16 --path '" + (dir / "one.path").string() +
+                                            "' --out '" + (dir / "one.mp4").string() + "'", "LD_DEBUG=files");
+  ASSERT_EQ(movie.rc, 0) << movie.out;
+  EXPECT_NE(movie.out.find("libtcvol_video"), std::string::npos) << movie.out;
+  EXPECT_NE(movie.out.find("libavformat"), std::string::npos) << movie.out;
+}

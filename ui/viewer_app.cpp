@@ -167,7 +167,7 @@ void ViewerApp::drawPanels(float width, float height) {
           ps.movieRunning = movie_ != nullptr;
           ps.movieDone = movie_ ? movie_->done.load() : 0;
           ps.movieTotal = movie_ ? movie_->total.load() : 0;
-          ps.mp4 = videoSupported();
+          ps.mp4 = videoBuilt();
           DrawViewPanel(viewPanel_, settings_, renderScale_, ps, act);
           if (act.reset) resetView();
           if (act.screenshot) {
