@@ -55,6 +55,10 @@ static void requireAddressSpace(std::size_t bytes) {
   ::munmap(p, bytes);
 }
 
+void OffscreenContext::requireHeadroom() const {
+  requireAddressSpace(kMesaHeadroom + static_cast<std::size_t>(width_) * height_ * 4);
+}
+
 OffscreenContext::OffscreenContext(int width, int height) : width_(width), height_(height) {
   requireAddressSpace(kMesaHeadroom + static_cast<std::size_t>(width) * height * 4);
   const OsMesa& api = osmesa();

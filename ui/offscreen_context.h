@@ -21,6 +21,11 @@ class OffscreenContext {
   int height() const { return height_; }
   // For gl::load: OSMesaGetProcAddress of the opened library.
   static void* getProc(const char* name);
+  // Throws Error ("out of memory") unless the address space Mesa may need for the next GL
+  // work (compiling a shader variant, a read-back) is still free: Mesa's software rasteriser
+  // crashes on a failed allocation instead of reporting it. Called before every frame's GL
+  // work and every read-back, since the renderer's own allocations grow after the start.
+  void requireHeadroom() const;
 
  private:
   int width_, height_;

@@ -157,10 +157,12 @@ int runHeadless(const ViewOptions& opt) {
           h = nh;
           io.DisplaySize = ImVec2(static_cast<float>(w), static_cast<float>(h));
         });
+        ctx.requireHeadroom();
         ImGui_ImplOpenGL3_NewFrame();
         ImGui::NewFrame();
         s.app.frame(w, h, true);
         ImGui::Render();
+        ctx.requireHeadroom();  // the frame may have allocated (a new volume, levels)
         glViewport(0, 0, w, h);
         glClearColor(0.f, 0.f, 0.f, 1.f);
         glClear(GL_COLOR_BUFFER_BIT);
