@@ -20,7 +20,10 @@ cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=None -DCMAKE_C_COMPILER=cla
   -DCMAKE_C_FLAGS="-O1 -gline-tables-only" -DCMAKE_CXX_FLAGS="-O1 -gline-tables-only" \
   -DTCVOL_SANITIZE=ON -DTCVOL_FUZZ=ON
 cmake --build build-asan -j "$jobs"
-ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+# LP_NUM_THREADS=0: Mesa's software rasteriser draws in the calling thread. Its own thread
+# pool, torn down while LeakSanitizer stops the world at a viewer's exit, once crashed LLVM
+# 14's leak tracer ("Tracer caught signal 11"); the Release leg keeps Mesa's threads.
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 LP_NUM_THREADS=0 \
   ctest --test-dir build-asan --output-on-failure -j "$jobs"
 
 echo "== Fuzzing: each libFuzzer target for 10 s (scripts/fuzz.sh, the sanitizer build)"
