@@ -366,6 +366,7 @@ void ViewerApp::showFrame() {
   e["expected_error"] = frame_.expectedError;
   e["image_region"] = frame_.settings.imageRegion;
   e["pieces"] = frame_.pieces;
+  e["prepared"] = frame_.prepared;
   frameLog_.push_back(std::move(e));
   constexpr std::size_t kLogFrames = 1000;
   if (frameLog_.size() > kLogFrames) frameLog_.erase(frameLog_.begin());
@@ -525,8 +526,8 @@ bool ViewerApp::reached(const std::string& state, int frames) const {
   const nlohmann::json& last = frameLog_.back();
   for (std::size_t i = frameLog_.size() - frames; i < frameLog_.size(); ++i) {
     const nlohmann::json& e = frameLog_[i];
-    if (e["budget_ms"].get<double>() != budget || e["level"] != last["level"] || e["step"] != last["step"] ||
-        e["downsample"] != last["downsample"])
+    if (!e["prepared"].get<bool>() || e["budget_ms"].get<double>() != budget || e["level"] != last["level"] ||
+        e["step"] != last["step"] || e["downsample"] != last["downsample"])
       return false;
   }
   return true;

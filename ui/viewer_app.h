@@ -67,7 +67,8 @@ class ViewerApp {
   }
   // Whether the viewer is in a state an events file waits for (view/view_events.h):
   // "levels", "idle" or "steady" with `frames` (the last `frames` frames shown rendered at
-  // the current budget with one choice: level, step and image sampling).
+  // the current budget with one choice: level, step and image sampling, each planned with
+  // every level ready and the calibration adopted, so never a choice made before them).
   bool reached(const std::string& state, int frames) const;
   // Widget rectangles of the frame drawn last.
   const WidgetRects& rects() const { return rects_; }

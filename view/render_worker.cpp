@@ -359,6 +359,7 @@ bool RenderWorker::process(const RenderJob& job, bool fresh) {
     const bool tfOrVolume = fresh && prepare(job, s);
     if (!session_) return false;
     session_->update();  // levels finished in the background since the last frame
+    planPrepared_ = session_->prepared();
     const bool changed = tfOrVolume || !lastImage_ || !sameImage(s, *lastImage_);
     lastImage_ = s;
     if (s.budgetMs > 0) {
@@ -485,6 +486,7 @@ void RenderWorker::publish(const RenderJob& job, const Settings& s, FrameStats s
   frame.final = final;
   frame.downsample = f.downsample;
   frame.expectedError = expectedError;
+  frame.prepared = planPrepared_;
   frame.pieces = pieces;
   frame.width = img.width;
   frame.height = img.height;

@@ -57,6 +57,9 @@ struct RenderedFrame {
   bool final = false;       // the image is the full-quality frame
   double downsample = 1;    // image sample distance of the frame
   double expectedError = -1;  // the controller's, in its front's units (RMSE once calibrated); -1: none
+  // Planned with every level ready and the calibration adopted (LodSession::prepared()): the
+  // controller's choice is then the one the final cost model makes.
+  bool prepared = false;
   int pieces = 1;  // renders it took: a refinement pass cut into row pieces is shown whole, once done
   int width = 0, height = 0;
   std::vector<std::uint8_t> rgba8;  // round(255 clamp(C)) like writePng, alpha 255
@@ -189,6 +192,7 @@ class RenderWorker {
   RenderedFrame finished_;
   std::uint64_t finishedJob_ = 0;
   bool settled_ = false;
+  bool planPrepared_ = false;  // the session was prepared when the current frame was planned
   bool prepared_ = false;   // the session's background preparation finished a job
   bool preparing_ = false;  // ... and has more to do
   std::string reportedFailure_;  // the preparation failure last shown (worker thread only)

@@ -22,7 +22,8 @@
 // A wait holds the script (every later frame number moves on by the frames it waited) until
 // the viewer reaches a state: `levels` the volume is opened and its levels built, `idle` the
 // full-quality image is shown, `steady N` the last N frames shown were rendered at the
-// current budget with one choice (level, step, image sampling). Tests wait for states, never for a count of frames.
+// current budget with one choice (level, step, image sampling), each planned once every
+// level was ready and the calibration adopted. Tests wait for states, never for a count of frames.
 #include <istream>
 #include <string>
 #include <vector>
