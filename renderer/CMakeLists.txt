@@ -22,6 +22,7 @@ add_library(tcvol_renderer STATIC
   ray_packet.cpp
   reference_renderer.cpp
   settings.cpp
+  preintegration.cpp
   transfer_function.cpp
   traversal.cpp
   volume.cpp)

@@ -121,6 +121,11 @@ FrameStats FastRenderer::traverse(const Settings& s, const Camera& cam, const De
   p.grid = &g;
   p.simd = s.simd;
   p.table = &table_;
+  if (s.preintegrate && s.composite == Composite::Over) {
+    preTable_.ensure(tfs_->tf, ratio);
+    p.preintegration = &preTable_;
+    p.opaqueBins = &tfs_->bins;
+  }
   p.camera = cam;
   p.lattice = lattice;
   p.ert = static_cast<float>(s.ert);
@@ -155,7 +160,7 @@ FastRenderer::Memory FastRenderer::memory() const {
   m.bricks = grid_->bricks.bytes();
   m.boundaryCells = tfs_->cells.bytes();
   m.emptyDistance = tfs_->empty.bytes();
-  m.tfTable = table_.rgba.capacity() * sizeof(float) + tfs_->bins.prefix.capacity() * sizeof(int);
+  m.tfTable = table_.rgba.capacity() * sizeof(float) + tfs_->bins.prefix.capacity() * sizeof(int) + preTable_.bytes();
   m.depthBuffers = (depth_.zn.capacity() + depth_.zf.capacity()) * sizeof(depth_.zn[0]);
   return m;
 }

@@ -14,6 +14,7 @@
 #include "renderer/frame_stats.h"
 #include "renderer/grid.h"
 #include "renderer/image.h"
+#include "renderer/preintegration.h"
 #include "renderer/projection.h"
 #include "renderer/settings.h"
 #include "renderer/transfer_function.h"
@@ -79,6 +80,7 @@ class FastRenderer {
   std::shared_ptr<const Grid> grid_;
   std::shared_ptr<const TfStructures> tfs_;  // boundary cells, and empty distances for skipping inside [Zn, Zf]
   TfTable table_;                            // of tfs_->tf at the last frame's step
+  PreintegrationTable preTable_;             // of tfs_->tf at the last pre-integrated frame's step
   DepthBuffers depth_;
 };
 

@@ -162,7 +162,60 @@ template <bool Shade, class Grad>
   acc.done |= vis & bitsOf(acc.A >= F.ert);
 }
 
-template <class T, bool Shade, bool Adaptive, bool Skip>
+// compositeSegment() for the lanes in `act`: each lane's segment from sf to val classified as
+// classifySegment() does it (lane by lane), then shaded and composited 8-wide.
+template <bool Shade, class Grad>
+[[gnu::always_inline]] inline void compositeLanesPre(const Frame& F, unsigned act, v8f sf, v8f val, Grad&& grad, Lanes& acc) {
+  const v8f zero = splat(0.f), one = splat(1.f);
+  alignas(32) float seg[4][L] = {};
+  for (unsigned b = act; b; b &= b - 1) {
+    const int l = __builtin_ctz(b);
+    const v4 e = classifySegment(F, sf[l], val[l]);
+    for (int k = 0; k < 4; ++k) seg[k][l] = e[k];
+  }
+  v8f c[3], alpha;
+  for (int k = 0; k < 3; ++k) __builtin_memcpy(&c[k], seg[k], 32);
+  __builtin_memcpy(&alpha, seg[3], 32);
+  const unsigned vis = act & bitsOf(alpha > zero);
+  if (!vis) return;
+  if constexpr (Shade) {
+    alignas(16) float gl[3][L] = {};
+    for (unsigned b = vis; b; b &= b - 1) {
+      const int l = __builtin_ctz(b);
+      alignas(16) float g[4];
+      grad(l, g);
+      gl[0][l] = g[0];
+      gl[1][l] = g[1];
+      gl[2][l] = g[2];
+    }
+    v8f gx, gy, gz;
+    __builtin_memcpy(&gx, gl[0], 32);
+    __builtin_memcpy(&gy, gl[1], 32);
+    __builtin_memcpy(&gz, gl[2], 32);
+    const v8f len = sqrt8(gx * gx + gy * gy + gz * gz);
+    const v8i lit = len >= 1e-6f;
+    v8f dot = gx * F.light.x + gy * F.light.y + gz * F.light.z;
+    dot = dot < zero ? -dot : dot;
+    const v8f ndl = dot / len;
+    const v8f n2 = ndl * ndl, n4 = n2 * n2, n8 = n4 * n4, n16 = n8 * n8;
+    const v8f spec = alpha * (0.2f * (n16 * n4));
+    const v8f diff = 0.3f + 0.7f * ndl;
+    for (int k = 0; k < 3; ++k) c[k] = lit ? c[k] * diff + spec : c[k];
+  }
+  const v8i vm = maskOf(vis);
+  const v8f wgt = one - acc.A;
+  acc.R = vm ? acc.R + wgt * c[0] : acc.R;
+  acc.G = vm ? acc.G + wgt * c[1] : acc.G;
+  acc.B = vm ? acc.B + wgt * c[2] : acc.B;
+  acc.A = vm ? acc.A + wgt * alpha : acc.A;
+  acc.done |= vis & bitsOf(acc.A >= F.ert);
+}
+
+// Pre: each lane as castOptimal's pre-integrated ray (renderer/traversal.cpp): the segment from
+// the lane's previous sample, or from the value interpolated at n - 1 where the lane did not
+// compute it; a lane's sample in an empty block is skipped unless its previous sample was
+// computed in a non-empty block.
+template <class T, bool Shade, bool Adaptive, bool Skip, bool Pre>
 void castPacket(const Frame& F, PacketRays& R, Counts& cnt) {
   const T* v = static_cast<const T*>(F.codes);
   const int A = F.lat.axis, U = (A + 1) % 3, V = (A + 2) % 3;
@@ -218,6 +271,47 @@ void castPacket(const Frame& F, PacketRays& R, Counts& cnt) {
   v8f leftVal = {}, rightVal = {};
   LaneLayer left[Shade ? L : 1], right[Shade ? L : 1];
   std::uint64_t taken = 0, needed = 0;
+  // Pre: each lane's last computed sample, its value, whether it was in an empty block.
+  v8i prevN = vFirst - 2;
+  v8f prevVal = {};
+  unsigned prevEmpty = 0;
+  // Sample nn of every lane as castOptimal's valueAt (no adaptive depth).
+  auto valueAt8 = [&](long nn) {
+    const long kk = nn / m, rr = nn - kk * m;
+    const float fq = static_cast<float>(nn);
+    v8i ju, jv;
+    v8f gu, gv;
+    cellOf8(bu + fq * su, nU, ju, gu);
+    cellOf8(bv + fq * sv, nV, jv, gv);
+    const v8i inPl = ju * viU + jv * viV;
+    if (rr == 0) return bilinear8(v, inPl + static_cast<int>((up ? kk : N - 1 - kk) * vA), vU, vV, gu, gv);
+    const v8i b0 = inPl + static_cast<int>((up ? kk : N - 2 - kk) * vA);
+    const v8f s0 = bilinear8(v, b0, vU, vV, gu, gv);
+    const v8f s1 = bilinear8(v, b0 + static_cast<int>(vA), vU, vV, gu, gv);
+    const float fr = static_cast<float>(rr) * invM;
+    const float f = up ? fr : 1.f - fr;
+    return s0 + f * (s1 - s0);
+  };
+  // The fronts of the segments of the lanes in `act` at sample n, whose values are `val`.
+  auto fronts = [&](long nn, unsigned act, v8f val, unsigned curEmpty) {
+    v8f sf = val;
+    if constexpr (Pre) {
+      const v8i nm1 = splati(static_cast<int>(nn - 1));
+      const unsigned have = act & bitsOf(prevN == nm1);
+      const unsigned lazy = act & ~have & bitsOf(nm1 >= vFirst);
+      if (lazy) {
+        const v8f pv = valueAt8(nn - 1);
+        sf = maskOf(lazy) ? pv : sf;
+        taken += static_cast<unsigned>(__builtin_popcount(lazy));
+      }
+      sf = maskOf(have) ? prevVal : sf;
+      const v8i am = maskOf(act);
+      prevN = am ? splati(static_cast<int>(nn)) : prevN;
+      prevVal = am ? val : prevVal;
+      prevEmpty = (prevEmpty & ~act) | (curEmpty & act);
+    }
+    return sf;
+  };
 
   FaceTable* faces = nullptr;
   if constexpr (Shade) {
@@ -293,6 +387,7 @@ void castPacket(const Frame& F, PacketRays& R, Counts& cnt) {
     __builtin_memcpy(iuA, &iu, 32);
     __builtin_memcpy(ivA, &iv, 32);
     const v8i inPlane = iu * viU + iv * viV;
+    unsigned curEmpty = 0;
     if constexpr (Skip) {
       const int blk = static_cast<int>(r == 0 ? layerBlock : lowerBlock);
       const v8i bidx = (iu >> kBlockShift) * diU + (iv >> kBlockShift) * diV + blk;
@@ -301,11 +396,17 @@ void castPacket(const Frame& F, PacketRays& R, Counts& cnt) {
       const v8i d8 = {dist[bi[0]], dist[bi[1]], dist[bi[2]], dist[bi[3]], dist[bi[4]], dist[bi[5]], dist[bi[6]], dist[bi[7]]};
       const v8i vD = maskOf(act) ? d8 : splati(0);
       const unsigned empty = bitsOf(vD != 0);
-      if (empty) {
+      unsigned skipped = empty;
+      if constexpr (Pre) {
+        // Kept: the lanes whose previous sample was computed in a non-empty block.
+        skipped &= ~(bitsOf(prevN == splati(static_cast<int>(n - 1))) & ~prevEmpty);
+        curEmpty = empty & ~skipped;
+      }
+      if (skipped) {
         // castOptimal: a sample at empty distance D >= 2 skips the next m ((D - 1) b - 1).
         const v8i jump = splati(static_cast<int>(n)) + static_cast<int>(m) * ((vD - 1) * kB - 1);
-        skipUntil = vD >= 2 ? jump : skipUntil;
-        act &= ~empty;
+        skipUntil = (vD >= 2) & maskOf(skipped) ? jump : skipUntil;
+        act &= ~skipped;
         if (!act) continue;
       }
     }
@@ -333,13 +434,12 @@ void castPacket(const Frame& F, PacketRays& R, Counts& cnt) {
           }
       }
       leftN = actM ? vn : leftN;
-      compositeLanes<Shade>(
-          F, act, leftVal,
-          [&](int l, float* g) {
-            layerGrad(left[l]);
-            std::copy(left[l].g, left[l].g + 4, g);
-          },
-          acc);
+      auto grad = [&](int l, float* g) {
+        layerGrad(left[l]);
+        std::copy(left[l].g, left[l].g + 4, g);
+      };
+      if constexpr (Pre) compositeLanesPre<Shade>(F, act, fronts(n, act, leftVal, curEmpty), leftVal, grad, acc);
+      else compositeLanes<Shade>(F, act, leftVal, grad, acc);
       continue;
     }
     const float fr = static_cast<float>(r) * invM;
@@ -388,28 +488,27 @@ void castPacket(const Frame& F, PacketRays& R, Counts& cnt) {
       val = s0 + f * (s1 - s0);
     }
     if (adapt) val = maskOf(adapt) ? leftVal + fr * (rightVal - leftVal) : val;
-    compositeLanes<Shade>(
-        F, act, val,
-        [&](int l, float* g) {
-          if (adapt >> l & 1) {
-            layerGrad(left[l]);
-            layerGrad(right[l]);
-            lerp4<true>(left[l].g, right[l].g, fr, g);
-            return;
-          }
-          alignas(16) float g0[4], g1[4];
-          int c[3];
-          c[A] = static_cast<int>(lower);
-          c[U] = iuA[l];
-          c[V] = ivA[l];
-          const std::size_t b0 = static_cast<std::size_t>(lower) * vA + static_cast<std::size_t>(iuA[l]) * vU +
-                                 static_cast<std::size_t>(ivA[l]) * vV;
-          gradAt(b0, c, fu[l], fv[l], g0);
-          c[A] += 1;
-          gradAt(b0 + vA, c, fu[l], fv[l], g1);
-          lerp4<true>(g0, g1, f, g);
-        },
-        acc);
+    auto grad = [&](int l, float* g) {
+      if (adapt >> l & 1) {
+        layerGrad(left[l]);
+        layerGrad(right[l]);
+        lerp4<true>(left[l].g, right[l].g, fr, g);
+        return;
+      }
+      alignas(16) float g0[4], g1[4];
+      int c[3];
+      c[A] = static_cast<int>(lower);
+      c[U] = iuA[l];
+      c[V] = ivA[l];
+      const std::size_t b0 = static_cast<std::size_t>(lower) * vA + static_cast<std::size_t>(iuA[l]) * vU +
+                             static_cast<std::size_t>(ivA[l]) * vV;
+      gradAt(b0, c, fu[l], fv[l], g0);
+      c[A] += 1;
+      gradAt(b0 + vA, c, fu[l], fv[l], g1);
+      lerp4<true>(g0, g1, f, g);
+    };
+    if constexpr (Pre) compositeLanesPre<Shade>(F, act, fronts(n, act, val, curEmpty), val, grad, acc);
+    else compositeLanes<Shade>(F, act, val, grad, acc);
   }
   for (int l = 0; l < L; ++l) {
     R.acc[l].C[0] = acc.R[l];
@@ -423,8 +522,13 @@ void castPacket(const Frame& F, PacketRays& R, Counts& cnt) {
 
 template <class T, bool Adaptive, bool Skip>
 void castWith(const Frame& F, bool shading, PacketRays& R, Counts& cnt) {
-  if (shading) castPacket<T, true, Adaptive, Skip>(F, R, cnt);
-  else castPacket<T, false, Adaptive, Skip>(F, R, cnt);
+  if (F.pre) {
+    if (shading) castPacket<T, true, Adaptive, Skip, true>(F, R, cnt);
+    else castPacket<T, false, Adaptive, Skip, true>(F, R, cnt);
+  } else {
+    if (shading) castPacket<T, true, Adaptive, Skip, false>(F, R, cnt);
+    else castPacket<T, false, Adaptive, Skip, false>(F, R, cnt);
+  }
 }
 
 template <class T>

@@ -34,9 +34,14 @@ struct Settings {
   ClipRegion clip;  // default: nothing clipped (renderer/clip_region.h)
 
   // Sampling. step is in units of L0 = min spacing; 0 picks the mode's default (fast and
-  // brute 0.5: half a voxel, the rate at which thin TF features stay above 35 dB; reference 1/16).
+  // brute 0.4 L0, the rate at which the built-ins' thin TF features stay at >= 35 dB
+  // post-classified; reference 1/16; docs/renderer.md, "Default step").
   RenderMode mode = RenderMode::Fast;
   double step = 0;
+  // Pre-integrated classification (fast and brute, compositing only): each step classifies the
+  // segment between two samples from a table of segment integrals (renderer/preintegration.h)
+  // instead of the sample alone; the reference always post-classifies.
+  bool preintegrate = false;
   double ert = 0.99;  // early ray termination opacity (1 = off); the reference never stops early
   int threads = 0;    // 0: every core
 
@@ -107,6 +112,7 @@ void forEachSettingsField(S& a, S& b, F&& f) {
   f("clip", a.clip, b.clip, kRoleShading);
   f("mode", a.mode, b.mode, kRoleGeometry | kRoleShading);
   f("step", a.step, b.step, kRoleShading);
+  f("preintegrate", a.preintegrate, b.preintegrate, kRoleShading);
   f("ert", a.ert, b.ert, kRoleShading);
   f("threads", a.threads, b.threads, kRoleSpeed);
   f("optimal_interpolation", a.optimalInterpolation, b.optimalInterpolation, kRoleShading);

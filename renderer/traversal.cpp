@@ -43,6 +43,7 @@ using namespace traversal_detail;
 // clip region keeps, sample n at grid position b + n s (floats).
 struct PlainRay {
   SampleSpan span;
+  long first = 0;  // the first sample before clipping
   float b[3], s[3];
 };
 inline PlainRay plainRay(const Frame& F, const glm::dvec3& o, double tLo, double tHi, double tIn) {
@@ -52,6 +53,7 @@ inline PlainRay plainRay(const Frame& F, const glm::dvec3& o, double tLo, double
   const double nLo = std::ceil((tLo - anchor) / d), nHi = std::floor((tHi - anchor) / d);
   if (nHi < nLo) return r;
   r.span = {static_cast<long>(nLo), static_cast<long>(nHi)};
+  r.first = r.span.first;
   if (F.clip) r.span = keptSamples(*F.clip, F.halfExtent, o, F.w, anchor, d, r.span);
   const glm::dvec3 b = (o + anchor * F.w - F.origin) * F.invSpacing;
   const glm::dvec3 s = d * F.dw;
@@ -63,13 +65,35 @@ inline PlainRay plainRay(const Frame& F, const glm::dvec3& o, double tLo, double
 }
 
 // Plain lattice: t = tIn + (n + 1/2) delta, trilinear everywhere.
-template <class T, bool Shade, bool Simd>
+//
+// Pre: sample n classifies the segment from sample n - 1's value (docs/renderer.md,
+// "Pre-integrated classification"): the value this ray computed for n - 1, or, where it did
+// not (the first sample cast, or n - 1 skipped), the value interpolated there now; the ray's
+// first sample (from [tLo, tHi], which pixelRay widened by one step) is a segment of its own
+// value alone. A sample in an empty block is skipped unless the sample before it was computed
+// in a non-empty block: the segment between two samples in empty cells is zero exactly.
+template <class T, bool Shade, bool Simd, bool Pre>
 void castPlain(const Frame& F, const glm::dvec3& o, double tLo, double tHi, double tIn, Accum& acc, Counts& cnt) {
   const T* v = static_cast<const T*>(F.codes);
   const PlainRay ray = plainRay(F, o, tLo, tHi, tIn);
   if (ray.span.empty()) return;
   const float bx = ray.b[0], by = ray.b[1], bz = ray.b[2], sx = ray.s[0], sy = ray.s[1], sz = ray.s[2];
   std::uint64_t taken = 0, needed = 0;
+  auto valueAt = [&](long n) {
+    const float fn = static_cast<float>(n);
+    int i, j, k;
+    float fx, fy, fz;
+    cellOf(bx + fn * sx, F.n[0], i, fx);
+    cellOf(by + fn * sy, F.n[1], j, fy);
+    cellOf(bz + fn * sz, F.n[2], k, fz);
+    const std::size_t base = i + F.vs[1] * j + F.vs[2] * k;
+    const float s0 = bilinear(v, base, 1, F.vs[1], fx, fy);
+    const float s1 = bilinear(v, base + F.vs[2], 1, F.vs[1], fx, fy);
+    return s0 + fz * (s1 - s0);
+  };
+  long prevN = ray.first - 2;  // the last sample computed, its value, whether in an empty block
+  float prevVal = 0;
+  bool prevEmpty = false;
   for (long n = ray.span.first; n <= ray.span.last; ++n) {
     const float fn = static_cast<float>(n);
     int i, j, k;
@@ -78,13 +102,25 @@ void castPlain(const Frame& F, const glm::dvec3& o, double tLo, double tHi, doub
     cellOf(by + fn * sy, F.n[1], j, fy);
     cellOf(bz + fn * sz, F.n[2], k, fz);
     // A sample in an empty block has zero opacity exactly: skip it.
-    if (F.dist && F.dist[blockOf(F, i, j, k)]) continue;
+    const bool empty = F.dist && F.dist[blockOf(F, i, j, k)];
+    if (empty && !(Pre && prevN == n - 1 && !prevEmpty)) continue;
     const std::size_t base = i + F.vs[1] * j + F.vs[2] * k;
     ++needed;
     ++taken;
     const float s0 = bilinear(v, base, 1, F.vs[1], fx, fy);
     const float s1 = bilinear(v, base + F.vs[2], 1, F.vs[1], fx, fy);
     const float val = s0 + fz * (s1 - s0);
+    float sf = val;
+    if constexpr (Pre) {
+      if (prevN == n - 1) sf = prevVal;
+      else if (n - 1 >= ray.first) {
+        sf = valueAt(n - 1);
+        ++taken;
+      }
+      prevN = n;
+      prevVal = val;
+      prevEmpty = empty;
+    }
     auto grad = [&](float* g) {
       alignas(16) float g0[4], g1[4];
       const int c0[3] = {i, j, k}, c1[3] = {i, j, k + 1};
@@ -92,7 +128,7 @@ void castPlain(const Frame& F, const glm::dvec3& o, double tLo, double tHi, doub
       gradBilinear<T, Simd>(F, v, base + F.vs[2], c1, 0, 1, fx, fy, g1);
       lerp4<Simd>(g0, g1, fz, g);
     };
-    if (composite<Shade>(F, val, grad, acc)) break;
+    if (compositeSample<Pre, Shade>(F, sf, val, grad, acc)) break;
   }
   cnt.samples += taken;
   cnt.needed += needed;
@@ -119,7 +155,10 @@ struct LayerSample {
 // Each step moves 1/m of a cell along the reference axis and at most 1/m in the plane (the
 // reference axis is the fastest), so those samples stay within ceil(j / m) <= (D - 1) b - 1
 // cells, plus one for float rounding of the in-plane position: inside the empty cube.
-template <class T, bool Shade, bool Simd, bool Adaptive, bool Skip>
+//
+// Pre: as castPlain's (the segment from sample n - 1's value; a lazily computed n - 1 is
+// bilinear or trilinear, never the adaptive lerp).
+template <class T, bool Shade, bool Simd, bool Adaptive, bool Skip, bool Pre>
 void castOptimal(const Frame& F, const glm::dvec3& o, double tLo, double tHi, Accum& accOut, Counts& cnt) {
   const T* v = static_cast<const T*>(F.codes);
   const int A = F.lat.axis, U = (A + 1) % 3, V = (A + 2) % 3;
@@ -196,6 +235,41 @@ void castOptimal(const Frame& F, const glm::dvec3& o, double tLo, double tHi, Ac
   auto gradAt = [&](std::size_t base, const int c[3], float gu, float gv, float* out) {
     interpCorners<Simd>(F, faces->get(F, v, base, c, U, V), gu, gv, out);
   };
+  // Pre: the last sample computed (its index, value, whether in an empty block).
+  long prevN = nFirst - 2;
+  float prevVal = 0;
+  bool prevEmpty = false, curEmpty = false;
+  auto valueAt = [&](long nn) {  // sample nn as the loop values it without adaptive depth
+    const long kk = nn / m, rr = nn - kk * m;
+    const float fq = static_cast<float>(nn);
+    int ju, jv;
+    float gu, gv;
+    cellOf(bu + fq * su, nU, ju, gu);
+    cellOf(bv + fq * sv, nV, jv, gv);
+    const std::size_t inPl = ju * vU + jv * vV;
+    if (rr == 0) return bilinear(v, static_cast<std::size_t>(up ? kk : N - 1 - kk) * vA + inPl, vU, vV, gu, gv);
+    const std::size_t b0 = static_cast<std::size_t>(up ? kk : N - 2 - kk) * vA + inPl;
+    const float s0 = bilinear(v, b0, vU, vV, gu, gv);
+    const float s1 = bilinear(v, b0 + vA, vU, vV, gu, gv);
+    const float fr = static_cast<float>(rr) * invM;
+    const float f = up ? fr : 1.f - fr;
+    return s0 + f * (s1 - s0);
+  };
+  auto front = [&](long nn, float val) {  // the value at the front of sample nn's segment
+    float sf = val;
+    if constexpr (Pre) {
+      if (prevN == nn - 1) {
+        sf = prevVal;
+      } else if (nn - 1 >= nFirst) {
+        sf = valueAt(nn - 1);
+        ++taken;
+      }
+      prevN = nn;
+      prevVal = val;
+      prevEmpty = curEmpty;
+    }
+    return sf;
+  };
   auto layerGrad = [&](LayerSample& ls) {
     if (!ls.hasGrad) gradAt(ls.base, ls.c, ls.fu, ls.fv, ls.g);
     ls.hasGrad = true;
@@ -237,7 +311,8 @@ void castOptimal(const Frame& F, const glm::dvec3& o, double tLo, double tHi, Ac
     if constexpr (Skip) {
       const int D = dist[(r == 0 ? layerBlock : lowerBlock) + static_cast<std::size_t>(iu >> kBlockShift) * dU +
                          static_cast<std::size_t>(iv >> kBlockShift) * dV];
-      if (D) {
+      curEmpty = D != 0;
+      if (D && !(Pre && prevN == n - 1 && !prevEmpty)) {
         if (D >= 2) {
           n += m * ((D - 1) * kB - 1);  // the loop's ++n lands on the first sample not known to be empty
           enter(n + 1);
@@ -255,7 +330,9 @@ void castOptimal(const Frame& F, const glm::dvec3& o, double tLo, double tHi, Ac
         layerSample(left, layer, iu, iv, fu, fv);
       }
       leftN = n;
-      if (composite<Shade>(F, left.val, [&](float* g) { layerGrad(left); std::copy(left.g, left.g + 4, g); }, acc)) break;
+      if (compositeSample<Pre, Shade>(F, front(n, left.val), left.val,
+                                      [&](float* g) { layerGrad(left); std::copy(left.g, left.g + 4, g); }, acc))
+        break;
       continue;
     }
     const float fr = static_cast<float>(r) * invM;
@@ -282,7 +359,7 @@ void castOptimal(const Frame& F, const glm::dvec3& o, double tLo, double tHi, Ac
           layerGrad(right);
           lerp4<Simd>(left.g, right.g, fr, g);
         };
-        if (composite<Shade>(F, val, grad, acc)) break;
+        if (compositeSample<Pre, Shade>(F, front(n, val), val, grad, acc)) break;
         continue;
       }
     }
@@ -304,7 +381,7 @@ void castOptimal(const Frame& F, const glm::dvec3& o, double tLo, double tHi, Ac
       gradAt(b0 + vA, c, fu, fv, g1);
       lerp4<Simd>(g0, g1, f, g);
     };
-    if (composite<Shade>(F, val, grad, acc)) break;
+    if (compositeSample<Pre, Shade>(F, front(n, val), val, grad, acc)) break;
   }
   accOut = acc;
   cnt.samples += taken;
@@ -312,22 +389,28 @@ void castOptimal(const Frame& F, const glm::dvec3& o, double tLo, double tHi, Ac
 }
 
 // The castOptimal instance for this frame's switches.
-template <class T, bool Adaptive, bool Skip>
+template <class T, bool Adaptive, bool Skip, bool Pre>
 void castOptimalWith(const Frame& F, bool shading, const glm::dvec3& o, double tLo, double tHi, Accum& acc, Counts& cnt) {
-  if (!shading) castOptimal<T, false, false, Adaptive, Skip>(F, o, tLo, tHi, acc, cnt);
-  else if (F.simd) castOptimal<T, true, true, Adaptive, Skip>(F, o, tLo, tHi, acc, cnt);
-  else castOptimal<T, true, false, Adaptive, Skip>(F, o, tLo, tHi, acc, cnt);
+  if (!shading) castOptimal<T, false, false, Adaptive, Skip, Pre>(F, o, tLo, tHi, acc, cnt);
+  else if (F.simd) castOptimal<T, true, true, Adaptive, Skip, Pre>(F, o, tLo, tHi, acc, cnt);
+  else castOptimal<T, true, false, Adaptive, Skip, Pre>(F, o, tLo, tHi, acc, cnt);
+}
+
+template <class T, bool Adaptive, bool Skip>
+void castOptimalPre(const Frame& F, bool shading, const glm::dvec3& o, double tLo, double tHi, Accum& acc, Counts& cnt) {
+  if (F.pre) castOptimalWith<T, Adaptive, Skip, true>(F, shading, o, tLo, tHi, acc, cnt);
+  else castOptimalWith<T, Adaptive, Skip, false>(F, shading, o, tLo, tHi, acc, cnt);
 }
 
 template <class T>
 void castOptimalFor(const Frame& F, bool shading, const glm::dvec3& o, double tLo, double tHi, Accum& acc, Counts& cnt) {
   const bool skip = F.dist != nullptr;
   if (F.adaptive) {
-    if (skip) castOptimalWith<T, true, true>(F, shading, o, tLo, tHi, acc, cnt);
-    else castOptimalWith<T, true, false>(F, shading, o, tLo, tHi, acc, cnt);
+    if (skip) castOptimalPre<T, true, true>(F, shading, o, tLo, tHi, acc, cnt);
+    else castOptimalPre<T, true, false>(F, shading, o, tLo, tHi, acc, cnt);
   } else {
-    if (skip) castOptimalWith<T, false, true>(F, shading, o, tLo, tHi, acc, cnt);
-    else castOptimalWith<T, false, false>(F, shading, o, tLo, tHi, acc, cnt);
+    if (skip) castOptimalPre<T, false, true>(F, shading, o, tLo, tHi, acc, cnt);
+    else castOptimalPre<T, false, false>(F, shading, o, tLo, tHi, acc, cnt);
   }
 }
 
@@ -415,12 +498,18 @@ void castExtreme(const Frame& F, const glm::dvec3& o, double tLo, double tHi, do
   cnt.needed += taken;
 }
 
+template <class T, bool Pre>
+void castPlainFor(const Frame& F, bool shading, const glm::dvec3& o, double tLo, double tHi, double tIn, Accum& acc, Counts& cnt) {
+  if (!shading) castPlain<T, false, false, Pre>(F, o, tLo, tHi, tIn, acc, cnt);
+  else if (F.simd) castPlain<T, true, true, Pre>(F, o, tLo, tHi, tIn, acc, cnt);
+  else castPlain<T, true, false, Pre>(F, o, tLo, tHi, tIn, acc, cnt);
+}
+
 template <class T>
 void castRay(const Frame& F, bool shading, const glm::dvec3& o, double tLo, double tHi, double tIn, Accum& acc, Counts& cnt) {
   if (F.lat.optimal) castOptimalFor<T>(F, shading, o, tLo, tHi, acc, cnt);
-  else if (!shading) castPlain<T, false, false>(F, o, tLo, tHi, tIn, acc, cnt);
-  else if (F.simd) castPlain<T, true, true>(F, o, tLo, tHi, tIn, acc, cnt);
-  else castPlain<T, true, false>(F, o, tLo, tHi, tIn, acc, cnt);
+  else if (F.pre) castPlainFor<T, true>(F, shading, o, tLo, tHi, tIn, acc, cnt);
+  else castPlainFor<T, false>(F, shading, o, tLo, tHi, tIn, acc, cnt);
 }
 
 // The ray of pixel (x, y), clipped to the box and to [Zn, Zf]; counts the pixel as viable when
@@ -444,6 +533,13 @@ PixelRay pixelRay(const Frame& F, const TraversalParams& p, const DepthBuffers* 
   r.o = p.camera.rayOrigin(x + 0.5, y + 0.5);
   r.go = go && F.n[0] > 1 && F.n[1] > 1 && F.n[2] > 1 && intersectBox(r.o, F.w, F.halfExtent, r.tIn, tOut);
   if (r.go) {
+    if (F.pre && F.composite == Composite::Over) {
+      // Pre-integration: one step more at each end of [Zn, Zf] (still inside the box), so
+      // that the segments from the last empty sample before Zn and to the first after Zf
+      // are composited as the brute-force ray composites them.
+      r.tLo -= F.lat.delta;
+      r.tHi += F.lat.delta;
+    }
     r.tLo = std::max(r.tLo, r.tIn);
     r.tHi = std::min(r.tHi, tOut);
     ++cnt.cast;
@@ -656,6 +752,12 @@ TraversalCounts traverseImage(const TraversalParams& p, const DepthBuffers* dept
   F.dens = p.densityThreshold / g.scale;  // in code units, like the interpolated values
   F.clip = p.clip.clipsNothing() ? nullptr : &p.clip;
   F.composite = p.composite;
+  if (p.preintegration && p.composite == Composite::Over) {
+    if (!p.opaqueBins || p.preintegration->size < 1) throw Error("internal: pre-integration without its table or bins");
+    F.pre = p.preintegration->rgba.data();
+    F.preN = p.preintegration->size;
+    F.opaque = p.opaqueBins->prefix.data();
+  }
 
   const int step = p.imageRegion > 1 ? p.imageRegion - 1 : 1;
   // Full regions cover x, y in [0, lastX], [0, lastY]; pixels beyond are cast directly.

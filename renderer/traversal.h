@@ -11,6 +11,7 @@
 #include "renderer/empty_distance.h"
 #include "renderer/grid.h"
 #include "renderer/image.h"
+#include "renderer/preintegration.h"
 #include "renderer/projection.h"
 #include "renderer/settings.h"
 #include "renderer/transfer_function.h"
@@ -42,6 +43,10 @@ struct TraversalParams {
   const Grid* grid = nullptr;
   const EmptyDistance* emptyDistance = nullptr;  // enables empty-space skipping
   const TfTable* table = nullptr;         // opacity-corrected for lattice.delta
+  // Pre-integrated classification (null: post-classified): the table for lattice.delta and
+  // the TF's opaque entries (renderer/preintegration.h). MIP and MinIP do not use it.
+  const PreintegrationTable* preintegration = nullptr;
+  const OpacityBins* opaqueBins = nullptr;
   Camera camera;
   SampleLattice lattice;
   float ert = 0.99f;

@@ -42,6 +42,12 @@ struct Frame {
   bool simd;
   const ClipRegion* clip;  // null: nothing clipped
   Composite composite;
+  // Pre-integrated classification (renderer/preintegration.h): the (preN + 1)^2 table, null
+  // when the frame post-classifies; `opaque` the prefix count of the TF table's opaque
+  // entries (OpacityBins::prefix).
+  const float* pre = nullptr;
+  int preN = 0;
+  const int* opaque = nullptr;
 };
 
 constexpr int kBlockShift = 1;  // BoundaryCells::kBlockCells == 2
@@ -114,6 +120,78 @@ inline bool composite(const Frame& F, float val, Grad&& grad, Accum& acc) {
   __builtin_memcpy(acc.C, &C, 16);
   acc.A += wgt;
   return acc.A >= F.ert;
+}
+
+// Pre-integrated classification of the segment whose value goes from sf to sb (code units):
+// the premultiplied colour and the opacity (lane 3) of the segment, bilinear in the table
+// between its nodes. A segment over values where the TF table has no opaque entry (those the
+// post-classified lookup would weigh) is zero exactly, as its samples would be: so a segment
+// between two samples in empty cells adds nothing, and skipping them stays exact.
+inline v4 classifySegment(const Frame& F, float sf, float sb) {
+  const float one = 1.f, zero = 0.f;
+  float a = sf * F.scale, b = sb * F.scale;
+  a = a < zero ? zero : (one < a ? one : a);
+  b = b < zero ? zero : (one < b ? one : b);
+  // The TF table entries with weight in [min, max]: the floor of the lower, the ceiling of
+  // the upper (clamped like classify()).
+  const float lo = a < b ? a : b, hi = a < b ? b : a;
+  const float xl = lo * static_cast<float>(TfTable::kBins), xh = hi * static_cast<float>(TfTable::kBins);
+  int el = static_cast<int>(xl), eh = static_cast<int>(xh);
+  if (el > TfTable::kBins - 1) el = TfTable::kBins - 1;
+  if (eh > TfTable::kBins - 1) eh = TfTable::kBins - 1;
+  if (xh - static_cast<float>(eh) > zero) ++eh;
+  if (F.opaque[eh + 1] - F.opaque[el] <= 0) return v4{0, 0, 0, 0};
+  const float yf = a * static_cast<float>(F.preN), yb = b * static_cast<float>(F.preN);
+  int i = static_cast<int>(yf), j = static_cast<int>(yb);
+  if (i > F.preN - 1) i = F.preN - 1;
+  if (j > F.preN - 1) j = F.preN - 1;
+  const float fi = yf - static_cast<float>(i), fj = yb - static_cast<float>(j);
+  const std::size_t row = static_cast<std::size_t>(F.preN + 1) * 4;
+  const float* e = F.pre + static_cast<std::size_t>(i) * row + static_cast<std::size_t>(j) * 4;
+  v4 e00, e01, e10, e11;
+  __builtin_memcpy(&e00, e, 16);
+  __builtin_memcpy(&e01, e + 4, 16);
+  __builtin_memcpy(&e10, e + row, 16);
+  __builtin_memcpy(&e11, e + row + 4, 16);
+  const v4 x0 = e00 + fj * (e01 - e00);
+  const v4 x1 = e10 + fj * (e11 - e10);
+  return x0 + fi * (x1 - x0);
+}
+
+// composite() for a pre-integrated segment from sf to sb: shaded with the gradient at the
+// back sample (grad), the premultiplied colour c becomes c (ka + kd |n.l|) + alpha ks |n.h|^p.
+template <bool Shade, class Grad>
+inline bool compositeSegment(const Frame& F, float sf, float sb, Grad&& grad, Accum& acc) {
+  v4 c = classifySegment(F, sf, sb);
+  const float alpha = c[3];
+  if (alpha <= 0.f) return false;
+  if constexpr (Shade) {
+    alignas(16) float g[4];
+    grad(g);
+    const float len = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+    if (len >= 1e-6f) {
+      const float ndl = std::abs(g[0] * F.light.x + g[1] * F.light.y + g[2] * F.light.z) / len;
+      const float n2 = ndl * ndl, n4 = n2 * n2, n8 = n4 * n4, n16 = n8 * n8;
+      const float spec = alpha * (0.2f * (n16 * n4));
+      const float diff = 0.3f + 0.7f * ndl;
+      c = c * diff + spec;
+    }
+  }
+  const float wgt = 1.f - acc.A;
+  v4 C;
+  __builtin_memcpy(&C, acc.C, 16);
+  C += wgt * c;  // lane 3 is not used
+  __builtin_memcpy(acc.C, &C, 16);
+  acc.A += wgt * alpha;
+  return acc.A >= F.ert;
+}
+
+// One sample's classification and compositing, post-classified or (Pre) as the segment from
+// the previous sample's value sf.
+template <bool Pre, bool Shade, class Grad>
+inline bool compositeSample(const Frame& F, float sf, float val, Grad&& grad, Accum& acc) {
+  if constexpr (Pre) return compositeSegment<Shade>(F, sf, val, grad, acc);
+  else return composite<Shade>(F, val, grad, acc);
 }
 
 // Cell and fraction along one axis. Samples lie inside the box of voxel centres (the lattice

@@ -55,6 +55,8 @@ add_executable(tcvol_tests
   test_time_critical_controller.cpp
   test_preparation.cpp
   test_tracker.cpp
+  test_preintegration.cpp
+  test_preintegrated_accuracy.cpp
   test_transfer_function.cpp
   test_undo_history.cpp
   test_view_events.cpp

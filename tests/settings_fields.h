@@ -23,10 +23,10 @@ constexpr int aggregateArity() {
 // When one of these fails, a field was added: list it in forEachSettingsField (with its
 // roles), then update the counts here and kSettingsFields.
 static_assert(aggregateArity<CameraParams>() == 6, "CameraParams changed: update forEachSettingsField");
-static_assert(aggregateArity<Settings>() == 26, "Settings changed: update forEachSettingsField");
-// What forEachSettingsField visits: Settings' 26 initialisers with the camera's 6 fields
+static_assert(aggregateArity<Settings>() == 27, "Settings changed: update forEachSettingsField");
+// What forEachSettingsField visits: Settings' 27 initialisers with the camera's 6 fields
 // one by one (+5) and background[3] as one (-2).
-constexpr int kSettingsFields = 29;
+constexpr int kSettingsFields = 30;
 
 template <class T>
 void bump(T& v) {

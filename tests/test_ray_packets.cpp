@@ -66,7 +66,9 @@ const CameraParams kViews[] = {{0, 0, 0, 1, 0, 0},        {90, 0, 0, 1, 0, 0},  
 // Every view, shaded and not, ERT on and off, adaptive depth on (the default threshold and a
 // large one that lerps most samples) and off, fast (empty-space skipping on) and brute force,
 // 1 and 2 threads: the packet image and counts equal the one-ray path's, for both builds.
-void checkScene(Scene& sc, const std::string& name) {
+// preintegrate: the same with pre-integrated classification (renderer/preintegration.h), at
+// the default step and at 1 L0.
+void checkScene(Scene& sc, const std::string& name, bool preintegrate = false) {
   const bool avx2 = traversal_detail::packetAvx2Available();
   int i = 0;
   for (const CameraParams& v : kViews) {
@@ -82,6 +84,8 @@ void checkScene(Scene& sc, const std::string& name) {
       if (variant == 3) s.densityThreshold = 0.3;
       if (i % 4 == 3) s.mode = RenderMode::Brute;
       if (i % 5 == 4) s.emptySkip = false;
+      s.preintegrate = preintegrate;
+      if (preintegrate && i % 2 == 1) s.step = 1;
       ++i;
       const std::string what = name + " view " + std::to_string(i) + " variant " + std::to_string(variant);
       FrameStats one, portable, best;
@@ -113,6 +117,11 @@ TEST_P(PacketsPerDataset, PacketPixelsEqualOneRayPixelsBitForBit) {
   checkScene(sc, GetParam());
 }
 
+TEST_P(PacketsPerDataset, PreintegratedPacketPixelsEqualOneRayPixelsBitForBit) {
+  Scene sc(GetParam());
+  checkScene(sc, GetParam() + " pre-integrated", true);
+}
+
 INSTANTIATE_TEST_SUITE_P(Builtins, PacketsPerDataset, ::testing::Values("efield", "marschner-lobb", "spheres", "phantom"));
 
 // 16-bit codes: a u16 volume with its type's window keeps 16-bit codes (renderer/grid.h).
@@ -124,6 +133,7 @@ TEST(RayPackets, SixteenBitCodesEqualOneRayPixels) {
   Scene sc(std::move(vol), TransferFunction::fromSpec("efield"));
   ASSERT_EQ(sc.fast->grid().code, VoxelCode::U16);
   checkScene(sc, "efield-u16");
+  checkScene(sc, "efield-u16 pre-integrated", true);
 }
 
 // Grids of 2 and 3 voxels along an axis: the gradient's corner faces take their border path
@@ -138,7 +148,9 @@ TEST(RayPackets, TinyGridsEqualOneRayPixels) {
     }
     vol.updateStatistics();
     Scene sc(std::move(vol), TransferFunction::fromSpec("grey-ramp"));
-    checkScene(sc, "tiny " + std::to_string(d[0]) + "x" + std::to_string(d[1]) + "x" + std::to_string(d[2]));
+    const std::string name = "tiny " + std::to_string(d[0]) + "x" + std::to_string(d[1]) + "x" + std::to_string(d[2]);
+    checkScene(sc, name);
+    checkScene(sc, name + " pre-integrated", true);
   }
 }
 

@@ -45,6 +45,7 @@ void addSettingsOptions(CLI::App& app, Settings& s, std::string& sizeText, std::
   app.add_flag("--shading,!--no-shading", s.shading, "Phong head-light shading (docs/rendering-model.md section 3)");
   app.add_option("--mode", modeText, "fast | brute | reference")->default_str("fast");
   app.add_option("--step", s.step, "sample step in units of L0 (fast: 0.4, reference: 1/16)");
+  app.add_option("--preintegrate", s.preintegrate, "pre-integrated classification of the segment between samples, on|off");
   app.add_option("--ert", s.ert, "early ray termination opacity, (0, 1]");
   app.add_option("--threads", s.threads, "threads (0: every core)")->check(CLI::Range(0, kMaxThreads));
   app.add_option("--optimal-interpolation", s.optimalInterpolation, "samples on voxel layers (bilinear there), true|false");
