@@ -81,17 +81,22 @@ std::vector<NamedConfig> combinedConfigs() {
   // Several parameters at once, towards the fast end of the front: the sweeps move one at a
   // time, but the peers' accuracy (35-40 dB) is reached fastest by coarser steps together with
   // adaptive image sampling. Two samples a layer interval at step 1 (optimal interpolation).
+  // Pre-integrated classification at 0.7 and 1 L0 keeps thin TF bands at those steps
+  // (docs/renderer.md, "Pre-integrated classification").
   struct Combo {
     const char* name;
     double step, ert;
     int region;
     double colour, density;
+    bool pre = false;
   };
   const Combo combos[] = {{"step 1, ERT 0.99", 1.0, 0.99, 1, 0.03, 0.02},
                           {"step 1, I 3, colour 0.05", 1.0, 0.98, 3, 0.05, 0.02},
                           {"step 1, I 3, colour 0.1", 1.0, 0.98, 3, 0.1, 0.02},
                           {"step 1.5, I 3, colour 0.1, density 0.05", 1.5, 0.98, 3, 0.1, 0.05},
-                          {"step 1.5, I 5, colour 0.1, ERT 0.95", 1.5, 0.95, 5, 0.1, 0.05}};
+                          {"step 1.5, I 5, colour 0.1, ERT 0.95", 1.5, 0.95, 5, 0.1, 0.05},
+                          {"pre-integrated, step 0.7", 0.7, 0.99, 1, 0.03, 0.02, true},
+                          {"pre-integrated, step 1", 1.0, 0.99, 1, 0.03, 0.02, true}};
   std::vector<NamedConfig> out;
   for (const Combo& c : combos) {
     Settings s = allAccelerations();
@@ -100,6 +105,7 @@ std::vector<NamedConfig> combinedConfigs() {
     s.imageRegion = c.region;
     s.colorThreshold = c.colour;
     s.densityThreshold = c.density;
+    s.preintegrate = c.pre;
     out.push_back({c.name, "combined", "", 0, s});
   }
   return out;

@@ -13,7 +13,7 @@ int differences(const Settings& a, const Settings& b) {
   return (a.mode != b.mode) + (a.step != b.step) + (a.ert != b.ert) + (a.optimalInterpolation != b.optimalInterpolation) +
          ((a.adaptiveDepth != b.adaptiveDepth) || (a.densityThreshold != b.densityThreshold)) +
          ((a.imageRegion != b.imageRegion) || (a.colorThreshold != b.colorThreshold)) + (a.emptySkip != b.emptySkip) +
-         (a.simd != b.simd);
+         (a.simd != b.simd) + (a.preintegrate != b.preintegrate);
 }
 
 }  // namespace

@@ -128,6 +128,8 @@ bool DrawBudgetPanel(BudgetPanelState& st, Settings& s, const FrameReport* last,
 
   section("sampling");
   changed |= checkbox("shading", "budget.shading", s.shading, "lighting from the viewer's position (S)");
+  changed |= checkbox("pre-integrated", "budget.preintegrate", s.preintegrate,
+                      "classify the stretch between two samples, not the samples alone: keeps thin TF bands at larger steps");
   int mode = s.mode == RenderMode::Brute ? 1 : 0;
   if (ImGui::Combo("mode", &mode, "fast\0brute\0")) {
     s.mode = mode ? RenderMode::Brute : RenderMode::Fast;
