@@ -79,42 +79,44 @@ void castPlain(const Frame& F, const glm::dvec3& o, double tLo, double tHi, doub
   if (ray.span.empty()) return;
   const float bx = ray.b[0], by = ray.b[1], bz = ray.b[2], sx = ray.s[0], sy = ray.s[1], sz = ray.s[2];
   std::uint64_t taken = 0, needed = 0;
-  auto valueAt = [&](long n) {
-    const float fn = static_cast<float>(n);
+  struct At {  // sample n's cell, fractions and first voxel
     int i, j, k;
     float fx, fy, fz;
-    cellOf(bx + fn * sx, F.n[0], i, fx);
-    cellOf(by + fn * sy, F.n[1], j, fy);
-    cellOf(bz + fn * sz, F.n[2], k, fz);
-    const std::size_t base = i + F.vs[1] * j + F.vs[2] * k;
-    const float s0 = bilinear(v, base, 1, F.vs[1], fx, fy);
-    const float s1 = bilinear(v, base + F.vs[2], 1, F.vs[1], fx, fy);
-    return s0 + fz * (s1 - s0);
+    std::size_t base;
+  };
+  auto locate = [&](long n) {
+    const float fn = static_cast<float>(n);
+    At a;
+    cellOf(bx + fn * sx, F.n[0], a.i, a.fx);
+    cellOf(by + fn * sy, F.n[1], a.j, a.fy);
+    cellOf(bz + fn * sz, F.n[2], a.k, a.fz);
+    a.base = a.i + F.vs[1] * a.j + F.vs[2] * a.k;
+    return a;
+  };
+  auto valueOf = [&](const At& a) {
+    const float s0 = bilinear(v, a.base, 1, F.vs[1], a.fx, a.fy);
+    const float s1 = bilinear(v, a.base + F.vs[2], 1, F.vs[1], a.fx, a.fy);
+    return s0 + a.fz * (s1 - s0);
   };
   long prevN = ray.first - 2;  // the last sample computed, its value, whether in an empty block
   float prevVal = 0;
   bool prevEmpty = false;
   for (long n = ray.span.first; n <= ray.span.last; ++n) {
-    const float fn = static_cast<float>(n);
-    int i, j, k;
-    float fx, fy, fz;
-    cellOf(bx + fn * sx, F.n[0], i, fx);
-    cellOf(by + fn * sy, F.n[1], j, fy);
-    cellOf(bz + fn * sz, F.n[2], k, fz);
+    const At at = locate(n);
+    const int i = at.i, j = at.j, k = at.k;
+    const float fx = at.fx, fy = at.fy, fz = at.fz;
     // A sample in an empty block has zero opacity exactly: skip it.
     const bool empty = F.dist && F.dist[blockOf(F, i, j, k)];
     if (empty && !(Pre && prevN == n - 1 && !prevEmpty)) continue;
-    const std::size_t base = i + F.vs[1] * j + F.vs[2] * k;
+    const std::size_t base = at.base;
     ++needed;
     ++taken;
-    const float s0 = bilinear(v, base, 1, F.vs[1], fx, fy);
-    const float s1 = bilinear(v, base + F.vs[2], 1, F.vs[1], fx, fy);
-    const float val = s0 + fz * (s1 - s0);
+    const float val = valueOf(at);
     float sf = val;
     if constexpr (Pre) {
       if (prevN == n - 1) sf = prevVal;
       else if (n - 1 >= ray.first) {
-        sf = valueAt(n - 1);
+        sf = valueOf(locate(n - 1));
         ++taken;
       }
       prevN = n;

@@ -94,6 +94,18 @@ inline v4 colourAt(const float* e, float bf) {
   return lo + bf * (hi - lo);
 }
 
+// The head-light of docs/rendering-model.md section 3 at gradient g: false where |g| < 1e-6
+// (the sample keeps its colour), else diff = ka + kd |n.l| and spec = ks |n.h|^p (h = l).
+inline bool headLight(const Frame& F, const float* g, float& diff, float& spec) {
+  const float len = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+  if (!(len >= 1e-6f)) return false;
+  const float ndl = std::abs(g[0] * F.light.x + g[1] * F.light.y + g[2] * F.light.z) / len;
+  const float n2 = ndl * ndl, n4 = n2 * n2, n8 = n4 * n4, n16 = n8 * n8;
+  spec = 0.2f * (n16 * n4);  // ks |n.h|^20
+  diff = 0.3f + 0.7f * ndl;
+  return true;
+}
+
 template <bool Shade, class Grad>
 inline bool composite(const Frame& F, float val, Grad&& grad, Accum& acc) {
   const float* e;
@@ -104,14 +116,8 @@ inline bool composite(const Frame& F, float val, Grad&& grad, Accum& acc) {
   if constexpr (Shade) {
     alignas(16) float g[4];
     grad(g);
-    const float len = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
-    if (len >= 1e-6f) {
-      const float ndl = std::abs(g[0] * F.light.x + g[1] * F.light.y + g[2] * F.light.z) / len;
-      const float n2 = ndl * ndl, n4 = n2 * n2, n8 = n4 * n4, n16 = n8 * n8;
-      const float spec = 0.2f * (n16 * n4);  // ks |n.h|^20 with h = l (head-light)
-      const float diff = 0.3f + 0.7f * ndl;
-      c = c * diff + spec;
-    }
+    float diff, spec;
+    if (headLight(F, g, diff, spec)) c = c * diff + spec;
   }
   const float wgt = (1.f - acc.A) * alpha;
   v4 C;
@@ -168,14 +174,8 @@ inline bool compositeSegment(const Frame& F, float sf, float sb, Grad&& grad, Ac
   if constexpr (Shade) {
     alignas(16) float g[4];
     grad(g);
-    const float len = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
-    if (len >= 1e-6f) {
-      const float ndl = std::abs(g[0] * F.light.x + g[1] * F.light.y + g[2] * F.light.z) / len;
-      const float n2 = ndl * ndl, n4 = n2 * n2, n8 = n4 * n4, n16 = n8 * n8;
-      const float spec = alpha * (0.2f * (n16 * n4));
-      const float diff = 0.3f + 0.7f * ndl;
-      c = c * diff + spec;
-    }
+    float diff, spec;
+    if (headLight(F, g, diff, spec)) c = c * diff + alpha * spec;
   }
   const float wgt = 1.f - acc.A;
   v4 C;

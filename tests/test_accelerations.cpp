@@ -30,15 +30,7 @@ struct Fixture {
     if (st) *st = f;
     return img;
   }
-  Image reference(const Settings& s) {
-    ReferenceRenderer ref(vol);
-    Settings r = s;
-    r.mode = RenderMode::Reference;
-    r.step = 0;
-    Image img;
-    ref.render(r, camera(r), tf, img);
-    return img;
-  }
+  Image reference(const Settings& s) const { return test::referenceImage(vol, tf, s); }
 };
 
 const CameraParams kViews[] = {{0, 0, 0, 1, 0, 0},   {90, 0, 0, 1, 0, 0},   {180, 0, 0, 1, 0, 0}, {0, 90, 0, 1, 0, 0},

@@ -19,19 +19,19 @@ using namespace tcvol;
 
 namespace {
 
-struct View {
+struct PreView {
   double az, el, roll;
   const char* label;
 };
 // The views of tests/test_render_accuracy.cpp.
-const View kViews[] = {{0, 0, 0, "axis-z"}, {90, 0, 0, "axis-x"}, {0, 90, 0, "axis-y"}, {45, 35.264, 0, "diagonal"},
+const PreView kPreViews[] = {{0, 0, 0, "axis-z"}, {90, 0, 0, "axis-x"}, {0, 90, 0, "axis-y"}, {45, 35.264, 0, "diagonal"},
                        {30, 20, 15, "oblique"}};
 
-struct Scene {
+struct PreScene {
   Volume vol;
   TransferFunction tf;
   std::unique_ptr<FastRenderer> fast;
-  Scene(const std::string& name, const std::string& tfSpec) : vol(makeBuiltin(name)), tf(TransferFunction::fromSpec(tfSpec)) {
+  PreScene(const std::string& name, const std::string& tfSpec) : vol(makeBuiltin(name)), tf(TransferFunction::fromSpec(tfSpec)) {
     fast = std::make_unique<FastRenderer>(std::make_shared<Grid>(normalisedGrid(vol)));
     fast->setTransferFunction(tf);
   }
@@ -42,24 +42,16 @@ struct Scene {
     if (st) *st = f;
     return img;
   }
-  Image reference(const Settings& s) {
-    ReferenceRenderer ref(vol);
-    Settings r = s;
-    r.mode = RenderMode::Reference;
-    r.step = 0;
-    Image img;
-    ref.render(r, camera(r), tf, img);
-    return img;
-  }
+  Image reference(const Settings& s) const { return test::referenceImage(vol, tf, s); }
 };
 
-struct Case {
+struct PreCase {
   const char* dataset;
   const char* tf;
   bool thin;  // a preset of thin bands
 };
 
-class PreAccuracy : public ::testing::TestWithParam<Case> {};
+class PreAccuracy : public ::testing::TestWithParam<PreCase> {};
 
 // At the defaults otherwise (optimal interpolation, adaptive depth, empty skipping, ERT 0.99),
 // 64^2, every view, shaded and not: post-classified at 0.4 and 1, pre-integrated at 1.
@@ -73,9 +65,9 @@ class PreAccuracy : public ::testing::TestWithParam<Case> {};
 // 8 dB of post-classification at the same step, or above 50 dB (efield shaded: 51-55 dB
 // against 64-69 post-classified; marschner-lobb axis-z shaded 65 against 80).
 TEST_P(PreAccuracy, StepOneAgainstPostClassification) {
-  const Case c = GetParam();
-  Scene sc(c.dataset, c.tf);
-  for (const View& v : kViews)
+  const PreCase c = GetParam();
+  PreScene sc(c.dataset, c.tf);
+  for (const PreView& v : kPreViews)
     for (bool shade : {false, true}) {
       Settings s;
       s.width = s.height = 64;
@@ -103,9 +95,9 @@ TEST_P(PreAccuracy, StepOneAgainstPostClassification) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Builtins, PreAccuracy,
-                         ::testing::Values(Case{"efield", "efield", false}, Case{"marschner-lobb", "marschner-lobb", false},
-                                           Case{"spheres", "spheres", true}, Case{"efield", "grey-ramp", false},
-                                           Case{"marschner-lobb", "grey-ramp", false}, Case{"spheres", "grey-ramp", false}),
+                         ::testing::Values(PreCase{"efield", "efield", false}, PreCase{"marschner-lobb", "marschner-lobb", false},
+                                           PreCase{"spheres", "spheres", true}, PreCase{"efield", "grey-ramp", false},
+                                           PreCase{"marschner-lobb", "grey-ramp", false}, PreCase{"spheres", "grey-ramp", false}),
                          [](const auto& info) {
                            std::string n = std::string(info.param.dataset) + "_" + info.param.tf;
                            for (char& ch : n)
@@ -117,9 +109,9 @@ INSTANTIATE_TEST_SUITE_P(Builtins, PreAccuracy,
 // reference like post-classification (tests/test_accelerations.cpp asks >= 50 dB at 1/16).
 TEST(Preintegrated, ConvergesToTheReference) {
   for (const char* name : {"efield", "marschner-lobb", "spheres"}) {
-    Scene sc(name, name);
+    PreScene sc(name, name);
     int i = 0;
-    for (const View& v : kViews) {
+    for (const PreView& v : kPreViews) {
       Settings s = Settings().withoutAccelerations();
       s.width = s.height = 48;
       s.camera = {v.az, v.el, v.roll, 1, 0, 0};
@@ -142,8 +134,8 @@ TEST(Preintegrated, ConvergesToTheReference) {
 // they do post-classified, so there the check is the PSNR.
 TEST(Preintegrated, SkippingEmptySpaceChangesNoBit) {
   for (const char* name : {"efield", "marschner-lobb", "spheres"}) {
-    Scene sc(name, name);
-    for (const View& v : kViews)
+    PreScene sc(name, name);
+    for (const PreView& v : kPreViews)
       for (int variant = 0; variant < 3; ++variant) {
         Settings s = Settings().withoutAccelerations();
         s.width = s.height = 48;
@@ -173,8 +165,8 @@ TEST(Preintegrated, SkippingEmptySpaceChangesNoBit) {
 // 33 dB of post-classified adaptive depth and image sampling together).
 TEST(Preintegrated, AdaptiveDepthStaysClose) {
   for (const char* name : {"efield", "marschner-lobb", "spheres"}) {
-    Scene sc(name, name);
-    for (const View& v : kViews) {
+    PreScene sc(name, name);
+    for (const PreView& v : kPreViews) {
       Settings s;
       s.width = s.height = 48;
       s.camera = {v.az, v.el, v.roll, 1, 0, 0};
@@ -193,7 +185,7 @@ TEST(Preintegrated, AdaptiveDepthStaysClose) {
 
 // MIP and MinIP take the extreme sample, not segments: pre-integration changes no bit there.
 TEST(Preintegrated, MipIgnoresIt) {
-  Scene sc("spheres", "spheres");
+  PreScene sc("spheres", "spheres");
   for (Composite comp : {Composite::Mip, Composite::MinIp}) {
     Settings s;
     s.width = s.height = 40;

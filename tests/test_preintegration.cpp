@@ -13,14 +13,14 @@ using namespace tcvol;
 namespace {
 
 // A thin band of constant colour: opacity 0 outside [0.45, 0.55], peak 0.8 at 0.5.
-TransferFunction thinBand() {
+TransferFunction thinBandTf() {
   return TransferFunction({{0, 0.2, 0.9, 0.3, 0}, {0.45, 0.2, 0.9, 0.3, 0}, {0.5, 0.2, 0.9, 0.3, 0.8},
                            {0.55, 0.2, 0.9, 0.3, 0}, {1, 0.2, 0.9, 0.3, 0}});
 }
 
 // The segment from sf to sb (length r L0) composited front to back in `steps` sub-steps of the
 // exact TF (docs/rendering-model.md sections 2 and 5): {C r, C g, C b, A}.
-std::array<double, 4> integrate(const TransferFunction& tf, double sf, double sb, double r, int steps) {
+std::array<double, 4> integrateSegment(const TransferFunction& tf, double sf, double sb, double r, int steps) {
   std::array<double, 4> acc{0, 0, 0, 0};
   for (int k = 0; k < steps; ++k) {
     const double v = sf + (k + 0.5) / steps * (sb - sf);
@@ -53,7 +53,7 @@ TEST(Preintegration, DiagonalIsThePostClassifiedSample) {
 }
 
 TEST(Preintegration, SegmentsThroughAThinBandMatchAFineIntegration) {
-  const TransferFunction tf = thinBand();
+  const TransferFunction tf = thinBandTf();
   PreintegrationTable p;
   const int n = PreintegrationTable::kDefaultSize;
   // Node pairs: across the whole band both ways, from inside it, ending inside it, short ones.
@@ -62,7 +62,7 @@ TEST(Preintegration, SegmentsThroughAThinBandMatchAFineIntegration) {
     p.build(tf, r, n);
     for (auto& ij : pairs) {
       const double sf = static_cast<double>(ij[0]) / n, sb = static_cast<double>(ij[1]) / n;
-      const auto want = integrate(tf, sf, sb, r, 1000);
+      const auto want = integrateSegment(tf, sf, sb, r, 1000);
       const float* e = p.entry(ij[0], ij[1]);
       // Tolerance: the table integrates the TF's 4096-entry tabulation (control points
       // rounded to 1/4096) with trapezoids; 1000 sub-steps have their own midpoint error.
@@ -79,7 +79,7 @@ TEST(Preintegration, SegmentsThroughAThinBandMatchAFineIntegration) {
 
 TEST(Preintegration, RebuiltWhenTheTfOrTheStepChanges) {
   PreintegrationTable p;
-  const TransferFunction a = thinBand(), b = TransferFunction::fromSpec("spheres");
+  const TransferFunction a = thinBandTf(), b = TransferFunction::fromSpec("spheres");
   EXPECT_TRUE(p.ensure(a, 1.0));
   const float before = p.entry(64, 192)[3];
   EXPECT_FALSE(p.ensure(a, 1.0));  // same TF, same step: kept
@@ -99,7 +99,7 @@ TEST(Preintegration, FiniteAndInRangeForExtremeTfsAndSteps) {
   const TransferFunction spike({{0, 0, 0, 0, 0}, {0.5, 1, 0, 0, 1}, {1, 0, 0, 1, 0}});  // opaque at one value
   const TransferFunction ramp = TransferFunction::fromSpec("grey-ramp");  // reaches 1 at v = 1
   for (const TransferFunction* tf : {&zero, &opaque, &spike, &ramp, static_cast<const TransferFunction*>(nullptr)}) {
-    const TransferFunction t = tf ? *tf : thinBand();
+    const TransferFunction t = tf ? *tf : thinBandTf();
     for (double r : {1e-9, 1e-4, 0.4, 1.0, 1e3, 1e9}) {
       PreintegrationTable p;
       p.build(t, r, 64);

@@ -15,6 +15,7 @@
 #include "renderer/grid.h"
 #include "renderer/image.h"
 #include "renderer/metrics.h"
+#include "renderer/reference_renderer.h"
 #include "renderer/settings.h"
 #include "renderer/transfer_function.h"
 
@@ -97,6 +98,17 @@ inline Settings convergingSettings(const Settings& s, bool shade) {
   fine.step = 1.0 / 16;
   fine.ert = 1.0;
   return fine;
+}
+
+// The reference renderer's image of `s` (mode reference, its own step) over the volume's box.
+inline Image referenceImage(const Volume& vol, const TransferFunction& tf, const Settings& s) {
+  ReferenceRenderer ref(vol);
+  Settings r = s;
+  r.mode = RenderMode::Reference;
+  r.step = 0;
+  Image img;
+  ref.render(r, Camera::make(r.camera, vol.halfExtent(), r.width, r.height), tf, img);
+  return img;
 }
 
 inline bool identical(const Image& a, const Image& b) { return a.width == b.width && a.height == b.height && a.rgba == b.rgba; }
