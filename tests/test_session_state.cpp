@@ -139,6 +139,18 @@ TEST(SessionState, AFileWithoutAClipRegionClipsNothing) {
   EXPECT_TRUE(back.settings.clip.clipsNothing());
 }
 
+// A state file written before pre-integration existed has no "preintegrate": off.
+TEST(SessionState, AFileWithoutPreintegrateIsPostClassified) {
+  Settings on;
+  on.preintegrate = true;
+  SessionState st;
+  st.settings = on;
+  nlohmann::json j = nlohmann::json::parse(stateText(st));
+  EXPECT_TRUE(parseSessionState(j.dump(), "t").settings.preintegrate);
+  j["session"]["settings"].erase("preintegrate");
+  EXPECT_FALSE(parseSessionState(j.dump(), "t").settings.preintegrate);
+}
+
 TEST(SessionState, NotAStateFileSaysSo) {
   for (const char* text : {"", "{", "[]", "{\"frames\": 3}", "{\"session\": 5}", "{\"session\": {\"version\": NaN}}",
                            "{\"session\": {\"version\": 1e999}}", "\x01\x02"}) {

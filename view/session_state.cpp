@@ -5,6 +5,7 @@
 #include <iterator>
 #include <set>
 #include <sstream>
+#include <string_view>
 #include <type_traits>
 
 #include "io/settings_json.h"
@@ -91,7 +92,11 @@ Settings readSettings(const nlohmann::json& j, const std::string& where) {
   Settings s;
   forEachSettingsField(s, [&](const char* name, auto& v, unsigned) {
     using T = std::remove_cvref_t<decltype(v)>;
-    if constexpr (std::is_same_v<T, bool>) v = r.boolean(name);
+    if constexpr (std::is_same_v<T, bool>) {
+      // A state file from before pre-integration: post-classified (the default).
+      if (std::string_view(name) == "preintegrate" && !r.has(name)) return;
+      v = r.boolean(name);
+    }
     else if constexpr (std::is_same_v<T, int>) v = r.integer(name, 0, 1000000);
     else if constexpr (std::is_same_v<T, double>) v = r.number(name, -1e300, 1e300);  // finite; ranges below
     else if constexpr (std::is_same_v<T, ClipRegion>) {
