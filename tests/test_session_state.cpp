@@ -141,10 +141,8 @@ TEST(SessionState, AFileWithoutAClipRegionClipsNothing) {
 
 // A state file written before pre-integration existed has no "preintegrate": off.
 TEST(SessionState, AFileWithoutPreintegrateIsPostClassified) {
-  Settings on;
-  on.preintegrate = true;
-  SessionState st;
-  st.settings = on;
+  SessionState st = unusual();
+  st.settings.preintegrate = true;
   nlohmann::json j = nlohmann::json::parse(stateText(st));
   EXPECT_TRUE(parseSessionState(j.dump(), "t").settings.preintegrate);
   j["session"]["settings"].erase("preintegrate");
