@@ -12,6 +12,7 @@
 #include "io/settings_json.h"
 #include "io/volume_part.h"
 #include "lod/lod_frames.h"
+#include "lod/lod_part.h"
 #include "parallel/icet_compositor.h"
 #include "parallel/kd_split.h"
 #include "parallel/ranks.h"
@@ -68,6 +69,8 @@ VoxelBox voxelsOfPart(const KdPart& part, const Dims& whole) {
   return b;
 }
 
+LevelDims levelDims(const Dims& d) { return {static_cast<int>(d[0]), static_cast<int>(d[1]), static_cast<int>(d[2])}; }
+
 // Half the box of the whole volume's voxel centres, as Volume::halfExtent has it.
 glm::dvec3 wholeHalfExtent(const VolumePart& w) {
   return {(w.whole[0] - 1) * 0.5 * w.spacing.x, (w.whole[1] - 1) * 0.5 * w.spacing.y, (w.whole[2] - 1) * 0.5 * w.spacing.z};
@@ -110,10 +113,12 @@ class PartFrames final : public FrameRenderer {
 // renders the same level, step and early termination.
 class RankBudget {
  public:
-  RankBudget(const Ranks& R, const TimeCriticalController& ctl) {
+  // ctl: rank 0's (the others' is not read; null on a rank without voxels).
+  RankBudget(const Ranks& R, const TimeCriticalController* ctl) {
     std::vector<double> flat;
+    if (R.rank() == 0 && !ctl) throw Error("internal: rank 0 has no part to plan from");
     if (R.rank() == 0)
-      for (const Candidate& c : ctl.front().candidates)
+      for (const Candidate& c : ctl->front().candidates)
         if (c.imageRegion == 1)
           flat.insert(flat.end(), {double(c.level), c.step, c.ert, c.downsample, c.colorThreshold, c.expectedError});
     R.broadcast(flat);
@@ -178,9 +183,16 @@ int runRenderOnRanks(Ranks& R, const SceneOptions& opt, Settings s, int frames, 
                                                                      std::to_string(s.height) + " frame on " +
                                                                      std::to_string(threads) + " threads");
   });
-  // Each rank reads only its part of the volume for fast and brute frames (docs/parallel-ranks.md,
-  // "What each rank holds"); the reference renderer and the levels of detail take the whole.
-  const bool byParts = s.mode != RenderMode::Reference && s.level == 0 && s.budgetMs <= 0 && !opt.rightHanded;
+  // Each rank reads only its part of the volume for fast and brute frames, and for levels of
+  // detail the level-0 voxels its levels' low-pass filters reach (docs/parallel-ranks.md, "What
+  // each rank holds"); the reference renderer takes the whole.
+  const bool lodFrames = s.level > 0 || s.budgetMs > 0;
+  const bool byParts = s.mode != RenderMode::Reference && !opt.rightHanded;
+  LodOptions lodOpt;
+  lodOpt.scale = s.lodScale;
+  // A fixed level needs no coarser one (the finer levels' dims do not depend on the count):
+  // its part reads only what the filters of levels 0 .. L reach.
+  if (s.budgetMs <= 0 && s.level > 0) lodOpt.maxLevels = std::min(lodOpt.maxLevels, s.level + 1);
   const std::size_t me = static_cast<std::size_t>(R.rank());
   auto splitOf = [&](const Dims& d) {
     auto cells = [](std::int64_t n) { return static_cast<int>(n > 1 ? n - 1 : 0); };
@@ -197,7 +209,15 @@ int runRenderOnRanks(Ranks& R, const SceneOptions& opt, Settings s, int frames, 
     }
     where = readVolumePart(opt.volume, opt.raw(), [&](const Dims& whole) {
       split = splitOf(whole);
-      return voxelsOfPart(split.parts[me], whole);
+      const KdPart& part = split.parts[me];
+      if (!lodFrames || part.empty()) return voxelsOfPart(part, whole);
+      const LodPartBox src = lodPartSource(levelDims(whole), lodOpt, {part.lo, part.hi});
+      VoxelBox b;
+      for (int a = 0; a < 3; ++a) {
+        b.lo[a] = src.lo[a];
+        b.hi[a] = src.hi[a];
+      }
+      return b;
     });
     scene.volumeSpec = opt.volume;
     scene.volume = std::move(where.volume);
@@ -228,7 +248,24 @@ int runRenderOnRanks(Ranks& R, const SceneOptions& opt, Settings s, int frames, 
   std::unique_ptr<FrameRenderer> renderer;
   R.step([&] {
     hasSamples = restrictToPart(s, split, split.parts[me]);
-    if (s.budgetMs > 0) {
+    if (lodFrames && byParts) {
+      // The part's own levels (lod/lod_part.h): parts of the whole volume's levels, all built,
+      // and the calibration, before the first frame, so that every rank plans from the same
+      // levels (docs/parallel-ranks.md, "Levels of detail on ranks").
+      const KdPart& part = split.parts[me];
+      if (part.empty()) return;  // no voxel here: transparent frames, no plan of its own
+      auto level0 = std::make_shared<Grid>(normalisedGrid(scene.volume));
+      for (int a = 0; a < 3; ++a) {
+        level0->offset[a] = static_cast<int>(where.box.lo[a]);
+        level0->whole[a] = static_cast<int>(where.whole[a]);
+      }
+      auto lod = std::make_shared<LodHierarchy>(LodHierarchy::forPart(std::move(level0), {part.lo, part.hi}, lodOpt));
+      if (s.budgetMs <= 0 && s.level >= lod->levelCount())
+        throw Error("--level " + std::to_string(s.level) + ": this volume has levels 0.." +
+                    std::to_string(lod->levelCount() - 1));
+      session = std::make_unique<LodSession>(scene.volume, std::move(lod), scene.tf, s);
+      renderer = std::make_unique<LodFrames>(*session);
+    } else if (s.budgetMs > 0) {
       // Every level and the calibration before the first frame, so that every rank plans from
       // the same levels (lod/lod_session.h, Prepare::Before).
       session = std::make_unique<LodSession>(scene.volume, scene.tf, s, LodHierarchy::Progress{}, QualityFront{},
@@ -238,7 +275,7 @@ int runRenderOnRanks(Ranks& R, const SceneOptions& opt, Settings s, int frames, 
     else if (!split.parts[me].empty()) renderer = std::make_unique<PartFrames>(scene.volume, where, scene.tf);
   });
   std::unique_ptr<RankBudget> budget;
-  if (s.budgetMs > 0) R.step([&] { budget = std::make_unique<RankBudget>(R, session->controller()); });
+  if (s.budgetMs > 0) R.step([&] { budget = std::make_unique<RankBudget>(R, session ? &session->controller() : nullptr); });
   IceTCompositor compositor(CompositeFormat::Float);
   const glm::dvec3 halfExtent = byParts ? wholeHalfExtent(where) : scene.volume.halfExtent();
   struct Frame {
@@ -246,8 +283,9 @@ int runRenderOnRanks(Ranks& R, const SceneOptions& opt, Settings s, int frames, 
     std::vector<double> rankMs;
     double compositeMs = 0;
     double samples = 0;
-    std::vector<double> rankLevel;  // the level each rank rendered (budget)
-    double planMs = 0;              // the agreed plan's prediction (budget)
+    std::vector<double> rankLevel;      // the level each rank rendered (budget)
+    std::vector<double> rankPredicted;  // each rank's prediction of its render (budget)
+    double planMs = 0;                  // the agreed plan's prediction (budget)
   };
   double lastCompositeMs = 0;
   std::vector<Frame> out;
@@ -261,30 +299,42 @@ int runRenderOnRanks(Ranks& R, const SceneOptions& opt, Settings s, int frames, 
     const auto t0 = Clock::now();
     Frame fr;
     LodFrame planned;
+    RankBudget::Plan p;
+    TimeCriticalController* ctl = budget && hasSamples && session ? &session->controller() : nullptr;
     if (budget) {
-      RankBudget::Plan p;
-      R.step([&] { p = budget->plan(R, hasSamples ? &session->controller() : nullptr, fs, lastCompositeMs); });
+      R.step([&] { p = budget->plan(R, ctl, fs, lastCompositeMs); });
       planned = p.candidate.apply(fs);
       fr.planMs = p.predictedMs;
     }
+    double rankMs = 0;  // this rank's own render, before the collective check waits for the others
     R.step([&] {
-      if (!hasSamples) partial = Image(fs.width, fs.height);  // nothing of the volume here: transparent
+      if (!hasSamples || !renderer) partial = Image(fs.width, fs.height);  // nothing of the volume here: transparent
       else if (budget) fr.stats = session->renderer().render(planned, partial);
       else fr.stats = renderer->render(fs, partial);
       const Settings& used = budget ? planned.settings : fs;
       if (used.mode != RenderMode::Reference) markTerminated(partial, used.ert);  // the reference never stops early
+      rankMs = msSince(t0);
+      // The rank's cost model learns its own render of the agreed plan (the single process's
+      // controller learns each frame it planned, report()): the next plan's predictions follow
+      // the frames measured (docs/parallel-ranks.md, "The time budget on ranks").
+      if (ctl) ctl->observe(p.candidate, fs, fr.stats);
     });
-    if (budget) fr.rankLevel = R.gather(static_cast<double>(planned.settings.level));
-    const double rankMs = msSince(t0);
+    if (budget) {
+      fr.rankLevel = R.gather(static_cast<double>(planned.settings.level));
+      fr.rankPredicted = R.gather(fr.stats.predictedMs);
+    }
     const Camera cam = Camera::make(fs.camera, halfExtent, fs.width, fs.height);
     const std::vector<int> order = visibilityOrder(split, cam.w);
     const auto tc = Clock::now();
     R.step([&] { compositor.composite(partial, order, s.background, img); });
     fr.compositeMs = R.max(msSince(tc));
-    lastCompositeMs = fr.compositeMs;
     fr.rankMs = R.gather(rankMs);
     fr.samples = R.sum(static_cast<double>(fr.stats.samples));
     fr.stats.ms = R.max(msSince(t0));
+    // What the composited frame cost beyond the slowest rank's render: the compositing, the
+    // waits and the collectives; the next plan adds it to the slowest rank's prediction. (The
+    // slowest rank's compositing time alone would count the other ranks' waits for it twice.)
+    lastCompositeMs = std::max(0.0, fr.stats.ms - R.max(rankMs));
     if (f == 0) {
       first = img;
       firstImageMs = msSince(tStart);
@@ -298,6 +348,9 @@ int runRenderOnRanks(Ranks& R, const SceneOptions& opt, Settings s, int frames, 
   for (int a = 0; a < 3; ++a) boxes.push_back(R.gather(static_cast<double>(where.box.lo[a])));
   for (int a = 0; a < 3; ++a) boxes.push_back(R.gather(static_cast<double>(where.box.hi[a])));
   const std::vector<double> atOffsets = R.gather(where.atOffsets ? 1 : 0);
+  // The frames each rank's cost model learnt from since its calibration (-1: no model here).
+  const std::vector<double> observed =
+      R.gather(budget && session ? static_cast<double>(session->controller().costModel().observations()) : -1.0);
   std::vector<double> ms;
   for (auto& fr : out) ms.push_back(fr.stats.ms);
   const double median = tcvol::median(ms);
@@ -318,6 +371,7 @@ int runRenderOnRanks(Ranks& R, const SceneOptions& opt, Settings s, int frames, 
       for (std::size_t r = 0; r < split.parts.size(); ++r) {
         auto p = partJson(split.parts[r]);
         p["peak_rss_bytes"] = peakRss[r];
+        if (budget) p["model_observations"] = static_cast<int>(observed[r]);
         if (byParts) {
           auto at = [&](int k) { return static_cast<std::int64_t>(boxes[static_cast<std::size_t>(k)][r]); };
           p["voxels_lo"] = {at(0), at(1), at(2)};
@@ -337,6 +391,7 @@ int runRenderOnRanks(Ranks& R, const SceneOptions& opt, Settings s, int frames, 
           fj["rank_level"] = nlohmann::json::array();
           for (double l : fr.rankLevel) fj["rank_level"].push_back(static_cast<int>(l));
           fj["plan_ms"] = fr.planMs;
+          fj["rank_predicted_ms"] = fr.rankPredicted;
           fj["level"] = static_cast<int>(fr.rankLevel.empty() ? 0 : fr.rankLevel[0]);
         }
         j["frames"].push_back(fj);

@@ -3,6 +3,7 @@ add_library(tcvol_lod STATIC
   cost_model.cpp
   lod_frames.cpp
   lod_hierarchy.cpp
+  lod_part.cpp
   preparation.cpp
   lod_renderer.cpp
   lod_session.cpp

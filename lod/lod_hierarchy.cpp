@@ -1,4 +1,5 @@
 #include "lod/lod_hierarchy.h"
+#include "lod/lod_part.h"
 
 #include <algorithm>
 #include <chrono>
@@ -24,23 +25,34 @@ struct AxisTaps {
   bool identity = true;
 };
 
-AxisTaps makeTaps(int from, int to, double sigmaFactor, double truncation) {
+// Outputs [outLo, outHi) of the whole axis of `to` voxels, made from a whole axis of `from`
+// voxels of which the source holds [srcLo, srcLo + srcCount) (all of it for a whole grid): a
+// part's level has the very taps and weights of the whole level's voxels (lod/lod_part.h).
+AxisTaps makeTaps(int from, int to, double sigmaFactor, double truncation, int outLo, int outHi, int srcLo,
+                  int srcCount) {
   AxisTaps t;
   const double sigma = lodSigma(from, to, sigmaFactor);
   t.identity = (from == to);
   const double ratio = to > 1 ? static_cast<double>(from - 1) / (to - 1) : 0.0;
   const double radius = sigma * truncation;
   t.stride = t.identity ? 1 : 2 * static_cast<int>(std::ceil(radius)) + 2;
-  t.count.assign(to, 0);
-  t.index.assign(static_cast<std::size_t>(to) * t.stride, 0);
-  t.weight.assign(static_cast<std::size_t>(to) * t.stride, 0.f);
-  for (int o = 0; o < to; ++o) {
-    int* idx = &t.index[static_cast<std::size_t>(o) * t.stride];
-    float* w = &t.weight[static_cast<std::size_t>(o) * t.stride];
+  const int outs = outHi - outLo;
+  t.count.assign(outs, 0);
+  t.index.assign(static_cast<std::size_t>(outs) * t.stride, 0);
+  t.weight.assign(static_cast<std::size_t>(outs) * t.stride, 0.f);
+  auto local = [&](int m) {  // a whole source index in the source's own voxels
+    const int i = m - srcLo;
+    if (i < 0 || i >= srcCount) throw Error("internal: a LOD filter tap outside the part's source voxels");
+    return i;
+  };
+  for (int oi = 0; oi < outs; ++oi) {
+    const int o = outLo + oi;
+    int* idx = &t.index[static_cast<std::size_t>(oi) * t.stride];
+    float* w = &t.weight[static_cast<std::size_t>(oi) * t.stride];
     if (t.identity) {
-      idx[0] = o;
+      idx[0] = local(o);
       w[0] = 1;
-      t.count[o] = 1;
+      t.count[oi] = 1;
       continue;
     }
     // Output voxel o sits at source coordinate x: the corners coincide (same world box).
@@ -52,11 +64,11 @@ AxisTaps makeTaps(int from, int to, double sigmaFactor, double truncation) {
     for (int m = m0; m <= m1 && n < t.stride; ++m, ++n) {
       const double d = m - x;
       w2[n] = std::exp(-0.5 * d * d / (sigma * sigma));
-      idx[n] = std::clamp(m, 0, from - 1);  // clamp to edge: replicate the border voxel
+      idx[n] = local(std::clamp(m, 0, from - 1));  // clamp to edge: replicate the border voxel
       sum += w2[n];
     }
     for (int q = 0; q < n; ++q) w[q] = static_cast<float>(w2[q] / sum);
-    t.count[o] = n;
+    t.count[oi] = n;
   }
   return t;
 }
@@ -189,22 +201,34 @@ double lodSigma(int from, int to, double sigmaFactor) {
 }
 
 Grid filterResample(const Grid& src, const LevelDims& dims, double sigmaFactor, double truncation, std::size_t* peakBytes) {
-  const LevelDims din{src.nx, src.ny, src.nz};
-  for (int a = 0; a < 3; ++a)
+  return filterResampleBox(src, dims, {0, 0, 0}, dims, sigmaFactor, truncation, peakBytes);
+}
+
+Grid filterResampleBox(const Grid& src, const LevelDims& dims, const LevelDims& outLo, const LevelDims& outHi,
+                       double sigmaFactor, double truncation, std::size_t* peakBytes) {
+  const LevelDims din = src.wholeDims();
+  for (int a = 0; a < 3; ++a) {
     if (dims[a] < 1 || dims[a] > din[a] || (din[a] >= 2 && dims[a] < 2))
       throw Error("LOD: cannot resample an axis of " + std::to_string(din[a]) + " voxels to " + std::to_string(dims[a]));
+    if (outLo[a] < 0 || outHi[a] > dims[a] || outLo[a] >= outHi[a]) throw Error("LOD: an empty or outside box of a level");
+  }
   glm::dvec3 spacing;
   for (int a = 0; a < 3; ++a)
     spacing[a] = dims[a] > 1 ? src.spacing[a] * (din[a] - 1) / (dims[a] - 1) : src.spacing[a];
   // A level keeps its source's code: 8-bit levels of 8-bit data (the quantisation, 1/510 at
   // most, is far below what the low-pass changes), 16-bit otherwise.
-  Grid g = Grid::zeros(dims[0], dims[1], dims[2], spacing, src.code);
+  Grid g = Grid::zeros(outHi[0] - outLo[0], outHi[1] - outLo[1], outHi[2] - outLo[2], spacing, src.code);
+  if (src.isPart() || outLo != LevelDims{0, 0, 0} || outHi != dims) {
+    g.offset = outLo;  // a part of the whole level (renderer/grid.h)
+    g.whole = dims;
+  }
   g.opacityLength = src.opacityLength > 0 ? src.opacityLength : std::min({src.spacing.x, src.spacing.y, src.spacing.z});
-  const AxisTaps tx = makeTaps(din[0], dims[0], sigmaFactor, truncation);
-  const AxisTaps ty = makeTaps(din[1], dims[1], sigmaFactor, truncation);
-  const AxisTaps tz = makeTaps(din[2], dims[2], sigmaFactor, truncation);
-  std::size_t perThread = src.code == VoxelCode::U8 ? filterInto(src.u8(), din, tx, ty, tz, g)
-                                                    : filterInto(src.u16(), din, tx, ty, tz, g);
+  const AxisTaps tx = makeTaps(din[0], dims[0], sigmaFactor, truncation, outLo[0], outHi[0], src.offset[0], src.nx);
+  const AxisTaps ty = makeTaps(din[1], dims[1], sigmaFactor, truncation, outLo[1], outHi[1], src.offset[1], src.ny);
+  const AxisTaps tz = makeTaps(din[2], dims[2], sigmaFactor, truncation, outLo[2], outHi[2], src.offset[2], src.nz);
+  const LevelDims own{src.nx, src.ny, src.nz};
+  std::size_t perThread = src.code == VoxelCode::U8 ? filterInto(src.u8(), own, tx, ty, tz, g)
+                                                    : filterInto(src.u16(), own, tx, ty, tz, g);
   g.summarise();
   if (peakBytes) *peakBytes = perThread * static_cast<std::size_t>(std::max(1, omp_get_max_threads()));
   return g;
@@ -214,7 +238,7 @@ LodHierarchy::LodHierarchy(std::shared_ptr<const Grid> level0, const LodOptions&
     : opt_(opt) {
   checkOptions(opt_);
   if (!level0 || level0->empty()) throw Error("LOD: empty level-0 grid");
-  dims_ = lodLevelDims({level0->nx, level0->ny, level0->nz}, opt_.scale, opt_.maxLevels);
+  dims_ = lodLevelDims(level0->wholeDims(), opt_.scale, opt_.maxLevels);
   const LevelDims& din = dims_[0];
   for (const LevelDims& d : dims_) {
     glm::dvec3 sp;
@@ -244,6 +268,13 @@ LodHierarchy::LodHierarchy(std::shared_ptr<const Grid> level0, const LodOptions&
   buildMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
+LodHierarchy LodHierarchy::forPart(std::shared_ptr<const Grid> level0, const LodPartCells& cells, const LodOptions& opt) {
+  LodHierarchy h(std::move(level0), opt, true);
+  h.part_ = cells;
+  for (int l = 1; l < h.levelCount(); ++l) h.buildLevel(l);
+  return h;
+}
+
 std::shared_ptr<LodHierarchy> LodHierarchy::deferred(std::shared_ptr<const Grid> level0, const LodOptions& opt) {
   return std::shared_ptr<LodHierarchy>(new LodHierarchy(std::move(level0), opt, true));
 }
@@ -253,8 +284,14 @@ void LodHierarchy::buildLevel(int level) {
   if (built(level)) return;
   const auto t0 = std::chrono::steady_clock::now();
   std::size_t temp = 0;
-  auto g = std::make_shared<Grid>(filterResample(*levels_[0], dims_[static_cast<std::size_t>(level)], opt_.sigmaFactor,
-                                                 opt_.truncation, &temp));
+  const LevelDims& d = dims_[static_cast<std::size_t>(level)];
+  std::shared_ptr<Grid> g;
+  if (part_) {
+    const LodPartBox box = lodPartVoxels(dims_[0], d, *part_);
+    g = std::make_shared<Grid>(filterResampleBox(*levels_[0], d, box.lo, box.hi, opt_.sigmaFactor, opt_.truncation, &temp));
+  } else {
+    g = std::make_shared<Grid>(filterResample(*levels_[0], d, opt_.sigmaFactor, opt_.truncation, &temp));
+  }
   buildPeakBytes_ = std::max(buildPeakBytes_, gridBytes() + temp);
   levels_[static_cast<std::size_t>(level)] = std::move(g);
   built_[static_cast<std::size_t>(level)].store(true, std::memory_order_release);

@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "renderer/grid.h"
@@ -44,6 +45,18 @@ double lodSigma(int from, int to, double sigmaFactor);
 Grid filterResample(const Grid& src, const LevelDims& dims, double sigmaFactor, double truncation = 3,
                     std::size_t* peakBytes = nullptr);
 
+// The voxels [outLo, outHi) of that level (a part of it, renderer/grid.h, with offset outLo
+// and whole `dims`), from `src`, which may itself be a part of level 0 (its offset and whole
+// dims give where its voxels lie): each voxel is exactly the one filterResample gives the
+// whole level (the same taps and weights); throws Error when a tap lies outside src's voxels.
+Grid filterResampleBox(const Grid& src, const LevelDims& dims, const LevelDims& outLo, const LevelDims& outHi,
+                       double sigmaFactor, double truncation = 3, std::size_t* peakBytes = nullptr);
+
+// The cells [lo, hi) of level 0 that one rank renders (lod/lod_part.h): its levels are parts.
+struct LodPartCells {
+  LevelDims lo{0, 0, 0}, hi{0, 0, 0};
+};
+
 class LodHierarchy {
  public:
   // fraction of the build done (by voxels written), levels built so far, level count.
@@ -52,6 +65,11 @@ class LodHierarchy {
   // Builds every level from `level0` (which it keeps and shares). Throws Error on bad options.
   LodHierarchy(std::shared_ptr<const Grid> level0, const LodOptions& opt = {}, const Progress& progress = {});
   static LodHierarchy fromVolume(const Volume& vol, const LodOptions& opt = {}, const Progress& progress = {});
+  // The levels of one rank's part (docs/parallel-ranks.md, "Levels of detail on ranks"):
+  // level0 is a part of the whole level 0 (renderer/grid.h) holding at least the voxels
+  // lodPartSource() names for `cells`; level L is the part lodPartVoxels() names of the whole
+  // level L (the whole volume's level dims, lattice and values), every level built here.
+  static LodHierarchy forPart(std::shared_ptr<const Grid> level0, const LodPartCells& cells, const LodOptions& opt = {});
   // Level 0 only: the other levels' dims and spacings are known, their grids are made later by
   // buildLevel (the background preparation, lod/preparation.h).
   static std::shared_ptr<LodHierarchy> deferred(std::shared_ptr<const Grid> level0, const LodOptions& opt = {});
@@ -86,6 +104,7 @@ class LodHierarchy {
  private:
   LodHierarchy(std::shared_ptr<const Grid> level0, const LodOptions& opt, bool deferred);
   LodOptions opt_;
+  std::optional<LodPartCells> part_;  // a rank's part: its levels are parts of the whole levels
   std::vector<LevelDims> dims_;
   std::vector<glm::dvec3> spacing_;
   std::vector<std::shared_ptr<const Grid>> levels_;  // null until built

@@ -17,15 +17,7 @@ LodSession::LodSession(const Volume& vol, const TransferFunction& tf, const Sett
   auto t0 = Clock::now();
   if (prepare == Prepare::Before) {
     lod_ = std::make_shared<LodHierarchy>(LodHierarchy::fromVolume(vol, lo, progress));
-    renderer_ = std::make_unique<LodRenderer>(lod_, LodRenderer::Empty);
-    renderer_->setTransferFunction(tf);
-    buildMs_ = msSince(t0);
-    controller_ = std::make_unique<TimeCriticalController>(renderer_->levelInfo(), front_, opt_);
-    t0 = Clock::now();
-    if (base.budgetMs > 0) {
-      controller_->calibrate(base, [&](const LodFrame& f, Image& img) { return renderer_->render(f, img); });
-    }
-    calibrateMs_ = msSince(t0);
+    prepareBefore(tf, base, t0);
     return;
   }
   lod_ = LodHierarchy::deferred(std::make_shared<Grid>(normalisedGrid(vol)), lo);
@@ -43,6 +35,24 @@ LodSession::LodSession(const Volume& vol, const TransferFunction& tf, const Sett
   controller_ = std::make_unique<TimeCriticalController>(renderer_->levelInfo(), front_, opt_);
   update();
   buildMs_ = msSince(t0);
+}
+
+LodSession::LodSession(const Volume& vol, std::shared_ptr<LodHierarchy> lod, const TransferFunction& tf,
+                       const Settings& base, QualityFront front, ControllerOptions opt)
+    : volume_(vol), lod_(std::move(lod)), front_(std::move(front)), opt_(opt) {
+  if (base.mode == RenderMode::Reference) throw Error("level-of-detail rendering runs the fast or brute path, not the reference");
+  prepareBefore(tf, base, Clock::now());
+}
+
+void LodSession::prepareBefore(const TransferFunction& tf, const Settings& base, Clock::time_point t0) {
+  renderer_ = std::make_unique<LodRenderer>(lod_, LodRenderer::Empty);
+  renderer_->setTransferFunction(tf);
+  buildMs_ = msSince(t0);
+  controller_ = std::make_unique<TimeCriticalController>(renderer_->levelInfo(), front_, opt_);
+  t0 = Clock::now();
+  if (base.budgetMs > 0)
+    controller_->calibrate(base, [&](const LodFrame& f, Image& img) { return renderer_->render(f, img); });
+  calibrateMs_ = msSince(t0);
 }
 
 LodSession::~LodSession() { prep_.reset(); }  // joins the worker before the renderer goes

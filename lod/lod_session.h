@@ -20,6 +20,7 @@
 
 #include "lod/preparation.h"
 #include "lod/time_critical_controller.h"
+#include "renderer/clock.h"
 
 namespace tcvol {
 
@@ -32,6 +33,10 @@ class LodSession {
   LodSession(const Volume& vol, const TransferFunction& tf, const Settings& base, const LodHierarchy::Progress& progress = {},
              QualityFront front = {}, ControllerOptions opt = {}, Prepare prepare = Prepare::Before,
              std::function<void()> onProgress = {});
+  // Prepare::Before from levels built already (a rank's part, LodHierarchy::forPart): sets the
+  // TF on every level and calibrates at `base` when base.budgetMs > 0.
+  LodSession(const Volume& vol, std::shared_ptr<LodHierarchy> lod, const TransferFunction& tf, const Settings& base,
+             QualityFront front = {}, ControllerOptions opt = {});
   ~LodSession();
 
   LodRenderer& renderer() { return *renderer_; }
@@ -73,6 +78,7 @@ class LodSession {
   Frame frame(double nowMs, const Settings& s, bool moving, Image& image);
 
  private:
+  void prepareBefore(const TransferFunction& tf, const Settings& base, Clock::time_point t0);
   bool calibrateInBackground(const Settings& base, const Preparation& prep);
 
   Volume volume_;

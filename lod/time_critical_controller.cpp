@@ -415,6 +415,16 @@ FrameRequest TimeCriticalController::refinement(const Settings& base) {
   return r;
 }
 
+void TimeCriticalController::observe(const Candidate& c, const Settings& base, FrameStats& st) {
+  pending_.f = features(c, base, base.height);
+  pending_.valid = true;
+  pending_.predicted = model_.predict(pending_.f);
+  pending_.worldStep = c.step * levels_[static_cast<std::size_t>(c.level)].l0;
+  pending_.partial = false;
+  pending_.level = c.level;
+  report(st);
+}
+
 void TimeCriticalController::report(FrameStats& st) {
   if (!pending_.valid) return;
   pending_.valid = false;

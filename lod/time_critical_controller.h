@@ -69,6 +69,11 @@ class TimeCriticalController {
   // The stats of the frame plan() last asked for (FrameStats.predictedMs is filled in).
   void report(FrameStats& st);
 
+  // A frame of `c` at `base` rendered without plan() (the ranks' agreed plan,
+  // docs/parallel-ranks.md): its stats (samples, boundary cells, ms) refit the cost model and
+  // the sampling densities as report() does for a planned frame; st.predictedMs is filled in.
+  void observe(const Candidate& c, const Settings& base, FrameStats& st);
+
   const CostModel& costModel() const { return model_; }
   const QualityFront& front() const { return front_; }
   const std::vector<LevelInfo>& levels() const { return levels_; }

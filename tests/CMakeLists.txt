@@ -25,6 +25,7 @@ add_executable(tcvol_tests
   test_hostile_input.cpp
   test_hostile_readers.cpp
   test_lod_hierarchy.cpp
+  test_lod_part.cpp
   test_lod_renderer.cpp
   test_mip.cpp
   test_movie.cpp
@@ -102,8 +103,9 @@ if(TCVOL_MPI AND NOT TCVOL_SANITIZE)
                      -DWORK=${CMAKE_BINARY_DIR}/test-output/cli-ranks-${np} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_ranks.cmake)
     set_tests_properties(ranks.compositor.np${np} cli.ranks.np${np} PROPERTIES TIMEOUT 120 ENVIRONMENT "${TCVOL_MPI_ENV}")
   endforeach()
-  # Files read in parts (cli_ranks_parts.cmake) and the budget on ranks (cli_ranks_budget.cmake).
-  foreach(case parts:1 parts:3 budget:2 budget:3)
+  # Files read in parts (cli_ranks_parts.cmake), the budget on ranks (cli_ranks_budget.cmake) and
+  # levels of detail built from parts (cli_ranks_lod.cmake).
+  foreach(case parts:1 parts:3 budget:2 budget:3 lod:3)
     string(REPLACE ":" ";" case ${case})
     list(GET case 0 kind)
     list(GET case 1 np)
