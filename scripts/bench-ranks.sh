@@ -4,7 +4,8 @@
 # size, with the machine's load. usage: scripts/bench-ranks.sh [TCVOL] [VOLUME] [FRAMES]
 #   scripts/bench-ranks.sh --memory [TCVOL] [N]: peak RSS per rank on 1, 2 and 4 ranks against
 #   one process, for the N^3 phantom (default 1024) written as a raw file that each rank reads
-#   its part of (docs/parallel-ranks.md, "What each rank holds").
+#   its part of (docs/parallel-ranks.md, "What each rank holds"). Further arguments are added
+#   to every render (--budget 200: the levels of detail); RANKS="4" picks the rank counts.
 set -euo pipefail
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 work=$(mktemp -d)
@@ -12,15 +13,17 @@ trap 'rm -rf "$work"' EXIT
 if [ "${1:-}" = --memory ]; then
   TCVOL=${2:-build/app/tcvol}
   N=${3:-1024}
-  echo "# builtin:phantom:$N as $work/p.raw (u8), one 256x256 shaded frame, one thread a rank; $(nproc) cores; load: $(uptime | sed 's/.*load average: //')"
+  shift $(($# < 3 ? $# : 3))
+  extra=("$@")
+  echo "# builtin:phantom:$N as $work/p.raw (u8), one 256x256 shaded frame, one thread a rank${extra[*]:+, ${extra[*]}}; $(nproc) cores; load: $(uptime | sed 's/.*load average: //')"
   "$TCVOL" convert "builtin:phantom:$N" "$work/p.raw" >/dev/null
-  args=(render -v "$work/p.raw" --dims "${N}x${N}x${N}" --type u8 --size 256x256 --shading --threads 1 --stats "$work/s.json")
+  args=(render -v "$work/p.raw" --dims "${N}x${N}x${N}" --type u8 --size 256x256 --shading --threads 1 --stats "$work/s.json" "${extra[@]}")
   /usr/bin/time -f "%M %e" -o "$work/time" "$TCVOL" "${args[@]}" >/dev/null
   read -r kib wall <"$work/time"
   single=$((kib * 1024))
   printf "%-22s %16s %10s %10s\n" run peak_rss_MiB x_single wall_s
   printf "%-22s %16.1f %10.3f %10s\n" "1 process" "$(python3 -c "print($single / 1048576)")" 1 "$wall"
-  for n in 1 2 4; do
+  for n in ${RANKS:-1 2 4}; do
     /usr/bin/time -f "%M %e" -o "$work/time" mpirun --oversubscribe -np "$n" "$TCVOL" "${args[@]}" >/dev/null
     read -r kib wall <"$work/time"
     python3 - "$work/s.json" "$n" "$single" "$wall" <<'PY'

@@ -41,6 +41,38 @@ foreach(c ${cases})
     if(maxerr GREATER 0.012)
       message(SEND_ERROR "${name}: max error ${maxerr} on ${NP} ranks, above (1 - ert) 1.2 = 0.012")
     endif()
+    # The composite lies between the single-process image and the image without early
+    # termination (docs/parallel-ranks.md, "Accuracy"): it is off the single process by at
+    # most the single process's own early-termination error, and nearer the image without it.
+    execute_process(COMMAND ${TCVOL} render ${parts} ${common} --ert 1 --pfm ${WORK}/${name}.exact.pfm
+                    RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_QUIET)
+    if(NOT rc EQUAL 0)
+      message(FATAL_ERROR "${name}: single-process render without early termination failed (${rc}): ${err}")
+    endif()
+    set(rs_rmse "${rmse}")
+    set(rs_max "${maxerr}")
+    foreach(pair "exact|single" "ranks|exact" "single|exact")
+      string(REPLACE "|" ";" pair "${pair}")
+      list(GET pair 0 a)
+      list(GET pair 1 b)
+      execute_process(COMMAND ${TCVOL} compare ${WORK}/${name}.${a}.pfm ${WORK}/${name}.${b}.pfm
+                      OUTPUT_VARIABLE c RESULT_VARIABLE rc)
+      if(NOT rc EQUAL 0 OR NOT c MATCHES "rmse ([0-9.e+-]+) psnr ([0-9.]+|inf) dB max ([0-9.e+-]+)")
+        message(FATAL_ERROR "${name}: compare ${a} ${b} failed: ${c}")
+      endif()
+      set(${a}_${b}_rmse ${CMAKE_MATCH_1})
+      set(${a}_${b}_max ${CMAKE_MATCH_3})
+    endforeach()
+    message(STATUS "${name}: single process against no early termination: rmse ${exact_single_rmse} max ${exact_single_max}; "
+                   "ranks against it: rmse ${ranks_exact_rmse}")
+    # (Differences below 1e-6 are the blend's float rounding, as in the cases without early
+    # termination: C1 + (1 - A1) C2 instead of one running sum.)
+    if((rs_max GREATER 1e-6 AND rs_max GREATER exact_single_max) OR (rs_rmse GREATER 1e-6 AND rs_rmse GREATER exact_single_rmse)
+       OR (ranks_exact_rmse GREATER 1e-6 AND ranks_exact_rmse GREATER single_exact_rmse))
+      message(SEND_ERROR "${name} on ${NP} ranks: off the single process by rmse ${rs_rmse} max ${rs_max}, more than its "
+                         "early termination changes (rmse ${exact_single_rmse} max ${exact_single_max}), or further from "
+                         "the image without it (rmse ${ranks_exact_rmse} > ${single_exact_rmse})")
+    endif()
   endif()
   # The stats JSON says how many ranks, each rank's time and the compositing time.
   file(READ ${WORK}/${name}.json j)

@@ -1,7 +1,7 @@
 # Shared by the cli.ranks cases (cli_ranks.cmake, cli_ranks_parts.cmake): renders NAME with
 # ARGN on one process (WORK/NAME.single.pfm) and on NP ranks under MPIRUN
 # (WORK/NAME.ranks.pfm, stats WORK/NAME.json), compares them (tcvol compare) and sets, in the
-# caller's scope: psnr, maxerr, same (TRUE when the two images are equal bit for bit) and cmp
+# caller's scope: rmse, psnr, maxerr, same (TRUE when the two images are equal bit for bit) and cmp
 # (compare's line). A failed run or comparison stops the test.
 function(ranks_render_compare name)
   execute_process(COMMAND ${TCVOL} render ${ARGN} --pfm ${WORK}/${name}.single.pfm
@@ -17,11 +17,12 @@ function(ranks_render_compare name)
   endif()
   execute_process(COMMAND ${TCVOL} compare ${WORK}/${name}.ranks.pfm ${WORK}/${name}.single.pfm
                   RESULT_VARIABLE rc OUTPUT_VARIABLE cmp ERROR_VARIABLE err)
-  if(NOT rc EQUAL 0 OR NOT cmp MATCHES "psnr ([0-9.]+|inf) dB max ([0-9.e+-]+)")
+  if(NOT rc EQUAL 0 OR NOT cmp MATCHES "rmse ([0-9.e+-]+) psnr ([0-9.]+|inf) dB max ([0-9.e+-]+)")
     message(FATAL_ERROR "${name}: compare failed (${rc}): ${cmp} ${err}")
   endif()
-  set(psnr ${CMAKE_MATCH_1} PARENT_SCOPE)
-  set(maxerr ${CMAKE_MATCH_2} PARENT_SCOPE)
+  set(rmse ${CMAKE_MATCH_1} PARENT_SCOPE)
+  set(psnr ${CMAKE_MATCH_2} PARENT_SCOPE)
+  set(maxerr ${CMAKE_MATCH_3} PARENT_SCOPE)
   string(STRIP "${cmp}" cmp)
   set(cmp "${cmp}" PARENT_SCOPE)
   file(SHA256 ${WORK}/${name}.single.pfm a)
