@@ -288,6 +288,7 @@ int runRenderOnRanks(Ranks& R, const SceneOptions& opt, Settings s, int frames, 
     double planMs = 0;                  // the agreed plan's prediction (budget)
   };
   double lastCompositeMs = 0;
+  std::vector<double> overheads;
   std::vector<Frame> out;
   Image first, partial, img;
   double firstImageMs = 0;
@@ -308,12 +309,13 @@ int runRenderOnRanks(Ranks& R, const SceneOptions& opt, Settings s, int frames, 
     }
     double rankMs = 0;  // this rank's own render, before the collective check waits for the others
     R.step([&] {
+      const auto tr = Clock::now();
       if (!hasSamples || !renderer) partial = Image(fs.width, fs.height);  // nothing of the volume here: transparent
       else if (budget) fr.stats = session->renderer().render(planned, partial);
       else fr.stats = renderer->render(fs, partial);
       const Settings& used = budget ? planned.settings : fs;
       if (used.mode != RenderMode::Reference) markTerminated(partial, used.ert);  // the reference never stops early
-      rankMs = msSince(t0);
+      rankMs = msSince(tr);
       // The rank's cost model learns its own render of the agreed plan (the single process's
       // controller learns each frame it planned, report()): the next plan's predictions follow
       // the frames measured (docs/parallel-ranks.md, "The time budget on ranks").
@@ -331,10 +333,14 @@ int runRenderOnRanks(Ranks& R, const SceneOptions& opt, Settings s, int frames, 
     fr.rankMs = R.gather(rankMs);
     fr.samples = R.sum(static_cast<double>(fr.stats.samples));
     fr.stats.ms = R.max(msSince(t0));
-    // What the composited frame cost beyond the slowest rank's render: the compositing, the
-    // waits and the collectives; the next plan adds it to the slowest rank's prediction. (The
-    // slowest rank's compositing time alone would count the other ranks' waits for it twice.)
-    lastCompositeMs = std::max(0.0, fr.stats.ms - R.max(rankMs));
+    // What the composited frame cost beyond the slowest rank's render: the plan, the
+    // compositing, the waits and the collectives; the next plan adds the median of the last 5
+    // frames' to the slowest rank's prediction (one frame descheduled on busy cores does not
+    // move it; the slowest rank's compositing time alone would count the other ranks' waits
+    // for it twice). Every rank computes it from the same reduced numbers: one plan.
+    overheads.push_back(std::max(0.0, fr.stats.ms - R.max(rankMs)));
+    if (overheads.size() > 5) overheads.erase(overheads.begin());
+    lastCompositeMs = tcvol::median(overheads);
     if (f == 0) {
       first = img;
       firstImageMs = msSince(tStart);
