@@ -33,3 +33,25 @@ function(ranks_render_compare name)
     set(same FALSE PARENT_SCOPE)
   endif()
 endfunction()
+
+# A case "NAME|ARGS": sets name, args (the string) and parts (the argument list).
+macro(ranks_case c)
+  string(FIND "${c}" "|" bar)
+  string(SUBSTRING "${c}" 0 ${bar} name)
+  math(EXPR bar "${bar} + 1")
+  string(SUBSTRING "${c}" ${bar} -1 args)
+  separate_arguments(parts UNIX_COMMAND "${args}")
+endmacro()
+
+# The accuracy of docs/parallel-ranks.md "Accuracy" after ranks_render_compare: >= 60 dB
+# without early termination (--ert 1 in args), else no pixel off by more than (1 - ert) times
+# the largest shaded colour, 1.2 (diffuse <= 1 plus specular 0.2).
+macro(ranks_expect_accuracy)
+  if(args MATCHES "--ert 1")
+    if(NOT psnr STREQUAL "inf" AND psnr LESS 60)
+      message(SEND_ERROR "${name}: ${psnr} dB on ${NP} ranks, below 60 dB")
+    endif()
+  elseif(maxerr GREATER 0.012)
+    message(SEND_ERROR "${name}: max error ${maxerr} on ${NP} ranks, above (1 - ert) 1.2 = 0.012")
+  endif()
+endmacro()
