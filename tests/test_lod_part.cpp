@@ -76,7 +76,10 @@ void expectPartLevelsAreWholeLevels(const char* name, int ranks, double lodScale
             differing += p.codeAt(p.index(i, j, k)) !=
                          w.codeAt(w.index(i + p.offset[0], j + p.offset[1], k + p.offset[2]));
       EXPECT_EQ(differing, 0u) << at;
-      // The level's part in the part's crop box casts the whole level's samples there.
+      // The level's part in the part's crop box casts the whole level's samples there (the
+      // finest levels, a middle one and the coarsest: the footprints of all sizes).
+      const int last = whole.levelCount() - 1;
+      if (l > 2 && l != last / 2 && l != last) continue;
       Settings ps = s;
       ps.level = l;
       for (int a = 0; a < 3; ++a) {

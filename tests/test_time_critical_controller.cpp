@@ -494,3 +494,25 @@ TEST(TimeCriticalController, NoReadyLevelPlansNothing) {
   TimeCriticalController c(sim.levels);
   EXPECT_EQ(c.plan(0, baseSettings(33), true).kind, FrameKind::Idle);
 }
+
+// Frames planned elsewhere (the MPI ranks' agreed plan, docs/parallel-ranks.md): observe()
+// refits the cost model as report() does, so the predictions follow the frames measured.
+TEST(TimeCriticalController, ObservedFramesOfAnOuterPlanRefitTheModel) {
+  SimRenderer sim;
+  Settings s = baseSettings(20);
+  TimeCriticalController c = calibrated(sim, s);
+  ASSERT_GE(c.front().candidates.size(), 3u);
+  const Candidate cand = c.front().candidates[2];
+  sim.slow = 3;  // the frames now cost three times what the calibration saw
+  sim.noise = 0;
+  const double actual = sim.render(cand.apply(s)).ms;
+  const double before = c.predict(cand, s);
+  EXPECT_LT(before, 0.5 * actual);
+  for (int i = 0; i < 40; ++i) {
+    FrameStats st = sim.render(cand.apply(s));
+    c.observe(cand, s, st);
+    EXPECT_GT(st.predictedMs, 0);
+  }
+  EXPECT_EQ(c.costModel().observations(), 40);
+  EXPECT_NEAR(c.predict(cand, s), actual, 0.15 * actual) << "predicted " << before << " ms before the frames";
+}
