@@ -110,22 +110,22 @@ TEST(LodPart, CoarseScaleAndAnotherVolume) {
 }
 
 TEST(LodPart, SourceCoversTheFilterFootprint) {
-  // 256 voxels a side split in two along z at cell 128: level 0's own box is 126 .. 255
-  // (2 voxels of overlap); the coarsest level's low-pass reaches much further down.
-  const LevelDims dims{256, 256, 256};
-  const LodPartCells upper{{0, 0, 128}, {255, 255, 255}};
+  // 96 voxels a side split in two along z at cell 48: level 0's own box is 46 .. 95 (2
+  // voxels of overlap); the coarser levels' low-pass reaches much further down.
+  const LevelDims dims{96, 96, 96};
+  const LodPartCells upper{{0, 0, 48}, {95, 95, 95}};
   const LodPartBox own = lodPartVoxels(dims, dims, upper);
-  EXPECT_EQ(own.lo[2], 126);
-  EXPECT_EQ(own.hi[2], 256);
+  EXPECT_EQ(own.lo[2], 46);
+  EXPECT_EQ(own.hi[2], 96);
   LodOptions opt;
   const LodPartBox src = lodPartSource(dims, opt, upper);
-  EXPECT_LT(src.lo[2], 126 - 20);
+  EXPECT_LT(src.lo[2], 46 - 20);
   EXPECT_EQ(src.lo[2] % 2, 0);
-  EXPECT_EQ(src.hi[2], 256);
+  EXPECT_EQ(src.hi[2], 96);
   EXPECT_EQ(src.lo[0], 0);
-  EXPECT_EQ(src.hi[0], 256);
-  // A part missing one voxel of that footprint is refused, not filtered wrong.
-  auto g = std::make_shared<Grid>(Grid::zeros(256, 256, 256 - src.lo[2] - 2, {1, 1, 1}, VoxelCode::U8));
+  EXPECT_EQ(src.hi[0], 96);
+  // A part missing two voxels of that footprint is refused, not filtered wrong.
+  auto g = std::make_shared<Grid>(Grid::zeros(96, 96, 96 - src.lo[2] - 2, {1, 1, 1}, VoxelCode::U8));
   g->summarise();
   g->offset = {0, 0, src.lo[2] + 2};
   g->whole = dims;
