@@ -2,24 +2,11 @@
 
 #include <cmath>
 #include <algorithm>
-#include <cstring>
 #include <string>
 
 #include "renderer/error.h"
 
 namespace tcvol {
-
-std::uint64_t tfKeyOf(const TransferFunction& tf) {
-  // FNV-1a over the control points' bytes.
-  std::uint64_t h = 1469598103934665603ull;
-  for (const TfPoint& p : tf.points()) {
-    const double x[5] = {p.v, p.r, p.g, p.b, p.a};
-    unsigned char bytes[sizeof x];
-    std::memcpy(bytes, x, sizeof x);
-    for (unsigned char c : bytes) h = (h ^ c) * 1099511628211ull;
-  }
-  return h;
-}
 
 void PreintegrationTable::build(const TransferFunction& tf, double ratio, int n) {
   constexpr int M = TfTable::kBins;
@@ -47,7 +34,7 @@ void PreintegrationTable::build(const TransferFunction& tf, double ratio, int n)
   }
   size = n;
   stepRatio = ratio;
-  tfKey = tfKeyOf(tf);
+  tfPoints = tf.points();
   rgba.assign(static_cast<std::size_t>(n + 1) * (n + 1) * 4, 0.f);
   for (int i = 0; i <= n; ++i) {
     for (int j = 0; j <= n; ++j) {
@@ -77,7 +64,7 @@ void PreintegrationTable::build(const TransferFunction& tf, double ratio, int n)
 }
 
 bool PreintegrationTable::ensure(const TransferFunction& tf, double ratio, int n) {
-  if (size == n && stepRatio == ratio && tfKey == tfKeyOf(tf) && !rgba.empty()) return false;
+  if (size == n && stepRatio == ratio && tfPoints == tf.points() && !rgba.empty()) return false;
   build(tf, ratio, n);
   return true;
 }

@@ -12,7 +12,6 @@
 // is neglected: exact on the diagonal and as d -> 0). For sf == sb this is the ordinary
 // post-classified, opacity-corrected sample: alpha = 1 - (1 - a)^r, colour alpha c. A segment
 // that meets a value of opacity 1 is opaque, with the colour of the first such value it meets.
-#include <cstdint>
 #include <vector>
 
 #include "renderer/transfer_function.h"
@@ -24,7 +23,7 @@ struct PreintegrationTable {
 
   int size = 0;            // N; 0: not built
   double stepRatio = 0;    // r = d / L0 it was built for
-  std::uint64_t tfKey = 0; // the TF it was built from (tfKeyOf)
+  std::vector<TfPoint> tfPoints;  // the control points of the TF it was built from
   // (N + 1)^2 entries of {alpha r, alpha g, alpha b, alpha}, row sf, column sb:
   // entry (i, j) at ((i * (N + 1)) + j) * 4.
   std::vector<float> rgba;
@@ -35,8 +34,5 @@ struct PreintegrationTable {
   const float* entry(int i, int j) const { return rgba.data() + (static_cast<std::size_t>(i) * (size + 1) + j) * 4; }
   std::size_t bytes() const { return rgba.capacity() * sizeof(float); }
 };
-
-// A key of a TF's control points (equal points, equal key).
-std::uint64_t tfKeyOf(const TransferFunction& tf);
 
 }  // namespace tcvol

@@ -10,6 +10,7 @@ namespace tcvol {
 
 struct TfPoint {
   double v, r, g, b, a;
+  bool operator==(const TfPoint&) const = default;  // exact: two TFs with equal points are equal
 };
 
 class TransferFunction {

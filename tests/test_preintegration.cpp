@@ -87,7 +87,7 @@ TEST(Preintegration, RebuiltWhenTheTfOrTheStepChanges) {
   EXPECT_TRUE(p.ensure(a, 0.5));  // the step
   EXPECT_LT(p.entry(64, 192)[3], before);
   EXPECT_TRUE(p.ensure(b, 0.5));  // the TF
-  EXPECT_NE(tfKeyOf(a), tfKeyOf(b));
+  EXPECT_EQ(p.tfPoints, b.points());
   EXPECT_TRUE(p.ensure(b, 0.5, 128));  // the size
   EXPECT_EQ(p.size, 128);
   EXPECT_FALSE(p.ensure(b, 0.5, 128));

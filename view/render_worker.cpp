@@ -55,13 +55,6 @@ bool sameRequest(const RenderJob& a, const RenderJob& b) {
 
 namespace {
 
-bool samePoints(const TransferFunction& a, const TransferFunction& b) {
-  const auto &p = a.points(), &q = b.points();
-  return std::equal(p.begin(), p.end(), q.begin(), q.end(), [](const TfPoint& x, const TfPoint& y) {
-    return x.v == y.v && x.r == y.r && x.g == y.g && x.b == y.b && x.a == y.a;
-  });
-}
-
 }  // namespace
 
 std::vector<Settings> eyeViews(const Settings& s) {
@@ -207,7 +200,7 @@ void RenderWorker::renderStill(const StillRequest& r) {
   std::string msg;
   try {
     if (!session_) throw Error("no volume to render");
-    if (r.tf && !samePoints(*r.tf, tf_)) {  // the TF the UI shows, not yet sent
+    if (r.tf && r.tf->points() != tf_.points()) {  // the TF the UI shows, not yet sent
       classifyMs_ += session_->setTransferFunction(*r.tf);
       tf_ = *r.tf;
       lastImage_.reset();  // the shown image is of the old TF: render anew for the next job
@@ -343,7 +336,7 @@ bool RenderWorker::prepare(const RenderJob& job, const Settings& s) {
   }
   if (session_ && job.tf && job.tfVersion > tfVersion_) {
     tfVersion_ = job.tfVersion;
-    if (!samePoints(*job.tf, tf_)) {  // the UI echoes a new volume's preset back: nothing to redo
+    if (job.tf->points() != tf_.points()) {  // the UI echoes a new volume's preset back: nothing to redo
       classifyMs_ += session_->setTransferFunction(*job.tf);
       tf_ = *job.tf;
       changed = true;
