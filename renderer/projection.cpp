@@ -1,12 +1,15 @@
 #include "renderer/projection.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 
 #include <glm/mat3x3.hpp>
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
+
+#include <omp.h>
 
 #include "renderer/parallel_guard.h"
 
@@ -122,6 +125,18 @@ void projectRange(const BoundaryCells& cells, std::size_t first, std::size_t las
 
 }  // namespace
 
+namespace {
+
+// The partial buffers of one calling thread, kept from frame to frame (docs/architecture.md,
+// "Memory that stays flat"). `clean` means every entry holds the empty value: the merge
+// leaves them so, and only a resize or a failed frame makes them be reset again.
+struct PartialDepth {
+  std::vector<DepthBuffers> buffers;
+  bool clean = false;
+};
+
+}  // namespace
+
 void projectBoundaryCells(const BoundaryCells& cells, const ProjectionTemplate& tpl, DepthBuffers& depth, int threads) {
   const int W = depth.width, H = depth.height;
   const std::size_t nRuns = cells.runs.size();
@@ -129,48 +144,83 @@ void projectBoundaryCells(const BoundaryCells& cells, const ProjectionTemplate& 
     projectRange(cells, 0, nRuns, tpl, depth.zn.data(), depth.zf.data(), W, H);
     return;
   }
-  // Object partition: contiguous run ranges holding equal numbers of cells.
-  std::vector<std::size_t> bounds(threads + 1, nRuns);
+  // Object partition in chunks: contiguous run ranges of about equal cell counts, several per
+  // thread, taken in order by whichever thread is free. Equal cell counts are not equal work
+  // (the runs' lengths, the footprints clipped at the image border, the cache), so fixed
+  // halves left one thread waiting for a third of the other's time; with chunks the wait is
+  // one chunk at most. Each thread writes into its own buffers: thread 0 into `depth`.
+  const int chunks = threads * kProjectionChunksPerThread;
+  std::vector<std::size_t> bounds(static_cast<std::size_t>(chunks) + 1, nRuns);
   bounds[0] = 0;
   {
     std::uint64_t acc = 0;
     int part = 1;
-    for (std::size_t r = 0; r < nRuns && part < threads; ++r) {
+    for (std::size_t r = 0; r < nRuns && part < chunks; ++r) {
       acc += static_cast<std::uint64_t>(cells.runs[r].count);
-      if (acc * threads >= cells.cellCount * part) bounds[part++] = r + 1;
+      while (part < chunks && acc * chunks >= cells.cellCount * part) bounds[part++] = r + 1;
     }
   }
-  // The partial buffers are kept per calling thread from frame to frame: allocated anew each
-  // frame at changing image sizes they fragment the heap (docs/architecture.md, "Memory that
-  // stays flat").
   // (A reference, so that the region's threads all use the calling thread's buffers.)
-  thread_local std::vector<DepthBuffers> kept;
-  std::vector<DepthBuffers>& partial = kept;
-  if (partial.size() != static_cast<std::size_t>(threads - 1)) partial.resize(static_cast<std::size_t>(threads - 1));
+  thread_local PartialDepth kept;
+  PartialDepth& partial = kept;
+  if (partial.buffers.size() != static_cast<std::size_t>(threads - 1)) {
+    partial.buffers.resize(static_cast<std::size_t>(threads - 1));
+    partial.clean = false;
+  }
+  for (const auto& pb : partial.buffers)
+    if (pb.width != W || pb.height != H) partial.clean = false;
+  const bool resetFirst = !partial.clean;
+  partial.clean = false;  // until the merge below has emptied them again
+  std::atomic<int> next{0};
+  int team = threads;
   ParallelGuard guard("projection");  // a failed allocation of a partial buffer: an Error after the region
-#pragma omp parallel for num_threads(threads) schedule(static, 1)
-  for (int part = 0; part < threads; ++part)
+#pragma omp parallel num_threads(threads)
+  {
+    const int t = omp_get_thread_num();
+    if (t == 0) team = omp_get_num_threads();
+    // A team smaller than asked for leaves some buffers untouched (and empty); every chunk
+    // is still taken by some thread.
     guard.run([&] {
       float *zn = depth.zn.data(), *zf = depth.zf.data();
-      if (part > 0) {
-        partial[part - 1].reset(W, H);
-        zn = partial[part - 1].zn.data();
-        zf = partial[part - 1].zf.data();
+      if (t > 0) {
+        DepthBuffers& pb = partial.buffers[static_cast<std::size_t>(t - 1)];
+        if (resetFirst) pb.reset(W, H);
+        zn = pb.zn.data();
+        zf = pb.zf.data();
       }
-      projectRange(cells, bounds[part], bounds[part + 1], tpl, zn, zf, W, H);
+      for (int c = next.fetch_add(1, std::memory_order_relaxed); c < chunks; c = next.fetch_add(1, std::memory_order_relaxed))
+        projectRange(cells, bounds[c], bounds[c + 1], tpl, zn, zf, W, H);
     });
+  }
   guard.rethrow();
-  // Merge once, by min / max, in bands of pixels.
+  if (resetFirst)  // the buffers of threads the team did not have are reset here
+    for (std::size_t k = static_cast<std::size_t>(std::max(0, team - 1)); k < partial.buffers.size(); ++k)
+      partial.buffers[k].reset(W, H);
+  // Merge once, by min / max, in bands of pixels; each partial entry is emptied as it is read,
+  // so the next frame of this size needs no reset.
   const std::int64_t total = static_cast<std::int64_t>(W) * H;
+  constexpr std::int64_t kBand = 4096;
+  const std::int64_t bands = (total + kBand - 1) / kBand;
+  const float inf = std::numeric_limits<float>::infinity();
   ParallelGuard merge("projection.merge");
 #pragma omp parallel for num_threads(threads) schedule(static)
-  for (std::int64_t i = 0; i < total; ++i) merge.run([&] {
-    for (auto& pb : partial) {
-      depth.zn[i] = std::min(depth.zn[i], pb.zn[i]);
-      depth.zf[i] = std::max(depth.zf[i], pb.zf[i]);
+  for (std::int64_t b = 0; b < bands; ++b) merge.run([&] {
+    const std::int64_t i0 = b * kBand, i1 = std::min(total, i0 + kBand);
+    float* zn = depth.zn.data();
+    float* zf = depth.zf.data();
+    for (auto& pb : partial.buffers) {
+      float* pn = pb.zn.data();
+      float* pf = pb.zf.data();
+      for (std::int64_t i = i0; i < i1; ++i) {
+        zn[i] = std::min(zn[i], pn[i]);
+        zf[i] = std::max(zf[i], pf[i]);
+        pn[i] = inf;
+        pf[i] = -inf;
+      }
     }
   });
   merge.rethrow();
+  partial.clean = true;
 }
 
 }  // namespace tcvol

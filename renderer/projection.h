@@ -37,14 +37,17 @@ struct DepthBuffers {
   }
 };
 
-// Projects every boundary cell. `threads` > 1 partitions the cells into contiguous subsets of
-// equal count, each into its own partial buffers, merged once by min / max (order-free, so
-// the result is identical for any thread count).
 // About how many pixels one cell's footprint covers (its template's size, an upper bound).
 // At a high zoom on a small volume this exceeds the image: projecting the cells would then
 // cost more than casting every pixel, and grows with the zoom instead of the image.
 double cellFootprintPixels(const Camera& cam, const glm::dvec3& spacing);
 
+// Projects every boundary cell into `depth` (accumulating: min into Zn, max into Zf).
+// `threads` > 1 cuts the cells into contiguous chunks of about equal count,
+// kProjectionChunksPerThread per thread, taken dynamically; each thread projects into its own
+// buffers, merged once by min / max (order-free, so the result is identical for any thread
+// count and any order the chunks are taken in).
+inline constexpr int kProjectionChunksPerThread = 16;
 void projectBoundaryCells(const BoundaryCells& cells, const ProjectionTemplate& tpl, DepthBuffers& depth, int threads);
 
 }  // namespace tcvol

@@ -1,6 +1,8 @@
 // Conservativeness of the projection template: every ray that crosses a non-empty cell gets
 // a [Zn, Zf] interval covering the crossing, at every view and sub-pixel phase.
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
 #include <memory>
 #include <random>
 
@@ -138,3 +140,46 @@ INSTANTIATE_TEST_SUITE_P(Conservative, ThinFeatures,
                          ::testing::Values(Feature::Voxel, Feature::Sheet, Feature::DiagonalLine));
 
 }  // namespace
+
+// The parallel projection (chunks taken dynamically, one buffer per thread, the partial buffers
+// kept from call to call and emptied by the merge) gives the serial projection's buffers bit
+// for bit: at several thread counts, across size changes, and after a call that failed
+// halfway (its partial buffers left dirty).
+TEST(Projection, ParallelChunksEqualTheSerialProjection) {
+  test::BuiltinScene sc = test::builtinScene("efield");
+  FastRenderer fr(sc.grid);
+  fr.setTransferFunction(sc.tf);
+  const BoundaryCells& cells = fr.boundaryCells();
+  ASSERT_GT(cells.runs.size(), 64u * 16u);  // enough runs for every thread count's chunks
+  auto depthOf = [&](const CameraParams& p, int w, int h, int threads) {
+    const Camera cam = Camera::make(p, sc.grid->halfExtent(), w, h);
+    DepthBuffers d;
+    d.reset(w, h);
+    projectBoundaryCells(cells, ProjectionTemplate::build(cam, *sc.grid), d, threads);
+    return d;
+  };
+  auto same = [](const DepthBuffers& a, const DepthBuffers& b) {
+    return a.width == b.width && a.height == b.height && a.zn.size() == b.zn.size() &&
+           std::memcmp(a.zn.data(), b.zn.data(), a.zn.size() * sizeof(float)) == 0 &&
+           std::memcmp(a.zf.data(), b.zf.data(), a.zf.size() * sizeof(float)) == 0;
+  };
+  const CameraParams views[] = {{30, 20, 0, 1.1, 0, 0}, {200, -35, 10, 0.8, 0.3, -0.2}};
+  const int sizes[][2] = {{96, 80}, {61, 45}, {96, 80}};
+  for (const CameraParams& v : views)
+    for (int threads : {2, 3, 7})
+      for (const auto& sz : sizes) {
+        const DepthBuffers serial = depthOf(v, sz[0], sz[1], 1);
+        bool viable = false;
+        for (std::size_t i = 0; i < serial.zn.size(); ++i) viable = viable || serial.zn[i] <= serial.zf[i];
+        ASSERT_TRUE(viable);
+        EXPECT_TRUE(same(serial, depthOf(v, sz[0], sz[1], threads))) << threads << " threads, " << sz[0] << "x" << sz[1];
+      }
+  // A failed call (an allocation failing in the region) leaves the kept buffers dirty; the
+  // next call must not merge what they hold.
+  for (const char* region : {"projection", "projection.merge"}) {
+    ::setenv("TCVOL_INJECT_BAD_ALLOC", region, 1);
+    EXPECT_THROW(depthOf(views[0], 96, 80, 3), std::bad_alloc) << region;
+    ::unsetenv("TCVOL_INJECT_BAD_ALLOC");
+    EXPECT_TRUE(same(depthOf(views[1], 96, 80, 1), depthOf(views[1], 96, 80, 3))) << "after a failure in " << region;
+  }
+}
