@@ -82,6 +82,7 @@ nlohmann::json frameJson(const FrameStats& f) {
           {"classify_ms", f.classifyMs},
           {"projection_ms", f.projectionMs},
           {"traversal_ms", f.traversalMs},
+          {"traversal_busy_ms", f.traversalBusyMs},
           {"predicted_ms", f.predictedMs},
           {"samples", f.samples},
           {"samples_needed", f.samplesNeeded},

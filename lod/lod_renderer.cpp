@@ -212,6 +212,7 @@ FrameStats LodRenderer::renderPiece(const LodFrame& f, const Camera& full, Piece
     FrameStats t = r.traverse(s, rows, depth, small_);
     std::copy(small_.rgba.begin(), small_.rgba.end(), out.rgba.begin() + static_cast<std::ptrdiff_t>(y0) * s.width * 4);
     st.traversalMs = t.traversalMs;
+    st.traversalBusyMs = t.traversalBusyMs;
     st.samples = t.samples;
     st.castPixels = t.castPixels;
     st.viablePixels = t.viablePixels;

@@ -144,6 +144,7 @@ FrameStats FastRenderer::traverse(const Settings& s, const Camera& cam, const De
   auto tt = Clock::now();
   TraversalCounts c = traverseImage(p, depth, out, threads);
   st.traversalMs = msSince(tt);
+  st.traversalBusyMs = c.busyMs;
   st.samples = c.samples;
   st.samplesNeeded = c.samplesNeeded;
   st.castPixels = c.castPixels;

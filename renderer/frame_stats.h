@@ -10,6 +10,8 @@ struct FrameStats {
                             // changed (0 when they are prepared in the background: lod/preparation.h)
   double projectionMs = 0;  // boundary cells -> Zn / Zf
   double traversalMs = 0;   // ray casting of viable pixels
+  double traversalBusyMs = 0;  // summed over the traversal's threads: time spent casting rows;
+                               // threads x traversalMs minus this is the time they waited
   double predictedMs = 0;   // what the controller expected (0 without one)
   std::uint64_t samples = 0;        // samples taken: values interpolated
   std::uint64_t samplesNeeded = 0;  // lattice samples in non-empty cells before termination
@@ -27,6 +29,7 @@ struct FrameStats {
     classifyMs += f.classifyMs;
     projectionMs += f.projectionMs;
     traversalMs += f.traversalMs;
+    traversalBusyMs += f.traversalBusyMs;
     predictedMs += f.predictedMs;
     samples += f.samples;
     samplesNeeded += f.samplesNeeded;
@@ -45,6 +48,7 @@ struct FrameStats {
     s.classifyMs /= n;
     s.projectionMs /= n;
     s.traversalMs /= n;
+    s.traversalBusyMs /= n;
     s.predictedMs /= n;
     s.samples /= u;
     s.samplesNeeded /= u;

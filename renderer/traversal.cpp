@@ -7,6 +7,7 @@
 #include <memory>
 #include <vector>
 
+#include "renderer/clock.h"
 #include "renderer/parallel_guard.h"
 #include "renderer/ray_packet.h"
 
@@ -643,16 +644,20 @@ std::vector<int> balancedBlocks(const std::vector<int>& rows, const DepthBuffers
 
 // Runs body(row) for every row in `rows` on `threads` threads with the chosen schedule.
 template <class Body>
-Counts forRows(const std::vector<int>& rows, const DepthBuffers* depth, int W, int threads, Schedule sched, Body body) {
+// busyMs: the time spent inside body, summed over the threads.
+Counts forRows(const std::vector<int>& rows, const DepthBuffers* depth, int W, int threads, Schedule sched, double& busyMs, Body body) {
   std::uint64_t samples = 0, needed = 0, cast = 0, viable = 0, packed = 0;
+  double busy = 0;
   const int nRows = static_cast<int>(rows.size());
   if (sched == Schedule::Balanced && threads > 1) {
     std::vector<int> bounds = balancedBlocks(rows, depth, W, threads);
     ParallelGuard guard("traversal.balanced");  // renderer/parallel_guard.h
-#pragma omp parallel for num_threads(threads) schedule(static, 1) reduction(+ : samples, needed, cast, viable, packed)
+#pragma omp parallel for num_threads(threads) schedule(static, 1) reduction(+ : samples, needed, cast, viable, packed, busy)
     for (int b = 0; b < threads; ++b) guard.run([&] {
       Counts c;
+      const auto t0 = Clock::now();
       for (int r = bounds[b]; r < bounds[b + 1]; ++r) body(rows[r], c);
+      busy += msSince(t0);
       samples += c.samples;
       needed += c.needed;
       cast += c.cast;
@@ -662,10 +667,12 @@ Counts forRows(const std::vector<int>& rows, const DepthBuffers* depth, int W, i
     guard.rethrow();
   } else {
     ParallelGuard guard("traversal.rows");
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 1) reduction(+ : samples, needed, cast, viable, packed)
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1) reduction(+ : samples, needed, cast, viable, packed, busy)
     for (int r = 0; r < nRows; ++r) guard.run([&] {
       Counts c;
+      const auto t0 = Clock::now();
       body(rows[r], c);
+      busy += msSince(t0);
       samples += c.samples;
       needed += c.needed;
       cast += c.cast;
@@ -680,6 +687,7 @@ Counts forRows(const std::vector<int>& rows, const DepthBuffers* depth, int W, i
   out.cast = cast;
   out.viable = viable;
   out.packed = packed;
+  busyMs = busy;
   return out;
 }
 
@@ -782,7 +790,8 @@ TraversalCounts traverseImage(const TraversalParams& p, const DepthBuffers* dept
   // Lane indices are 32-bit: grids of fewer than 2^31 voxels.
   const bool packets = (avx2 || p.packets == Packets::Portable) && step == 1 && F.lat.optimal &&
                        F.composite == Composite::Over && !F.clip && g.voxelCount() < (std::size_t(1) << 31);
-  Counts c1 = forRows(rows1, depth, W, threads, p.schedule, [&](int y, Counts& c) {
+  double busy1 = 0, busy2 = 0;
+  Counts c1 = forRows(rows1, depth, W, threads, p.schedule, busy1, [&](int y, Counts& c) {
     if (packets) {
       for (int x0 = 0; x0 < W; x0 += kPacketLanes) castPacketPixels(F, p, depth, x0, std::min(kPacketLanes, W - x0), y, avx2, out, c);
       return;
@@ -794,7 +803,7 @@ TraversalCounts traverseImage(const TraversalParams& p, const DepthBuffers* dept
   Counts c2;
   if (step > 1) {
     // Pass 2: every other pixel of a full region, decided by its region's corners only.
-    c2 = forRows(rows2, depth, W, threads, p.schedule, [&](int y, Counts& c) {
+    c2 = forRows(rows2, depth, W, threads, p.schedule, busy2, [&](int y, Counts& c) {
       if (y > lastY) return;
       const int ry = (y / step) * step, ly = y - ry;
       for (int x = 0; x < W; ++x) {
@@ -845,6 +854,7 @@ TraversalCounts traverseImage(const TraversalParams& p, const DepthBuffers* dept
   total.castPixels = c1.cast + c2.cast;
   total.viablePixels = c1.viable + c2.viable;
   total.packetRays = c1.packed + c2.packed;
+  total.busyMs = busy1 + busy2;
   return total;
 }
 

@@ -71,6 +71,7 @@ struct TraversalCounts {
   std::uint64_t castPixels = 0;    // rays cast
   std::uint64_t viablePixels = 0;  // pixels with a non-empty [Zn, Zf] (all pixels in the box: brute)
   std::uint64_t packetRays = 0;    // of castPixels, those cast by the packet path
+  double busyMs = 0;               // summed over the threads: time inside rows (the rest waited)
 };
 
 // Casts every pixel (depth == nullptr: brute force over the whole box) or only the viable

@@ -164,6 +164,27 @@ TEST(Parallel, BitwiseIdenticalForAnyThreadCountAndSchedule) {
     }
 }
 
+// The traversal's busy time (inside rows, summed over its threads) is what the schedule kept
+// the threads working: never more than threads x the traversal's wall time, and the frame's
+// rows take some of it.
+TEST(Parallel, BusyTimeIsWithinTheThreadsWallTime) {
+  Fixture fx("efield");
+  Settings s;
+  s.width = 96;
+  s.height = 80;
+  s.shading = true;
+  for (Schedule sched : {Schedule::Balanced, Schedule::Dynamic})
+    for (int t : {1, 2, 3}) {
+      s.threads = t;
+      s.schedule = sched;
+      FrameStats st;
+      fx.render(s, &st);
+      ASSERT_GT(st.castPixels, 0u);
+      EXPECT_GT(st.traversalBusyMs, 0.0) << t << " threads";
+      EXPECT_LE(st.traversalBusyMs, t * st.traversalMs * (1 + 1e-9)) << t << " threads, " << scheduleName(sched);
+    }
+}
+
 }  // namespace
 
 // Skipping by empty distance jumps over many samples at once in large gaps: two small blobs
