@@ -589,24 +589,40 @@ void castPixel(const Frame& F, const TraversalParams& p, const DepthBuffers* dep
   writePixel(acc, p.background, out);
 }
 
-// Pixels x0 .. x0 + count - 1 of row y (count <= kPacketLanes) as one ray packet: each lane's
-// ray and pixel as castPixel's.
-void castPacketPixels(const Frame& F, const TraversalParams& p, const DepthBuffers* depth, int x0, int count, int y,
-                      bool avx2, Image& out, Counts& cnt) {
+// Row y in ray packets: the row's rays that take a sample, in pixel order, kPacketLanes at a
+// time (the lanes need not be adjacent pixels: every ray of the frame shares the lattice, and
+// a ray's result does not depend on its lane or its packet's other rays); the pixels without
+// one get the background as castPixel gives it. Packing only the live rays keeps the lanes of
+// a packet full at the silhouette and across holes, where 8 adjacent pixels would leave some
+// lanes idle for the whole packet.
+void castPacketRow(const Frame& F, const TraversalParams& p, const DepthBuffers* depth, int y, bool avx2, Image& out,
+                   Counts& cnt) {
+  const int W = p.camera.width;
   PacketRays rays;
-  bool any = false;
-  for (int l = 0; l < count; ++l) {
-    const PixelRay ray = pixelRay(F, p, depth, x0 + l, y, cnt);
-    if (!ray.go) continue;
-    rays.live[l] = true;
-    rays.o[l] = ray.o;
-    rays.tLo[l] = ray.tLo;
-    rays.tHi[l] = ray.tHi;
+  int xs[kPacketLanes];
+  int count = 0;
+  const bool u16 = p.grid->code == VoxelCode::U16;
+  auto flush = [&] {
+    castOptimalPacket(F, p.shading, u16, avx2, rays, cnt);
+    for (int l = 0; l < count; ++l) writePixel(rays.acc[l], p.background, out.pixel(xs[l], y));
+    rays = PacketRays{};
+    count = 0;
+  };
+  for (int x = 0; x < W; ++x) {
+    const PixelRay ray = pixelRay(F, p, depth, x, y, cnt);
+    if (!ray.go) {
+      writePixel(Accum{}, p.background, out.pixel(x, y));
+      continue;
+    }
+    rays.live[count] = true;
+    rays.o[count] = ray.o;
+    rays.tLo[count] = ray.tLo;
+    rays.tHi[count] = ray.tHi;
+    xs[count++] = x;
     ++cnt.packed;
-    any = true;
+    if (count == kPacketLanes) flush();
   }
-  if (any) castOptimalPacket(F, p.shading, p.grid->code == VoxelCode::U16, avx2, rays, cnt);
-  for (int l = 0; l < count; ++l) writePixel(rays.acc[l], p.background, out.pixel(x0 + l, y));
+  if (count) flush();
 }
 
 bool viableAt(const DepthBuffers* depth, int x, int y) {
@@ -793,7 +809,7 @@ TraversalCounts traverseImage(const TraversalParams& p, const DepthBuffers* dept
   double busy1 = 0, busy2 = 0;
   Counts c1 = forRows(rows1, depth, W, threads, p.schedule, busy1, [&](int y, Counts& c) {
     if (packets) {
-      for (int x0 = 0; x0 < W; x0 += kPacketLanes) castPacketPixels(F, p, depth, x0, std::min(kPacketLanes, W - x0), y, avx2, out, c);
+      castPacketRow(F, p, depth, y, avx2, out, c);
       return;
     }
     const bool fullRow = step == 1 || y > lastY;
