@@ -25,7 +25,8 @@ add_library(tcvol_renderer STATIC
   preintegration.cpp
   transfer_function.cpp
   traversal.cpp
-  volume.cpp)
+  volume.cpp
+  work_stealing.cpp)
 tcvol_layer_headers(tcvol_renderer renderer)
 # File by file: the sample kernels' code (and so the benchmarks) must not depend on which
 # files a unity batch happens to put together.

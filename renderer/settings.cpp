@@ -40,12 +40,20 @@ StereoMode parseStereoMode(const char* name) {
   throw Error(std::string("unknown stereo mode '") + name + "' (expected off, anaglyph or side-by-side)");
 }
 
-const char* scheduleName(Schedule s) { return s == Schedule::Balanced ? "balanced" : "dynamic"; }
+const char* scheduleName(Schedule s) {
+  switch (s) {
+    case Schedule::Balanced: return "balanced";
+    case Schedule::Dynamic: return "dynamic";
+    case Schedule::Stealing: return "stealing";
+  }
+  return "?";
+}
 
 Schedule parseSchedule(const char* name) {
   if (!std::strcmp(name, "balanced")) return Schedule::Balanced;
   if (!std::strcmp(name, "dynamic")) return Schedule::Dynamic;
-  throw Error(std::string("unknown schedule '") + name + "' (expected balanced or dynamic)");
+  if (!std::strcmp(name, "stealing")) return Schedule::Stealing;
+  throw Error(std::string("unknown schedule '") + name + "' (expected balanced, dynamic or stealing)");
 }
 
 const char* compositeName(Composite c) {

@@ -9,8 +9,9 @@ namespace tcvol {
 enum class RenderMode { Fast, Brute, Reference };
 enum class StereoMode { Off, Anaglyph, SideBySide };
 // How traversal rows are shared among threads: contiguous blocks of equal predicted work
-// (the scheme of Wan et al.) or OpenMP's dynamic schedule of single rows.
-enum class Schedule { Balanced, Dynamic };
+// (the scheme of Wan et al.), OpenMP's dynamic schedule of single rows, or contiguous blocks
+// of equal row counts with work stealing (renderer/work_stealing.h).
+enum class Schedule { Balanced, Dynamic, Stealing };
 // How the samples of a ray make its pixel (docs/rendering-model.md section 5): front-to-back
 // compositing, or the maximum / minimum intensity projection.
 enum class Composite { Over, Mip, MinIp };
@@ -20,7 +21,7 @@ RenderMode parseRenderMode(const char* name);  // "fast" | "brute" | "reference"
 const char* stereoModeName(StereoMode m);
 StereoMode parseStereoMode(const char* name);  // "off" | "anaglyph" | "side-by-side"
 const char* scheduleName(Schedule s);
-Schedule parseSchedule(const char* name);  // "balanced" | "dynamic"
+Schedule parseSchedule(const char* name);  // "balanced" | "dynamic" | "stealing"
 const char* compositeName(Composite c);
 Composite parseComposite(const char* name);  // "over" | "mip" | "minip"
 
@@ -53,7 +54,7 @@ struct Settings {
   double colorThreshold = 0.03;
   bool emptySkip = true;
   bool simd = true;
-  Schedule schedule = Schedule::Dynamic;
+  Schedule schedule = Schedule::Stealing;
 
   // Level of detail and the time-critical controller.
   int level = 0;          // fixed level when budgetMs == 0

@@ -7,9 +7,12 @@
 #include <memory>
 #include <vector>
 
+#include <omp.h>
+
 #include "renderer/clock.h"
 #include "renderer/parallel_guard.h"
 #include "renderer/ray_packet.h"
+#include "renderer/work_stealing.h"
 
 namespace tcvol {
 
@@ -680,6 +683,25 @@ Counts forRows(const std::vector<int>& rows, const DepthBuffers* depth, int W, i
       viable += c.viable;
       packed += c.packed;
     });
+    guard.rethrow();
+  } else if (sched == Schedule::Stealing && threads > 1) {
+    StealingRanges ranges(equalRanges(nRows, threads));
+    ParallelGuard guard("traversal.stealing");
+#pragma omp parallel num_threads(threads) reduction(+ : samples, needed, cast, viable, packed, busy)
+    {
+      const int t = omp_get_thread_num();
+      guard.run([&] {
+        Counts c;
+        const auto t0 = Clock::now();
+        for (int r; ranges.next(t, r);) body(rows[r], c);
+        busy += msSince(t0);
+        samples += c.samples;
+        needed += c.needed;
+        cast += c.cast;
+        viable += c.viable;
+        packed += c.packed;
+      });
+    }
     guard.rethrow();
   } else {
     ParallelGuard guard("traversal.rows");

@@ -56,7 +56,7 @@ struct TraversalParams {
   float densityThreshold = 0;
   int imageRegion = 1;  // adaptive image sampling: region side I (1 = off)
   float colorThreshold = 0;
-  Schedule schedule = Schedule::Dynamic;
+  Schedule schedule = Schedule::Stealing;
   float background[3] = {0, 0, 0};
   // Samples outside it are dropped (renderer/clip_region.h); the lattice stays the whole box's.
   ClipRegion clip;

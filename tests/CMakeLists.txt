@@ -70,7 +70,8 @@ add_executable(tcvol_tests
   test_viewer_preparation.cpp
   test_viewer_screenshots.cpp
   test_volpack_renderer.cpp
-  test_volume.cpp)
+  test_volume.cpp
+  test_work_stealing.cpp)
 target_link_libraries(tcvol_tests PRIVATE tcvol_view tcvol_bench tcvol_parallel GTest::gtest_main ZLIB::ZLIB)
 target_include_directories(tcvol_tests PRIVATE ${CMAKE_SOURCE_DIR})
 target_compile_definitions(tcvol_tests PRIVATE

@@ -156,7 +156,7 @@ TEST(Parallel, BitwiseIdenticalForAnyThreadCountAndSchedule) {
   s.colorThreshold = 0.03;
   s.threads = 1;
   Image base = fx.render(s);
-  for (Schedule sched : {Schedule::Balanced, Schedule::Dynamic})
+  for (Schedule sched : {Schedule::Balanced, Schedule::Dynamic, Schedule::Stealing})
     for (int t : {1, 2, 7}) {
       s.threads = t;
       s.schedule = sched;
@@ -173,7 +173,7 @@ TEST(Parallel, BusyTimeIsWithinTheThreadsWallTime) {
   s.width = 96;
   s.height = 80;
   s.shading = true;
-  for (Schedule sched : {Schedule::Balanced, Schedule::Dynamic})
+  for (Schedule sched : {Schedule::Balanced, Schedule::Dynamic, Schedule::Stealing})
     for (int t : {1, 2, 3}) {
       s.threads = t;
       s.schedule = sched;

@@ -99,6 +99,7 @@ TEST(ParallelGuard, EveryRegionsFailureIsOneLineAndExitOne) {
   } cases[] = {
       {"traversal.balanced", efield + " --schedule balanced"},
       {"traversal.rows", efield + " --schedule dynamic"},
+      {"traversal.stealing", efield + " --schedule stealing"},
       {"projection", efield},
       {"projection.merge", efield},
       {"grid.bricks", efield},

@@ -55,8 +55,9 @@ void addSettingsOptions(CLI::App& app, Settings& s, std::string& sizeText, std::
   app.add_option("--color-threshold", s.colorThreshold, "adaptive image sampling colour threshold")->check(CLI::Range(0.0, 1.0));
   app.add_option("--empty-skip", s.emptySkip, "skip samples in empty cells inside [Zn, Zf], true|false");
   app.add_option("--simd", s.simd, "vector-extension interpolation of value and gradient, true|false");
-  app.add_option("--schedule", s.schedule, "traversal schedule: balanced|dynamic")
-      ->transform(CLI::CheckedTransformer(std::map<std::string, Schedule>{{"balanced", Schedule::Balanced}, {"dynamic", Schedule::Dynamic}}));
+  app.add_option("--schedule", s.schedule, "traversal schedule: balanced|dynamic|stealing")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, Schedule>{
+          {"balanced", Schedule::Balanced}, {"dynamic", Schedule::Dynamic}, {"stealing", Schedule::Stealing}}));
   app.add_option("--composite", s.composite, "over (compositing) | mip | minip (maximum / minimum intensity projection)")
       ->transform(CLI::CheckedTransformer(
           std::map<std::string, Composite>{{"over", Composite::Over}, {"mip", Composite::Mip}, {"minip", Composite::MinIp}}));
