@@ -144,22 +144,14 @@ void projectBoundaryCells(const BoundaryCells& cells, const ProjectionTemplate& 
     projectRange(cells, 0, nRuns, tpl, depth.zn.data(), depth.zf.data(), W, H);
     return;
   }
-  // Object partition in chunks: contiguous run ranges of about equal cell counts, several per
-  // thread, taken in order by whichever thread is free. Equal cell counts are not equal work
-  // (the runs' lengths, the footprints clipped at the image border, the cache), so fixed
-  // halves left one thread waiting for a third of the other's time; with chunks the wait is
-  // one chunk at most. Each thread writes into its own buffers: thread 0 into `depth`.
+  // Object partition in chunks: contiguous run ranges of equal run count, several per thread,
+  // taken in order by whichever thread is free. Fixed halves of equal cell count left one
+  // thread waiting for about a third of the other's time (the runs' lengths, the footprints
+  // clipped at the image border, the cache: equal counts are not equal work); with chunks the
+  // wait is one chunk at most, and cutting them by runs needs no serial pass over the runs.
+  // Each thread writes into its own buffers: thread 0 into `depth`.
   const int chunks = threads * kProjectionChunksPerThread;
-  std::vector<std::size_t> bounds(static_cast<std::size_t>(chunks) + 1, nRuns);
-  bounds[0] = 0;
-  {
-    std::uint64_t acc = 0;
-    int part = 1;
-    for (std::size_t r = 0; r < nRuns && part < chunks; ++r) {
-      acc += static_cast<std::uint64_t>(cells.runs[r].count);
-      while (part < chunks && acc * chunks >= cells.cellCount * part) bounds[part++] = r + 1;
-    }
-  }
+  auto chunkBegin = [&](int c) { return nRuns * static_cast<std::size_t>(c) / static_cast<std::size_t>(chunks); };
   // (A reference, so that the region's threads all use the calling thread's buffers.)
   thread_local PartialDepth kept;
   PartialDepth& partial = kept;
@@ -189,7 +181,7 @@ void projectBoundaryCells(const BoundaryCells& cells, const ProjectionTemplate& 
         zf = pb.zf.data();
       }
       for (int c = next.fetch_add(1, std::memory_order_relaxed); c < chunks; c = next.fetch_add(1, std::memory_order_relaxed))
-        projectRange(cells, bounds[c], bounds[c + 1], tpl, zn, zf, W, H);
+        projectRange(cells, chunkBegin(c), chunkBegin(c + 1), tpl, zn, zf, W, H);
     });
   }
   guard.rethrow();

@@ -43,7 +43,7 @@ struct DepthBuffers {
 double cellFootprintPixels(const Camera& cam, const glm::dvec3& spacing);
 
 // Projects every boundary cell into `depth` (accumulating: min into Zn, max into Zf).
-// `threads` > 1 cuts the cells into contiguous chunks of about equal count,
+// `threads` > 1 cuts the runs of cells into contiguous chunks of equal run count,
 // kProjectionChunksPerThread per thread, taken dynamically; each thread projects into its own
 // buffers, merged once by min / max (order-free, so the result is identical for any thread
 // count and any order the chunks are taken in).
