@@ -1,10 +1,12 @@
 // tcvol bench: speed against error over an orbit, for the acceleration ladder, threshold
-// sweeps, thread scaling and (with --peers) VolPack and VTK. The work is in bench/.
+// sweeps, thread scaling and (with --peers) VolPack and VTK, and the defaults and peers again
+// under an untuned TF (--untuned-tf). The work is in bench/.
 #include <cstdio>
 #include <sstream>
 
 #include "app/commands.h"
 #include "bench/bench_runner.h"
+#include "renderer/transfer_function.h"
 
 namespace tcvol {
 namespace {
@@ -23,7 +25,7 @@ std::vector<std::string> splitList(const std::string& text) {
 Command addBenchCommand(CLI::App& app) {
   struct State {
     bool quick = false, peers = false, noSweeps = false, noThreads = false;
-    std::string datasets, sizes, shading = "both", out, cache, volpack, python;
+    std::string datasets, sizes, shading = "both", out, cache, volpack, python, untunedTf = bench::kUntunedTf;
     int views = 0, refViews = 0, threads = 0, refThreads = 0, warmup = -1, repeat = 0;
     double elevation = 20;
     CLI::Option* elevationOpt = nullptr;
@@ -43,6 +45,9 @@ Command addBenchCommand(CLI::App& app) {
   b->add_option("--repeat", st->repeat, "renders per view, the fastest counts (default 1; 3 on a busy machine)")->check(CLI::Range(1, 100));
   b->add_flag("--no-sweeps", st->noSweeps, "skip the threshold sweeps");
   b->add_flag("--no-thread-scaling", st->noThreads, "skip the 1- and 2-thread runs");
+  b->add_option("--untuned-tf", st->untunedTf,
+                "TF file or preset of the untuned leg: the defaults and the peers again under it, beside each preset "
+                "(default grey-ramp; none: skip)");
   b->add_flag("--peers", st->peers, "also run VolPack (tcvol-peer-volpack, 256x256, 1 thread) and VTK (bench/vtk_peer.py, 512x512, 2 threads)");
   b->add_option("--out", st->out, "results folder (default <source>/bench/results)");
   b->add_option("--cache", st->cache, "reference cache folder (default <build>/bench-cache)");
@@ -56,6 +61,15 @@ Command addBenchCommand(CLI::App& app) {
             }
             for (auto& d : c.datasets)
               if (d.tf.empty()) d.tf = defaultTransferFunction(d.spec);
+            if (st->untunedTf == "none") c.untunedTf.clear();
+            else {
+              try {
+                TransferFunction::fromSpec(st->untunedTf);  // refused before anything is rendered
+              } catch (const std::exception& e) {
+                throw Error(std::string("--untuned-tf: ") + e.what());
+              }
+              c.untunedTf = st->untunedTf;
+            }
             if (!st->sizes.empty()) {
               c.sizes.clear();
               for (auto& s : splitList(st->sizes)) {

@@ -23,6 +23,12 @@ DatasetSpec resolveDataset(const std::string& s) {
   return {name.empty() ? "volume" : name, s, ""};
 }
 
+std::string tfLabel(const std::string& tfSpec) {
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(tfSpec, ec)) return std::filesystem::path(tfSpec).stem().string();
+  return tfSpec;
+}
+
 std::vector<NamedConfig> ladderConfigs() {
   std::vector<NamedConfig> out;
   const Settings defaults;

@@ -14,6 +14,11 @@ struct DatasetSpec {
   std::string tf;    // TF spec; empty: grey-ramp (`tcvol bench` fills in the dataset's preset)
 };
 
+// The untuned TF's default: a linear ramp of colour and opacity, what a user gets before tuning.
+inline const char* const kUntunedTf = "grey-ramp";
+// A TF spec as tables show it: a file's stem, else the spec (a preset name).
+std::string tfLabel(const std::string& tfSpec);
+
 // efield, marschner-lobb (built in), brainsmall (VolPack's example), ch2, ch2better (MRIcron).
 std::vector<DatasetSpec> standardDatasets();
 // A short name from the table above, or any volume spec (its name is the file stem).
@@ -52,6 +57,10 @@ struct BenchConfig {
   double elevation = 20;
   bool flat = true, shaded = true;   // shading off / on
   bool sweeps = true, threadScaling = true, peers = false;
+  // The untuned-TF leg: beside each dataset's preset, its "defaults" rows (and, with peers, the
+  // peer rows) again under this TF; the ladder, sweeps and thread scaling stay on the preset.
+  // Empty: no untuned leg. Skipped for a dataset whose preset has the same control points.
+  std::string untunedTf = kUntunedTf;
   bool quick = false;
   int threads = 2;                   // the bench's thread count (the machine's 2 cores)
   int refThreads = 2;                // threads of the reference renderer

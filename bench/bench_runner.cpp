@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cstdlib>
 #include <cmath>
 #include <cstdio>
@@ -50,12 +51,14 @@ std::string machineName() {
 
 struct Dataset {
   DatasetSpec spec;
-  std::string tfSpec;
+  std::string tfSpec;    // the TF classified now: the preset, then (its leg) the untuned TF
+  std::string tfLabel;   // tfLabel(tfSpec)
+  bool untuned = false;  // the untuned-TF leg
   Volume vol;
   TransferFunction tf;
   std::shared_ptr<const Grid> grid;
   std::unique_ptr<FastFrames> fast;
-  std::unique_ptr<ReferenceFrames> ref;  // built on the first cache miss
+  std::unique_ptr<ReferenceFrames> ref;  // built on the first cache miss, with the TF of the leg
   std::uint64_t hash = 0;
   SampleFloor floor[2];  // unshaded, shaded (bench/sample_floor.h)
 };
@@ -87,6 +90,27 @@ struct ErrorAccum {
   }
 };
 
+// One configuration's orbit, view by view: the view's time (the fastest of its renders), the
+// samples taken, and on the reference views the error and the samples needed.
+struct OrbitAccum {
+  std::vector<double> ms;
+  double samples = 0;
+  std::uint64_t takenOnRef = 0, neededOnRef = 0;
+  double projectionOnRef = std::numeric_limits<double>::infinity();  // the fastest view's: load only adds time
+  ErrorAccum err;
+  void add(int view, double bestMs, const FrameStats& st, const Image& img, const ErrorViews& ev) {
+    ms.push_back(bestMs);
+    samples += static_cast<double>(st.samples);
+    auto it = ev.ref.find(view);
+    if (it != ev.ref.end()) {
+      err.add(img, it->second);
+      takenOnRef += st.samples;
+      neededOnRef += ev.needed.at(view);
+      projectionOnRef = std::min(projectionOnRef, st.projectionMs);
+    }
+  }
+};
+
 class Runner {
  public:
   explicit Runner(const BenchConfig& c) : c_(c), cache_(c.cacheDir) {
@@ -113,6 +137,9 @@ class Runner {
     res_.refMisses = cache_.misses();
     markParetoFronts(res_.rows);
     res_.wallSeconds = msSince(t0) / 1000;
+    if (!c_.untunedTf.empty())
+      std::printf("untuned-TF leg (%s): %.1f s of the run's %.1f s, %.1f s of it reference renders\n", tfLabel(c_.untunedTf).c_str(),
+                  res_.untunedSeconds, res_.wallSeconds, res_.untunedReferenceSeconds);
     res_.environment = "load average (1 min) " + loadStart + " at the start, " + loadAverage() + " at the end; OMP_WAIT_POLICY=" +
                        (wait ? wait : "unset");
     return std::move(res_);
@@ -141,6 +168,7 @@ class Runner {
       return;
     }
     d.tfSpec = spec.tf.empty() ? "grey-ramp" : spec.tf;  // `tcvol bench` fills in each dataset's preset
+    d.tfLabel = tfLabel(d.tfSpec);
     d.tf = TransferFunction::fromSpec(d.tfSpec);
     d.grid = std::make_shared<Grid>(normalisedGrid(d.vol));
     d.fast = std::make_unique<FastFrames>(d.grid, d.vol.halfExtent());
@@ -174,20 +202,111 @@ class Runner {
         }
         for (auto& cfg : configs) addRow(runConfig(d, cfg, orbit, ev, size, size, shading, c_.threads));
         addRow(runConfig(d, defaultConfig(), orbit, ev, size, size, shading, c_.threads));
-        if (c_.threadScaling) {
-          NamedConfig all = defaultConfig();
-          all.group = "threads";
-          Row r1 = runConfig(d, all, orbit, ev, size, size, shading, 1);
-          Row r2 = runConfig(d, all, orbit, ev, size, size, shading, 2);
-          ThreadRow t{spec.name, all.name, size, size, shading, r1.medianMs, r2.medianMs, 0, r1.psnr, r2.psnr};
-          t.efficiency = r2.medianMs > 0 ? r1.medianMs / (2 * r2.medianMs) : 0;
-          addRow(r1);
-          addRow(r2);
-          res_.threadRows.push_back(t);
-          std::printf("  thread scaling: 1t %.2f ms, 2t %.2f ms, efficiency %.2f\n", t.ms1, t.ms2, t.efficiency);
-        }
+        if (c_.threadScaling) runThreadScaling(d, orbit, ev, size, shading);
       }
     if (c_.peers) runPeers(d, orbit);
+    if (!c_.untunedTf.empty()) runUntunedLeg(d, orbit);
+  }
+
+  // The same dataset under the untuned TF: the defaults at every size and shading and, with
+  // --peers, the peers; no ladder, sweeps or thread scaling (their cost). Skipped, with a note,
+  // when the preset has the untuned TF's control points.
+  void runUntunedLeg(Dataset& d, const std::vector<CameraParams>& orbit) {
+    const TransferFunction untuned = TransferFunction::fromSpec(c_.untunedTf);
+    if (untuned.points() == d.tf.points()) {
+      note(d.spec.name + ": its preset TF " + d.tfLabel + " is the untuned TF " + tfLabel(c_.untunedTf) +
+           "; no separate untuned leg");
+      return;
+    }
+    auto t0 = Clock::now();
+    const double refBefore = referenceSeconds_;
+    d.tfSpec = c_.untunedTf;
+    d.tfLabel = tfLabel(d.tfSpec);
+    d.untuned = true;
+    d.tf = untuned;
+    d.ref.reset();  // the reference renderer holds the preset
+    const double classifyMs = d.fast->renderer().setTransferFunction(d.tf);
+    std::printf("== %s, untuned TF %s (classified in %.1f ms): defaults%s\n", d.spec.name.c_str(), d.tfLabel.c_str(), classifyMs,
+                c_.peers ? " and peers" : "");
+    std::fflush(stdout);
+    for (int size : c_.sizes)
+      for (bool shading : shadings()) {
+        ErrorViews ev = errorViews(d, orbit, size, size, shading);
+        addRow(runConfig(d, defaultConfig(), orbit, ev, size, size, shading, c_.threads));
+      }
+    if (c_.peers) runPeers(d, orbit);
+    const double s = msSince(t0) / 1000, refs = referenceSeconds_ - refBefore;
+    res_.untunedSeconds += s;
+    res_.untunedReferenceSeconds += refs;
+    std::printf("  untuned leg of %s: %.1f s (%.1f s of it reference renders)\n", d.spec.name.c_str(), s, refs);
+  }
+
+  Settings settingsFor(const NamedConfig& cfg, int W, int H, bool shading, int threads) const {
+    Settings s = cfg.settings;
+    s.width = W;
+    s.height = H;
+    s.shading = shading;
+    s.threads = threads;
+    s.level = 0;
+    s.budgetMs = 0;
+    return s;
+  }
+
+  // Thread scaling of the defaults: 1 and 2 threads interleaved on every view (1t, 2t, 1t, 2t,
+  // ... `repeat` times each; odd views start with 2t, so neither count always runs second on a
+  // view's warm caches), each view's time at each count the fastest of its renders. The slow
+  // drift of a shared machine's speed then hits both counts alike, which one orbit at 1 thread
+  // and then one at 2 threads does not.
+  void runThreadScaling(Dataset& d, const std::vector<CameraParams>& orbit, const ErrorViews& ev, int size, bool shading) {
+    NamedConfig all = defaultConfig();
+    all.group = "threads";
+    ran_[all.group + "/" + all.name] = all;
+    Settings s[2] = {settingsFor(all, size, size, shading, 1), settingsFor(all, size, size, shading, 2)};
+    Image img[2];
+    for (int w = 0; w < c_.warmup; ++w)
+      for (int k = 0; k < 2; ++k) {
+        s[k].camera = orbit[0];
+        d.fast->render(s[k], img[k]);
+      }
+    OrbitAccum acc[2];
+    std::vector<double> viewEff;
+    for (std::size_t i = 0; i < orbit.size(); ++i) {
+      double best[2] = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+      FrameStats st[2];
+      for (int rep = 0; rep < std::max(1, c_.repeat); ++rep)
+        for (int j = 0; j < 2; ++j) {
+          const int k = (i % 2 == 0) ? j : 1 - j;
+          s[k].camera = orbit[i];
+          auto t0 = Clock::now();
+          st[k] = d.fast->render(s[k], img[k]);
+          best[k] = std::min(best[k], msSince(t0));
+        }
+      for (int k = 0; k < 2; ++k) acc[k].add(static_cast<int>(i), best[k], st[k], img[k], ev);
+      if (best[1] > 0) viewEff.push_back(best[0] / (2 * best[1]));
+    }
+    const Row r1 = makeRow(d, all, size, size, shading, 1, acc[0]);
+    const Row r2 = makeRow(d, all, size, size, shading, 2, acc[1]);
+    addRow(r1);
+    addRow(r2);
+    ThreadRow t;
+    t.dataset = d.spec.name;
+    t.config = all.name;
+    t.width = t.height = size;
+    t.shading = shading;
+    t.ms1 = r1.medianMs;
+    t.ms2 = r2.medianMs;
+    t.efficiency = r2.medianMs > 0 ? r1.medianMs / (2 * r2.medianMs) : 0;
+    if (!viewEff.empty()) {
+      t.viewEffMin = *std::min_element(viewEff.begin(), viewEff.end());
+      t.viewEffMax = *std::max_element(viewEff.begin(), viewEff.end());
+      t.viewEffMedian = median(viewEff);
+    }
+    t.psnr1 = r1.psnr;
+    t.psnr2 = r2.psnr;
+    t.tf = d.tfLabel;
+    res_.threadRows.push_back(t);
+    std::printf("  thread scaling (interleaved per view): 1t %.2f ms, 2t %.2f ms, efficiency %.2f (views %.2f..%.2f, median %.2f)\n",
+                t.ms1, t.ms2, t.efficiency, t.viewEffMin, t.viewEffMax, t.viewEffMedian);
   }
 
   ReferenceKey keyFor(const Dataset& d, const CameraParams& view, int W, int H, bool shading) const {
@@ -219,8 +338,10 @@ class Runner {
         Image img;
         auto t0 = Clock::now();
         d.ref->render(s, img);
-        std::printf("  reference %s %dx%d %s az %g: %.1f s\n", d.spec.name.c_str(), W, H, shading ? "shaded" : "unshaded",
-                    orbit[i].azimuth, msSince(t0) / 1000);
+        const double sec = msSince(t0) / 1000;
+        referenceSeconds_ += sec;
+        std::printf("  reference %s %dx%d %s TF %s az %g: %.1f s\n", d.spec.name.c_str(), W, H, shading ? "shaded" : "unshaded",
+                    d.tfLabel.c_str(), orbit[i].azimuth, sec);
         std::fflush(stdout);
         return img;
       });
@@ -233,34 +354,13 @@ class Runner {
   Row runConfig(Dataset& d, const NamedConfig& cfg, const std::vector<CameraParams>& orbit, const ErrorViews& ev, int W, int H,
                 bool shading, int threads) {
     ran_[cfg.group + "/" + cfg.name] = cfg;
-    Settings s = cfg.settings;
-    s.width = W;
-    s.height = H;
-    s.shading = shading;
-    s.threads = threads;
-    s.level = 0;
-    s.budgetMs = 0;
-    Row r;
-    r.dataset = d.spec.name;
-    r.width = W;
-    r.height = H;
-    r.shading = shading;
-    r.group = cfg.group;
-    r.config = cfg.name;
-    r.param = cfg.param;
-    r.value = cfg.value;
-    r.threads = threads;
-    r.views = static_cast<int>(orbit.size());
+    Settings s = settingsFor(cfg, W, H, shading, threads);
     Image img;
     for (int w = 0; w < c_.warmup; ++w) {
       s.camera = orbit[0];
       d.fast->render(s, img);
     }
-    std::vector<double> ms;
-    double samples = 0;
-    std::uint64_t takenOnRef = 0, neededOnRef = 0;
-    double projectionOnRef = std::numeric_limits<double>::infinity();  // the fastest view's: load only adds time
-    ErrorAccum err;
+    OrbitAccum acc;
     for (std::size_t i = 0; i < orbit.size(); ++i) {
       s.camera = orbit[i];
       // Each view's time is the fastest of `repeat` renders: preemption on a shared machine
@@ -272,41 +372,53 @@ class Runner {
         st = d.fast->render(s, img);
         best = std::min(best, msSince(t0));
       }
-      ms.push_back(best);
-      samples += static_cast<double>(st.samples);
-      auto it = ev.ref.find(static_cast<int>(i));
-      if (it != ev.ref.end()) {
-        err.add(img, it->second);
-        takenOnRef += st.samples;
-        neededOnRef += ev.needed.at(static_cast<int>(i));
-        projectionOnRef = std::min(projectionOnRef, st.projectionMs);
-      }
+      acc.add(static_cast<int>(i), best, st, img, ev);
     }
-    r.medianMs = median(ms);
-    r.p90Ms = quantile(ms, 0.9);
+    return makeRow(d, cfg, W, H, shading, threads, acc);
+  }
+
+  Row makeRow(const Dataset& d, const NamedConfig& cfg, int W, int H, bool shading, int threads, const OrbitAccum& a) const {
+    Row r;
+    r.dataset = d.spec.name;
+    r.width = W;
+    r.height = H;
+    r.shading = shading;
+    r.group = cfg.group;
+    r.config = cfg.name;
+    r.param = cfg.param;
+    r.value = cfg.value;
+    r.threads = threads;
+    r.tf = d.tfLabel;
+    r.untunedTf = d.untuned;
+    r.views = static_cast<int>(a.ms.size());
+    r.medianMs = median(a.ms);
+    r.p90Ms = quantile(a.ms, 0.9);
     double sum = 0;
-    for (double m : ms) sum += m;
-    r.meanMs = sum / ms.size();
+    for (double m : a.ms) sum += m;
+    r.meanMs = a.ms.empty() ? 0 : sum / a.ms.size();
+    const ErrorAccum& err = a.err;
     r.errorViews = err.views;
     r.psnr = err.psnr();
     r.rmse = err.rmse();
     r.maxAbs = err.maxAbs;
     r.worstPsnr = err.worst;
-    r.samplesPerPixel = samples / (static_cast<double>(W) * H * orbit.size());
-    r.takenPerNeeded = neededOnRef ? static_cast<double>(takenOnRef) / neededOnRef : 0;
+    r.samplesPerPixel = a.ms.empty() ? 0 : a.samples / (static_cast<double>(W) * H * a.ms.size());
+    r.takenPerNeeded = a.neededOnRef ? static_cast<double>(a.takenOnRef) / a.neededOnRef : 0;
     if (err.views > 0) {
       // The frame's floor on the reference views: their mean needed samples at the SIMD cost,
-      // plus the least projection time among them.
-      r.floorMs = frameFloorMs(static_cast<double>(neededOnRef) / err.views, d.floor[shading ? 1 : 0].simdNs, threads,
-                               projectionOnRef);
+      // plus the least projection time among them. The floor's per-sample cost is measured
+      // with the preset's table and serves both legs: every timed sample does the same work.
+      r.floorMs = frameFloorMs(static_cast<double>(a.neededOnRef) / err.views, d.floor[shading ? 1 : 0].simdNs, threads,
+                               a.projectionOnRef);
       r.floorMultiple = r.floorMs > 0 ? r.medianMs / r.floorMs : 0;
     }
     return r;
   }
 
   void addRow(const Row& r) {
+    const std::string config = r.untunedTf ? r.config + " [TF " + r.tf + "]" : r.config;
     std::printf("  %-14s %4dx%-4d %-8s %-26s %dt %8.2f ms (p90 %7.2f)  PSNR %7.2f dB  max %.3f  spp %6.2f  taken/needed %6.2f  floor %6.2f ms (x%.1f)\n",
-                r.dataset.c_str(), r.width, r.height, r.shading ? "shaded" : "unshaded", r.config.c_str(), r.threads, r.medianMs,
+                r.dataset.c_str(), r.width, r.height, r.shading ? "shaded" : "unshaded", config.c_str(), r.threads, r.medianMs,
                 r.p90Ms, tablePsnr(r.psnr), r.maxAbs, r.samplesPerPixel, r.takenPerNeeded, r.floorMs, r.floorMultiple);
     std::fflush(stdout);
     res_.rows.push_back(r);
@@ -317,7 +429,8 @@ class Runner {
   Row oursFor(Dataset& d, const std::vector<CameraParams>& orbit, const ErrorViews& ev, int size, bool shading, int threads) {
     const NamedConfig def = defaultConfig();
     for (auto& r : res_.rows)
-      if (r.dataset == d.spec.name && r.width == size && r.shading == shading && r.config == def.name && r.threads == threads)
+      if (r.dataset == d.spec.name && r.tf == d.tfLabel && r.width == size && r.shading == shading && r.config == def.name &&
+          r.threads == threads)
         return r;
     return runConfig(d, def, orbit, ev, size, size, shading, threads);
   }
@@ -347,8 +460,11 @@ class Runner {
     p.oursMedianMs = ours.medianMs;
     p.oursPsnr = ours.psnr;
     p.timeRatio = po.medianMs > 0 ? ours.medianMs / po.medianMs : 0;
-    std::printf("  peer %-8s %s %dx%d %s %dt: %.2f ms, PSNR %.2f dB | ours %.2f ms, %.2f dB | ratio %.2f\n", peer.c_str(),
-                p.dataset.c_str(), size, size, shading ? "shaded" : "unshaded", p.threads, p.peerMedianMs, tablePsnr(p.peerPsnr),
+    p.tf = d.tfLabel;
+    p.untunedTf = d.untuned;
+    std::printf("  peer %-8s %s %dx%d %s %dt TF %s%s: %.2f ms, PSNR %.2f dB | ours %.2f ms, %.2f dB | ratio %.2f\n", peer.c_str(),
+                p.dataset.c_str(), size, size, shading ? "shaded" : "unshaded", p.threads, p.tf.c_str(),
+                p.untunedTf ? " (untuned)" : "", p.peerMedianMs, tablePsnr(p.peerPsnr),
                 p.oursMedianMs, tablePsnr(p.oursPsnr), p.timeRatio);
     std::fflush(stdout);
     res_.peerRows.push_back(p);
@@ -363,7 +479,7 @@ class Runner {
     const double need = std::max(vsDefaults.peerPsnr, floorDb);
     const Row* best = nullptr;
     for (auto& r : res_.rows)
-      if (r.dataset == d.spec.name && r.width == size && r.shading == shading && r.psnr >= need &&
+      if (r.dataset == d.spec.name && r.tf == d.tfLabel && r.width == size && r.shading == shading && r.psnr >= need &&
           (!best || r.medianMs < best->medianMs))
         best = &r;
     if (!best) {
@@ -384,6 +500,14 @@ class Runner {
     addPeerRow(peer, d, po, ev, ours, size, shading);
   }
 
+  // A peer's work folder: <dataset>-<size>-<flat|shaded>, with "-tf-<label>" on the untuned leg.
+  static std::string peerDirName(const Dataset& d, int size, bool shading) {
+    std::string tf;
+    if (d.untuned)
+      for (char ch : "-tf-" + d.tfLabel) tf += std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' || ch == '_' ? ch : '_';
+    return d.spec.name + tf + "-" + std::to_string(size) + (shading ? "-shaded" : "-flat");
+  }
+
   void runPeers(Dataset& d, const std::vector<CameraParams>& orbit) {
     const Settings def = defaultConfig().settings;
     const std::string work = (fs::path(c_.cacheDir) / "peers").string();
@@ -396,14 +520,15 @@ class Runner {
       const int size = c_.peerVolpackSize;
       for (bool shading : shadings()) {
         ErrorViews ev = errorViews(d, orbit, size, size, shading);
-        const std::string dir = (fs::path(work) / ("volpack-" + d.spec.name + "-" + std::to_string(size) + (shading ? "-shaded" : "-flat"))).string();
+        const std::string dir = (fs::path(work) / ("volpack-" + peerDirName(d, size, shading))).string();
         PeerOutput po = runVolpackPeer(vp, d.spec.spec, d.tfSpec, size, size, c_.elevation, c_.views, ev.idx, shading, def.ert, dir);
         if (!po.ran) {
           note("VolPack on " + d.spec.name + ": " + po.note);
           continue;
         }
         const PeerRow p = addPeerRow("volpack", d, po, ev, oursFor(d, orbit, ev, size, shading, 1), size, shading);
-        addMatchedPeerRow("volpack", d, po, ev, orbit, p, size, shading, 40.0);  // the target: no slower at >= 40 dB
+        // The target: no slower at >= 40 dB. The untuned leg has only the defaults to offer.
+        if (!d.untuned) addMatchedPeerRow("volpack", d, po, ev, orbit, p, size, shading, 40.0);
       }
     }
     // VTK: two threads, 512^2.
@@ -416,14 +541,14 @@ class Runner {
     const int size = c_.peerVtkSize;
     for (bool shading : shadings()) {
       ErrorViews ev = errorViews(d, orbit, size, size, shading);
-      const std::string dir = (fs::path(work) / ("vtk-" + d.spec.name + "-" + std::to_string(size) + (shading ? "-shaded" : "-flat"))).string();
+      const std::string dir = (fs::path(work) / ("vtk-" + peerDirName(d, size, shading))).string();
       PeerOutput po = runVtkPeer(py, *d.grid, d.tf, size, size, orbit, ev.idx, shading, def.effectiveStep(), c_.peerVtkThreads, dir);
       if (!po.ran) {
         note("VTK on " + d.spec.name + ": " + po.note);
         continue;
       }
       const PeerRow p = addPeerRow("vtk", d, po, ev, oursFor(d, orbit, ev, size, shading, c_.peerVtkThreads), size, shading);
-      addMatchedPeerRow("vtk", d, po, ev, orbit, p, size, shading, 0.0);  // the target: at a PSNR no worse than VTK's
+      if (!d.untuned) addMatchedPeerRow("vtk", d, po, ev, orbit, p, size, shading, 0.0);  // the target: at a PSNR no worse than VTK's
     }
   }
 
@@ -432,6 +557,7 @@ class Runner {
   std::map<std::string, NamedConfig> ran_;  // "group/name" -> the configuration, of every row
   ReferenceCache cache_;
   bool volpackNoted_ = false, vtkNoted_ = false;
+  double referenceSeconds_ = 0;  // reference renders (cache misses) so far
 };
 
 }  // namespace

@@ -26,15 +26,21 @@ struct Row {
   bool front = false;          // on the Pareto front of its (dataset, size, shading)
   double floorMs = 0;          // the frame's floor (bench/sample_floor.h) on the error views
   double floorMultiple = 0;    // medianMs / floorMs
+  std::string tf;              // tfLabel() of the TF it was rendered with
+  bool untunedTf = false;      // the untuned-TF leg (BenchConfig::untunedTf), not the dataset's preset
 };
 
 struct ThreadRow {
   std::string dataset, config;
   int width = 0, height = 0;
   bool shading = false;
-  double ms1 = 0, ms2 = 0;   // median ms at 1 and 2 threads
+  // Measured interleaved view by view (1 and 2 threads alternating on each view, the fastest of
+  // `repeat` renders of each), so the machine's drift hits both alike.
+  double ms1 = 0, ms2 = 0;   // median over the orbit of those per-view times, at 1 and 2 threads
   double efficiency = 0;     // ms1 / (2 ms2)
+  double viewEffMin = 0, viewEffMedian = 0, viewEffMax = 0;  // t1 / (2 t2) of each view: the spread
   double psnr1 = 0, psnr2 = 0;
+  std::string tf;
 };
 
 struct PeerRow {
@@ -49,6 +55,8 @@ struct PeerRow {
   double oursMedianMs = 0, oursPsnr = 0;
   double timeRatio = 0;  // ours / peer: < 1 means we are faster
   int errorViews = 0;
+  std::string tf;          // tfLabel() of the TF both sides rendered with
+  bool untunedTf = false;  // the untuned-TF leg
 };
 
 // What a needed sample costs at the least (bench/sample_floor.h).
@@ -69,6 +77,8 @@ struct BenchResults {
   std::string environment;         // load average at start and end, OMP_WAIT_POLICY
   double wallSeconds = 0;
   int refHits = 0, refMisses = 0;
+  // The untuned-TF leg's share of wallSeconds, and of that the reference renders (cache misses).
+  double untunedSeconds = 0, untunedReferenceSeconds = 0;
 };
 
 // PSNR as tables show it: 999 for identical images.
