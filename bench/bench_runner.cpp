@@ -127,6 +127,7 @@ class Runner {
     if (std::atof(loadStart.c_str()) > 0.5 * omp_get_num_procs())
       std::printf("warning: the machine is busy; times will be noisy (OMP_WAIT_POLICY=passive helps multi-threaded rows)\n");
     if (c_.sizes.empty() || c_.views < 1 || (!c_.flat && !c_.shaded)) throw Error("bench: nothing to run (sizes, views, shading)");
+    if (!c_.untunedTf.empty()) TransferFunction::fromSpec(c_.untunedTf);  // a bad spec fails here, not after a dataset
     for (const auto& spec : c_.datasets) runDataset(spec);
     if (res_.rows.empty()) {
       std::string why;
