@@ -2,9 +2,12 @@
 // one-ray path gives it, with the same sample counts, in both builds of the kernel (portable
 // and, where the CPU has it, AVX2), for any thread count; frames the packet path does not
 // take are cast one ray at a time.
+#include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -151,6 +154,145 @@ TEST(RayPackets, TinyGridsEqualOneRayPixels) {
     const std::string name = "tiny " + std::to_string(d[0]) + "x" + std::to_string(d[1]) + "x" + std::to_string(d[2]);
     checkScene(sc, name);
     checkScene(sc, name + " pre-integrated", true);
+  }
+}
+
+// A grid of distinct-looking codes (a fixed LCG) with every code of its width present near the
+// extremes, for the gradient tests.
+template <class T>
+std::vector<T> packetTestCodes(std::size_t count, std::uint32_t seed) {
+  std::vector<T> c(count);
+  std::uint32_t x = seed;
+  for (std::size_t i = 0; i < count; ++i) {
+    x = x * 1103515245u + 12345u;
+    const std::uint32_t r = x >> 8;
+    const T top = static_cast<T>(~T(0));
+    c[i] = (r % 11 == 0) ? T(0) : (r % 13 == 0) ? top : static_cast<T>(r % (std::uint32_t(top) + 1u));
+  }
+  return c;
+}
+
+// The packet kernel's 8-wide trilinear gradient (packetCellGradients) gives, lane by lane, the
+// floats of the one-ray path (gradBilinear on the two layers, lerp4), for lanes on different
+// layers and cells, every reference axis, u8 and u16 codes, cells at the first and last
+// interior positions (the corner faces' neighbours reach the grid's first and last voxels
+// there), fractions a hair outside [0, 1], in both builds. The codes are a vector of exactly
+// the grid's size (under ASan the portable build's loads are checked to stay inside).
+template <class T>
+void checkCellGradients(bool avx2) {
+  using namespace traversal_detail;
+  const int n[3] = {6, 7, 5};
+  const std::size_t count = static_cast<std::size_t>(n[0]) * n[1] * n[2];
+  const std::vector<T> codes = packetTestCodes<T>(count, sizeof(T) == 1 ? 777u : 4242u);
+  Frame F{};
+  F.codes = codes.data();
+  for (int a = 0; a < 3; ++a) F.n[a] = n[a];
+  F.vs[0] = 1;
+  F.vs[1] = static_cast<std::size_t>(n[0]);
+  F.vs[2] = static_cast<std::size_t>(n[0]) * n[1];
+  const float gc[3] = {0.37f / 2, 1.f / 7, 0.61f / 3};
+  for (int a = 0; a < 3; ++a) F.gc[a] = gc[a];
+  F.gcv = v4{gc[0], gc[1], gc[2], 0};
+  std::uint32_t x = 99;
+  auto rnd = [&](int lo, int hi) {  // in [lo, hi]
+    x = x * 1664525u + 1013904223u;
+    return lo + static_cast<int>((x >> 8) % static_cast<std::uint32_t>(hi - lo + 1));
+  };
+  const float fracs[] = {0.f, 1.f, 0.5f, 0.1f, 0.9999999f, -1e-7f, 1.0000001f, 0.333333f};
+  int checked = 0;
+  for (int A = 0; A < 3; ++A) {
+    const int U = (A + 1) % 3, V = (A + 2) % 3;
+    for (int trial = 0; trial < 40; ++trial) {
+      int cell[kPacketLanes][3], base[kPacketLanes];
+      float fu[kPacketLanes], fv[kPacketLanes];
+      for (int l = 0; l < kPacketLanes; ++l) {
+        for (int a = 0; a < 3; ++a) {
+          const int hi = n[a] - 3;  // the cell and its next layer interior
+          // Lanes 0 and 1: the first and last interior cells; the others anywhere inside.
+          cell[l][a] = l == 0 ? 1 : l == 1 ? hi : rnd(1, hi);
+        }
+        base[l] = cell[l][0] + n[0] * (cell[l][1] + n[1] * cell[l][2]);
+        fu[l] = fracs[rnd(0, 7)];
+        fv[l] = fracs[rnd(0, 7)];
+      }
+      const float f = trial % 4 == 0 ? 0.f : fracs[rnd(0, 7)];
+      float out[3][kPacketLanes];
+      packetCellGradients(F, sizeof(T) == 2, avx2, A, base, fu, fv, f, out);
+      for (int l = 0; l < kPacketLanes; ++l) {
+        alignas(16) float g0[4], g1[4], g[4];
+        int c[3] = {cell[l][0], cell[l][1], cell[l][2]};
+        gradBilinear<T, true>(F, codes.data(), static_cast<std::size_t>(base[l]), c, U, V, fu[l], fv[l], g0);
+        c[A] += 1;
+        gradBilinear<T, true>(F, codes.data(), static_cast<std::size_t>(base[l]) + F.vs[A], c, U, V, fu[l], fv[l], g1);
+        lerp4<true>(g0, g1, f, g);
+        for (int k = 0; k < 3; ++k) {
+          EXPECT_EQ(std::memcmp(&out[k][l], &g[k], sizeof(float)), 0)
+              << "axis " << A << " trial " << trial << " lane " << l << " component " << k << ": " << out[k][l] << " vs " << g[k];
+          ++checked;
+        }
+      }
+    }
+  }
+  EXPECT_EQ(checked, 3 * 40 * kPacketLanes * 3);
+}
+
+TEST(RayPackets, EightWideGradientEqualsOneRayGradientBitForBit) {
+  checkCellGradients<std::uint8_t>(false);
+  checkCellGradients<std::uint16_t>(false);
+  if (!traversal_detail::packetAvx2Available()) GTEST_SKIP() << "no AVX2: only the portable build checked";
+  checkCellGradients<std::uint8_t>(true);
+  checkCellGradients<std::uint16_t>(true);
+}
+
+// Shaded frames zoomed onto the volume's faces, edges and corners of a noisy grid (every cell
+// visible under the grey ramp), u8 and u16, adaptive depth off (every sample trilinear) and on:
+// a packet's lanes straddle the border cells, whose gradients take the clamped one-sided
+// differences lane by lane, and the interior ones, computed 8-wide; packet pixels equal the
+// one-ray pixels bit for bit in both builds.
+TEST(RayPackets, ShadedGradientsAtVolumeEdgesEqualOneRayPixels) {
+  const bool avx2 = traversal_detail::packetAvx2Available();
+  const Dims d{19, 14, 11};
+  for (const VoxelType type : {VoxelType::U8, VoxelType::U16}) {
+    Volume vol(type, d);
+    const std::size_t count = vol.voxelCount();
+    if (type == VoxelType::U8) {
+      const auto c = packetTestCodes<std::uint8_t>(count, 31u);
+      for (std::size_t i = 0; i < count; ++i) vol.setRaw(i, c[i]);
+    } else {
+      const auto c = packetTestCodes<std::uint16_t>(count, 32u);
+      for (std::size_t i = 0; i < count; ++i) vol.setRaw(i, c[i]);
+    }
+    vol.updateStatistics();
+    const char* tname = type == VoxelType::U8 ? "u8" : "u16";
+    Scene sc(std::move(vol), TransferFunction::fromSpec("grey-ramp"));
+    ASSERT_EQ(sc.fast->grid().code, type == VoxelType::U8 ? VoxelCode::U8 : VoxelCode::U16) << tname;
+    const CameraParams views[] = {{0, 0, 0, 3, 60, 40},     {0, 0, 0, 3, -60, -40},  {90, 0, 0, 2.5, 50, -30},
+                                  {0, 90, 0, 3, -50, 45},  {33, 27, 0, 2.2, 40, 35}, {-150, -40, 10, 2.8, -45, 30},
+                                  {0, 0, 0, 1, 0, 0},      {12, -8, 0, 4, 0, 0}};
+    int i = 0;
+    for (const CameraParams& v : views) {
+      for (int variant = 0; variant < 3; ++variant) {
+        Settings s;
+        s.width = 61;
+        s.height = 43;
+        s.camera = v;
+        s.shading = true;
+        s.ert = 1.0;
+        s.adaptiveDepth = variant != 0;
+        if (variant == 2) s.densityThreshold = 0.3;
+        s.preintegrate = i % 3 == 2;
+        ++i;
+        const std::string what = std::string(tname) + " edge view " + std::to_string(i) + " variant " + std::to_string(variant);
+        FrameStats one, portable, best;
+        const Image ref = sc.render(s, "off", one);
+        EXPECT_GT(one.viablePixels, 0u) << what;
+        EXPECT_TRUE(test::identical(sc.render(s, "portable", portable), ref)) << what << " (portable)";
+        expectSameCounts(portable, one, what + " (portable)");
+        EXPECT_GT(portable.packetRays, 0u) << what;
+        EXPECT_TRUE(test::identical(sc.render(s, nullptr, best), ref)) << what << (avx2 ? " (AVX2)" : " (portable)");
+        expectSameCounts(best, one, what + " (default)");
+      }
+    }
   }
 }
 
