@@ -6,10 +6,6 @@
 
 #include "renderer/avx2_region.h"
 
-#if defined(__x86_64__) || defined(__i386__)
-#include <immintrin.h>
-#endif
-
 // The kernel twice (renderer/ray_packet_kernel.inc): baseline x86-64, and AVX2 for the CPUs
 // that have it. Both builds do the same IEEE operations lane by lane (no FMA: the project
 // compiles with -ffp-contract=off, and the AVX2 build enables AVX2 only, not FMA), so they
@@ -40,14 +36,6 @@ bool packetAvx2Available() {
 #else
   return false;
 #endif
-}
-
-void packetCellGradients(const Frame& F, bool u16, bool avx2, int A, const int* base, const float* fu, const float* fv,
-                         float f, float (*out)[kPacketLanes]) {
-#if defined(__x86_64__) || defined(__i386__)
-  if (avx2) return avx2::cellGradients(F, u16, A, base, fu, fv, f, out);
-#endif
-  portable::cellGradients(F, u16, A, base, fu, fv, f, out);
 }
 
 void castOptimalPacket(const Frame& F, bool shading, bool u16, bool avx2, PacketRays& rays, Counts& cnt) {

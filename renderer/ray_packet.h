@@ -36,13 +36,4 @@ bool packetAvx2Available();
 // the grid's code type; avx2: the AVX2 build (only where packetAvx2Available()).
 void castOptimalPacket(const Frame& F, bool shading, bool u16, bool avx2, PacketRays& rays, Counts& cnt);
 
-// The packet kernel's 8-wide gradient of a trilinear sample (the build avx2 picks; for
-// tests): lane l's cell corner at code index base[l] on layer c of axis A (the reference axis;
-// U = A + 1, V = A + 2 mod 3), fractions fu[l], fv[l] along U, V, the gradients of layers c and
-// c + 1 lerped at f; out[k][l] is world component k. Every lane's cell must be interior: its
-// corners 1 <= c[U] <= n[U] - 3, likewise V, and 1 <= c <= n[A] - 3. Per lane the floats of
-// gradBilinear on both layers and lerp4 (renderer/traversal_kernels.h).
-void packetCellGradients(const Frame& F, bool u16, bool avx2, int A, const int* base, const float* fu, const float* fv,
-                         float f, float (*out)[kPacketLanes]);
-
 }  // namespace tcvol::traversal_detail

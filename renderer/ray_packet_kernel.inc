@@ -7,11 +7,8 @@ namespace TCVOL_PACKET_NS {
 
 typedef float v8f __attribute__((vector_size(32)));
 typedef int v8i __attribute__((vector_size(32)));
-typedef unsigned v8u __attribute__((vector_size(32)));
 typedef float v4f __attribute__((vector_size(16)));
 constexpr int L = kPacketLanes;
-// The fewest visible lanes of a trilinear step whose gradients are computed 8-wide.
-constexpr int kVecGradLanes = 1;
 
 [[gnu::always_inline]] inline v8f splat(float x) { return v8f{} + x; }
 [[gnu::always_inline]] inline v8i splati(int x) { return v8i{} + x; }
@@ -85,141 +82,6 @@ template <class T>
   return a + fv * (b - a);
 }
 
-// The 4 bytes at code p + idx[l] + off of the 8 lanes (little-endian words; every byte read
-// is one of the codes'). AVX2: one gather.
-template <class T>
-[[gnu::always_inline]] inline v8u words8(const T* p, v8i idx, int off) {
-#if TCVOL_PACKET_AVX2
-  const auto at = reinterpret_cast<std::uintptr_t>(p) + static_cast<std::uintptr_t>(static_cast<std::intptr_t>(off) * static_cast<std::intptr_t>(sizeof(T)));
-  return reinterpret_cast<v8u>(_mm256_i32gather_epi32(reinterpret_cast<const int*>(at), reinterpret_cast<__m256i>(idx), sizeof(T)));
-#else
-  alignas(32) int at[L];
-  __builtin_memcpy(at, &idx, 32);
-  const T* q = p + off;
-  alignas(32) unsigned w[L];
-  for (int l = 0; l < L; ++l) __builtin_memcpy(&w[l], q + at[l], 4);
-  v8u r;
-  __builtin_memcpy(&r, w, 32);
-  return r;
-#endif
-}
-
-// The codes of voxels x - 1 .. x + 2 (row) or x, x + 1 (pair) along x of the 8 lanes, x at
-// index idx + off: one word of u8 codes, two (row) or one (pair) of u16 codes.
-template <class T>
-[[gnu::always_inline]] inline void row8(const T* p, v8i idx, int off, v8i r[4]) {
-  if constexpr (sizeof(T) == 1) {
-    const v8u w = words8(p, idx, off - 1);
-    r[0] = reinterpret_cast<v8i>(w & 255u);
-    r[1] = reinterpret_cast<v8i>((w >> 8) & 255u);
-    r[2] = reinterpret_cast<v8i>((w >> 16) & 255u);
-    r[3] = reinterpret_cast<v8i>(w >> 24);
-  } else {
-    const v8u lo = words8(p, idx, off - 1), hi = words8(p, idx, off + 1);
-    r[0] = reinterpret_cast<v8i>(lo & 65535u);
-    r[1] = reinterpret_cast<v8i>(lo >> 16);
-    r[2] = reinterpret_cast<v8i>(hi & 65535u);
-    r[3] = reinterpret_cast<v8i>(hi >> 16);
-  }
-}
-template <class T>
-[[gnu::always_inline]] inline void pair8(const T* p, v8i idx, int off, v8i r[2]) {
-  if constexpr (sizeof(T) == 1) {
-    const v8u w = words8(p, idx, off - 1);  // x - 1 .. x + 2: inside the grid where row8's is
-    r[0] = reinterpret_cast<v8i>((w >> 8) & 255u);
-    r[1] = reinterpret_cast<v8i>((w >> 16) & 255u);
-  } else {
-    const v8u w = words8(p, idx, off);
-    r[0] = reinterpret_cast<v8i>(w & 65535u);
-    r[1] = reinterpret_cast<v8i>(w >> 16);
-  }
-}
-
-// Whether a lane's trilinear sample in cell (iu, iv) between layers lower and lower + 1 has
-// interior corner faces on both layers (cornerDiffs's interior case on each): then every
-// voxel x - 1 .. x + 2, y - 1 .. y + 2, z - 1 .. z + 2 around the cell's corner (x, y, z) that
-// its central differences read is in the grid.
-[[gnu::always_inline]] inline v8i interiorCells8(v8i iu, v8i iv, int nU, int nV) {
-  return (iu >= 1) & (iu <= nU - 3) & (iv >= 1) & (iv <= nV - 3);
-}
-
-// interpCorners's bilinear interpolation and scale, 8 lanes: corner differences d (exact
-// integers) of corners (0,0), (1,0), (0,1), (1,1).
-[[gnu::always_inline]] inline v8f interp8(v8i d00, v8i d10, v8i d01, v8i d11, v8f fu, v8f fv, float gc) {
-  const v8f e00 = __builtin_convertvector(d00, v8f), e10 = __builtin_convertvector(d10, v8f);
-  const v8f e01 = __builtin_convertvector(d01, v8f), e11 = __builtin_convertvector(d11, v8f);
-  const v8f a = e00 + fu * (e10 - e00);
-  const v8f b = e01 + fu * (e11 - e01);
-  return (a + fv * (b - a)) * gc;
-}
-
-// The central difference along world axis k at the corner e (e[a] in {0, 1}) of the cube of
-// cellGrad8A's rows X and pairs Y, Z.
-[[gnu::always_inline]] inline v8i diff8(int k, const int e[3], const v8i (&X)[2][2][4], const v8i (&Y)[2][2][2], const v8i (&Z)[2][2][2]) {
-  const int x = e[0], y = e[1], z = e[2];
-  if (k == 0) return X[y][z][x + 2] - X[y][z][x];
-  if (k == 1) return (y == 0 ? X[1][z][x + 1] : Y[1][z][x]) - (y == 0 ? Y[0][z][x] : X[0][z][x + 1]);
-  return (z == 0 ? X[y][1][x + 1] : Z[1][y][x]) - (z == 0 ? Z[0][y][x] : X[y][0][x + 1]);
-}
-
-// The gradient of castOptimal's trilinear sample 8 lanes at once, reference axis A, for lanes
-// whose cells are interior (interiorCells8, and 1 <= lower <= n[A] - 3): lane l's cell corner
-// (x, y, z) at index b[l] on layer lower, fractions fu, fv along U, V, the layers lerped at f.
-// The 32 voxels its corners' central differences read come as 4 rows along x (the corners'
-// (y, z), x - 1 .. x + 2) and 8 pairs (x, x + 1: the y and z neighbours). Per lane the floats
-// of the one-ray path: the corner differences (exact integers, as cornerDiffs's), the
-// interpolation and scale of interpCorners on each layer, then lerp4 between the layers, each
-// operation in the same order. g: world x, y, z.
-template <int A, class T>
-[[gnu::always_inline]] inline void cellGrad8A(const Frame& F, const T* v, v8i b, v8f fu, v8f fv, float f, v8f g[3]) {
-  constexpr int U = (A + 1) % 3, V = (A + 2) % 3;
-  const int s1 = static_cast<int>(F.vs[1]), s2 = static_cast<int>(F.vs[2]);
-  v8i X[2][2][4], Y[2][2][2], Z[2][2][2];  // X[y][z][x + 1]; Y[y = -1, 2][z][x]; Z[z = -1, 2][y][x]
-  for (int y = 0; y < 2; ++y)
-    for (int z = 0; z < 2; ++z) row8(v, b, y * s1 + z * s2, X[y][z]);
-  for (int side = 0; side < 2; ++side)
-    for (int t = 0; t < 2; ++t) {
-      pair8(v, b, (side ? 2 : -1) * s1 + t * s2, Y[side][t]);
-      pair8(v, b, t * s1 + (side ? 2 : -1) * s2, Z[side][t]);
-    }
-  v8f gl[2][3];
-  for (int a = 0; a < 2; ++a)
-    for (int k = 0; k < 3; ++k) {
-      int e00[3], e10[3], e01[3], e11[3];
-      e00[A] = e10[A] = e01[A] = e11[A] = a;
-      e00[U] = e01[U] = 0;
-      e10[U] = e11[U] = 1;
-      e00[V] = e10[V] = 0;
-      e01[V] = e11[V] = 1;
-      gl[a][k] = interp8(diff8(k, e00, X, Y, Z), diff8(k, e10, X, Y, Z), diff8(k, e01, X, Y, Z), diff8(k, e11, X, Y, Z), fu, fv, F.gc[k]);
-    }
-  for (int k = 0; k < 3; ++k) g[k] = gl[0][k] + f * (gl[1][k] - gl[0][k]);
-}
-
-template <class T>
-[[gnu::always_inline]] inline void cellGrad8(const Frame& F, const T* v, v8i b, int A, v8f fu, v8f fv, float f, v8f g[3]) {
-  if (A == 0) cellGrad8A<0>(F, v, b, fu, fv, f, g);
-  else if (A == 1) cellGrad8A<1>(F, v, b, fu, fv, f, g);
-  else cellGrad8A<2>(F, v, b, fu, fv, f, g);
-}
-
-// Lane by lane: one(l, out) fills lane l's gradient (xyz) for the lanes in `want`; the other
-// lanes of g keep theirs.
-template <class One>
-[[gnu::always_inline]] inline void laneGrads(unsigned want, One&& one, v8f g[3]) {
-  alignas(32) float gl[3][L];
-  for (int k = 0; k < 3; ++k) __builtin_memcpy(gl[k], &g[k], 32);
-  for (unsigned b = want; b; b &= b - 1) {
-    const int l = __builtin_ctz(b);
-    alignas(16) float t[4];
-    one(l, t);
-    gl[0][l] = t[0];
-    gl[1][l] = t[1];
-    gl[2][l] = t[2];
-  }
-  for (int k = 0; k < 3; ++k) __builtin_memcpy(&g[k], gl[k], 32);
-}
-
 // Where a lane's layer sample is, for its gradient (LayerSample of castOptimal).
 struct LaneLayer {
   std::size_t base = 0;
@@ -234,9 +96,8 @@ struct Lanes {
   unsigned done = 0;
 };
 
-// composite() for the lanes in `act`: classify, shade (grad(vis, g) fills the gradients of
-// the visible lanes vis, g[0..2] world x, y, z), composite; lanes reaching the ERT are added to
-// done.
+// composite() for the lanes in `act`: classify, shade (grad(l, g) fills lane l's gradient),
+// composite; lanes reaching the ERT are added to done.
 template <bool Shade, class Grad>
 [[gnu::always_inline]] inline void compositeLanes(const Frame& F, unsigned act, v8f val, Grad&& grad, Lanes& acc) {
   const v8f zero = splat(0.f), one = splat(1.f);
@@ -257,9 +118,21 @@ template <bool Shade, class Grad>
   const v8f alpha = lo3 + bf * (hi3 - lo3);
   const unsigned vis = act & bitsOf(alpha > zero);
   if (!vis) return;
-  v8f g[3] = {};
-  if constexpr (Shade) grad(vis, g);
-  const v8f gx = g[0], gy = g[1], gz = g[2];
+  v8f gx = {}, gy = {}, gz = {};
+  if constexpr (Shade) {
+    alignas(16) float gl[3][L] = {};
+    for (unsigned b = vis; b; b &= b - 1) {
+      const int l = __builtin_ctz(b);
+      alignas(16) float g[4];
+      grad(l, g);
+      gl[0][l] = g[0];
+      gl[1][l] = g[1];
+      gl[2][l] = g[2];
+    }
+    __builtin_memcpy(&gx, gl[0], 32);
+    __builtin_memcpy(&gy, gl[1], 32);
+    __builtin_memcpy(&gz, gl[2], 32);
+  }
   // The colour, lerped between the entries (every lane reads its own entry; only the lanes in
   // vis count).
   v8f c[3];
@@ -306,9 +179,19 @@ template <bool Shade, class Grad>
   const unsigned vis = act & bitsOf(alpha > zero);
   if (!vis) return;
   if constexpr (Shade) {
-    v8f g[3] = {};
-    grad(vis, g);
-    const v8f gx = g[0], gy = g[1], gz = g[2];
+    alignas(16) float gl[3][L] = {};
+    for (unsigned b = vis; b; b &= b - 1) {
+      const int l = __builtin_ctz(b);
+      alignas(16) float g[4];
+      grad(l, g);
+      gl[0][l] = g[0];
+      gl[1][l] = g[1];
+      gl[2][l] = g[2];
+    }
+    v8f gx, gy, gz;
+    __builtin_memcpy(&gx, gl[0], 32);
+    __builtin_memcpy(&gy, gl[1], 32);
+    __builtin_memcpy(&gz, gl[2], 32);
     const v8f len = sqrt8(gx * gx + gy * gy + gz * gz);
     const v8i lit = len >= 1e-6f;
     v8f dot = gx * F.light.x + gy * F.light.y + gz * F.light.z;
@@ -551,11 +434,9 @@ void castPacket(const Frame& F, PacketRays& R, Counts& cnt) {
           }
       }
       leftN = actM ? vn : leftN;
-      auto grad = [&](unsigned vis, v8f* g) {
-        laneGrads(vis, [&](int l, float* out) {
-          layerGrad(left[l]);
-          std::copy(left[l].g, left[l].g + 4, out);
-        }, g);
+      auto grad = [&](int l, float* g) {
+        layerGrad(left[l]);
+        std::copy(left[l].g, left[l].g + 4, g);
       };
       if constexpr (Pre) compositeLanesPre<Shade>(F, act, fronts(n, act, leftVal, curEmpty), leftVal, grad, acc);
       else compositeLanes<Shade>(F, act, leftVal, grad, acc);
@@ -600,14 +481,14 @@ void castPacket(const Frame& F, PacketRays& R, Counts& cnt) {
     taken += static_cast<unsigned>(__builtin_popcount(tri));
     const float f = up ? fr : 1.f - fr;
     v8f val = {};
-    const v8i b0 = inPlane + static_cast<int>(lower * vA);
     if (tri) {
+      const v8i b0 = inPlane + static_cast<int>(lower * vA);
       const v8f s0 = bilinear8(v, b0, vU, vV, fu, fv);
       const v8f s1 = bilinear8(v, b0 + static_cast<int>(vA), vU, vV, fu, fv);
       val = s0 + f * (s1 - s0);
     }
     if (adapt) val = maskOf(adapt) ? leftVal + fr * (rightVal - leftVal) : val;
-    auto one = [&](int l, float* g) {
+    auto grad = [&](int l, float* g) {
       if (adapt >> l & 1) {
         layerGrad(left[l]);
         layerGrad(right[l]);
@@ -625,19 +506,6 @@ void castPacket(const Frame& F, PacketRays& R, Counts& cnt) {
       c[A] += 1;
       gradAt(b0 + vA, c, fu[l], fv[l], g1);
       lerp4<true>(g0, g1, f, g);
-    };
-    // The trilinear lanes with interior cells 8-wide where at least kVecGradLanes of them are
-    // visible (cellGrad8), the others lane by lane: the same floats either way.
-    auto grad = [&](unsigned vis, v8f* g) {
-      unsigned vec = 0;
-      if (lower >= 1 && lower <= N - 3) vec = vis & ~adapt & bitsOf(interiorCells8(iu, iv, nU, nV));
-      if (__builtin_popcount(vec) >= kVecGradLanes) {
-        const v8i safe = splati(b0[__builtin_ctz(vec)]);  // lanes not computed read an interior lane's cell
-        cellGrad8(F, v, maskOf(vec) ? b0 : safe, A, fu, fv, f, g);
-      } else {
-        vec = 0;
-      }
-      if (vis & ~vec) laneGrads(vis & ~vec, one, g);
     };
     if constexpr (Pre) compositeLanesPre<Shade>(F, act, fronts(n, act, val, curEmpty), val, grad, acc);
     else compositeLanes<Shade>(F, act, val, grad, acc);
@@ -673,18 +541,6 @@ void castFor(const Frame& F, bool shading, PacketRays& R, Counts& cnt) {
     if (skip) castWith<T, false, true>(F, shading, R, cnt);
     else castWith<T, false, false>(F, shading, R, cnt);
   }
-}
-
-void cellGradients(const Frame& F, bool u16, int A, const int* base, const float* fu, const float* fv, float f,
-                   float (*out)[kPacketLanes]) {
-  v8i b;
-  v8f u, w, g[3];
-  __builtin_memcpy(&b, base, 32);
-  __builtin_memcpy(&u, fu, 32);
-  __builtin_memcpy(&w, fv, 32);
-  if (u16) cellGrad8(F, static_cast<const std::uint16_t*>(F.codes), b, A, u, w, f, g);
-  else cellGrad8(F, static_cast<const std::uint8_t*>(F.codes), b, A, u, w, f, g);
-  for (int k = 0; k < 3; ++k) __builtin_memcpy(out[k], &g[k], 32);
 }
 
 void cast(const Frame& F, bool shading, bool u16, PacketRays& R, Counts& cnt) {

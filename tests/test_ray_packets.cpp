@@ -4,7 +4,6 @@
 // take are cast one ray at a time.
 #include <cstdint>
 #include <cstdlib>
-#include <cstring>
 #include <memory>
 #include <string>
 #include <vector>
@@ -157,8 +156,7 @@ TEST(RayPackets, TinyGridsEqualOneRayPixels) {
   }
 }
 
-// A grid of distinct-looking codes (a fixed LCG) with every code of its width present near the
-// extremes, for the gradient tests.
+// A grid of noisy codes (a fixed LCG), the extremes 0 and the type's top frequent.
 template <class T>
 std::vector<T> packetTestCodes(std::size_t count, std::uint32_t seed) {
   std::vector<T> c(count);
@@ -172,83 +170,11 @@ std::vector<T> packetTestCodes(std::size_t count, std::uint32_t seed) {
   return c;
 }
 
-// The packet kernel's 8-wide trilinear gradient (packetCellGradients) gives, lane by lane, the
-// floats of the one-ray path (gradBilinear on the two layers, lerp4), for lanes on different
-// layers and cells, every reference axis, u8 and u16 codes, cells at the first and last
-// interior positions (the corner faces' neighbours reach the grid's first and last voxels
-// there), fractions a hair outside [0, 1], in both builds. The codes are a vector of exactly
-// the grid's size (under ASan the portable build's loads are checked to stay inside).
-template <class T>
-void checkCellGradients(bool avx2) {
-  using namespace traversal_detail;
-  const int n[3] = {6, 7, 5};
-  const std::size_t count = static_cast<std::size_t>(n[0]) * n[1] * n[2];
-  const std::vector<T> codes = packetTestCodes<T>(count, sizeof(T) == 1 ? 777u : 4242u);
-  Frame F{};
-  F.codes = codes.data();
-  for (int a = 0; a < 3; ++a) F.n[a] = n[a];
-  F.vs[0] = 1;
-  F.vs[1] = static_cast<std::size_t>(n[0]);
-  F.vs[2] = static_cast<std::size_t>(n[0]) * n[1];
-  const float gc[3] = {0.37f / 2, 1.f / 7, 0.61f / 3};
-  for (int a = 0; a < 3; ++a) F.gc[a] = gc[a];
-  F.gcv = v4{gc[0], gc[1], gc[2], 0};
-  std::uint32_t x = 99;
-  auto rnd = [&](int lo, int hi) {  // in [lo, hi]
-    x = x * 1664525u + 1013904223u;
-    return lo + static_cast<int>((x >> 8) % static_cast<std::uint32_t>(hi - lo + 1));
-  };
-  const float fracs[] = {0.f, 1.f, 0.5f, 0.1f, 0.9999999f, -1e-7f, 1.0000001f, 0.333333f};
-  int checked = 0;
-  for (int A = 0; A < 3; ++A) {
-    const int U = (A + 1) % 3, V = (A + 2) % 3;
-    for (int trial = 0; trial < 40; ++trial) {
-      int cell[kPacketLanes][3], base[kPacketLanes];
-      float fu[kPacketLanes], fv[kPacketLanes];
-      for (int l = 0; l < kPacketLanes; ++l) {
-        for (int a = 0; a < 3; ++a) {
-          const int hi = n[a] - 3;  // the cell and its next layer interior
-          // Lanes 0 and 1: the first and last interior cells; the others anywhere inside.
-          cell[l][a] = l == 0 ? 1 : l == 1 ? hi : rnd(1, hi);
-        }
-        base[l] = cell[l][0] + n[0] * (cell[l][1] + n[1] * cell[l][2]);
-        fu[l] = fracs[rnd(0, 7)];
-        fv[l] = fracs[rnd(0, 7)];
-      }
-      const float f = trial % 4 == 0 ? 0.f : fracs[rnd(0, 7)];
-      float out[3][kPacketLanes];
-      packetCellGradients(F, sizeof(T) == 2, avx2, A, base, fu, fv, f, out);
-      for (int l = 0; l < kPacketLanes; ++l) {
-        alignas(16) float g0[4], g1[4], g[4];
-        int c[3] = {cell[l][0], cell[l][1], cell[l][2]};
-        gradBilinear<T, true>(F, codes.data(), static_cast<std::size_t>(base[l]), c, U, V, fu[l], fv[l], g0);
-        c[A] += 1;
-        gradBilinear<T, true>(F, codes.data(), static_cast<std::size_t>(base[l]) + F.vs[A], c, U, V, fu[l], fv[l], g1);
-        lerp4<true>(g0, g1, f, g);
-        for (int k = 0; k < 3; ++k) {
-          EXPECT_EQ(std::memcmp(&out[k][l], &g[k], sizeof(float)), 0)
-              << "axis " << A << " trial " << trial << " lane " << l << " component " << k << ": " << out[k][l] << " vs " << g[k];
-          ++checked;
-        }
-      }
-    }
-  }
-  EXPECT_EQ(checked, 3 * 40 * kPacketLanes * 3);
-}
-
-TEST(RayPackets, EightWideGradientEqualsOneRayGradientBitForBit) {
-  checkCellGradients<std::uint8_t>(false);
-  checkCellGradients<std::uint16_t>(false);
-  if (!traversal_detail::packetAvx2Available()) GTEST_SKIP() << "no AVX2: only the portable build checked";
-  checkCellGradients<std::uint8_t>(true);
-  checkCellGradients<std::uint16_t>(true);
-}
-
 // Shaded frames zoomed onto the volume's faces, edges and corners of a noisy grid (every cell
 // visible under the grey ramp), u8 and u16, adaptive depth off (every sample trilinear) and on:
 // a packet's lanes straddle the border cells, whose gradients take the clamped one-sided
-// differences lane by lane, and the interior ones, computed 8-wide; packet pixels equal the
-// one-ray pixels bit for bit in both builds.
+// differences, and the interior ones; packet pixels equal the one-ray pixels bit for bit in
+// both builds.
 TEST(RayPackets, ShadedGradientsAtVolumeEdgesEqualOneRayPixels) {
   const bool avx2 = traversal_detail::packetAvx2Available();
   const Dims d{19, 14, 11};
