@@ -661,64 +661,50 @@ std::vector<int> balancedBlocks(const std::vector<int>& rows, const DepthBuffers
   return bounds;
 }
 
-// Runs body(row) for every row in `rows` on `threads` threads with the chosen schedule.
+// Runs body(row) for every row in `rows` on `threads` threads with the chosen schedule (one
+// thread: in order). busyMs: the time spent inside body, summed over the threads.
 template <class Body>
-// busyMs: the time spent inside body, summed over the threads.
 Counts forRows(const std::vector<int>& rows, const DepthBuffers* depth, int W, int threads, Schedule sched, double& busyMs, Body body) {
   std::uint64_t samples = 0, needed = 0, cast = 0, viable = 0, packed = 0;
   double busy = 0;
   const int nRows = static_cast<int>(rows.size());
-  if (sched == Schedule::Balanced && threads > 1) {
-    std::vector<int> bounds = balancedBlocks(rows, depth, W, threads);
-    ParallelGuard guard("traversal.balanced");  // renderer/parallel_guard.h
-#pragma omp parallel for num_threads(threads) schedule(static, 1) reduction(+ : samples, needed, cast, viable, packed, busy)
-    for (int b = 0; b < threads; ++b) guard.run([&] {
-      Counts c;
-      const auto t0 = Clock::now();
-      for (int r = bounds[b]; r < bounds[b + 1]; ++r) body(rows[r], c);
-      busy += msSince(t0);
-      samples += c.samples;
-      needed += c.needed;
-      cast += c.cast;
-      viable += c.viable;
-      packed += c.packed;
-    });
-    guard.rethrow();
-  } else if (sched == Schedule::Stealing && threads > 1) {
-    StealingRanges ranges(equalRanges(nRows, threads));
-    ParallelGuard guard("traversal.stealing");
+  if (threads <= 1) sched = Schedule::Dynamic;
+  std::vector<int> bounds;
+  if (sched == Schedule::Balanced) bounds = balancedBlocks(rows, depth, W, threads);
+  std::unique_ptr<StealingRanges> ranges;
+  if (sched == Schedule::Stealing) ranges = std::make_unique<StealingRanges>(equalRanges(nRows, threads));
+  ParallelGuard guard(sched == Schedule::Balanced   ? "traversal.balanced"
+                      : sched == Schedule::Stealing ? "traversal.stealing"
+                                                    : "traversal.rows");  // renderer/parallel_guard.h
 #pragma omp parallel num_threads(threads) reduction(+ : samples, needed, cast, viable, packed, busy)
-    {
-      const int t = omp_get_thread_num();
+  {
+    Counts c;
+    auto row = [&](int r) {
       guard.run([&] {
-        Counts c;
         const auto t0 = Clock::now();
-        for (int r; ranges.next(t, r);) body(rows[r], c);
+        body(rows[r], c);
         busy += msSince(t0);
-        samples += c.samples;
-        needed += c.needed;
-        cast += c.cast;
-        viable += c.viable;
-        packed += c.packed;
       });
+    };
+    // Every thread of the team takes the same branch, so each worksharing loop is met by all.
+    if (sched == Schedule::Balanced) {
+#pragma omp for schedule(static, 1)
+      for (int b = 0; b < threads; ++b)
+        for (int r = bounds[b]; r < bounds[b + 1]; ++r) row(r);
+    } else if (sched == Schedule::Stealing) {
+      const int t = omp_get_thread_num();
+      for (int r; ranges->next(t, r);) row(r);
+    } else {
+#pragma omp for schedule(dynamic, 1)
+      for (int r = 0; r < nRows; ++r) row(r);
     }
-    guard.rethrow();
-  } else {
-    ParallelGuard guard("traversal.rows");
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 1) reduction(+ : samples, needed, cast, viable, packed, busy)
-    for (int r = 0; r < nRows; ++r) guard.run([&] {
-      Counts c;
-      const auto t0 = Clock::now();
-      body(rows[r], c);
-      busy += msSince(t0);
-      samples += c.samples;
-      needed += c.needed;
-      cast += c.cast;
-      viable += c.viable;
-      packed += c.packed;
-    });
-    guard.rethrow();
+    samples += c.samples;
+    needed += c.needed;
+    cast += c.cast;
+    viable += c.viable;
+    packed += c.packed;
   }
+  guard.rethrow();
   Counts out;
   out.samples = samples;
   out.needed = needed;
