@@ -26,6 +26,7 @@ namespace {
 // so they never share a Pareto front.
 using GroupKey = std::tuple<std::string, int, int, bool, std::string, bool>;
 GroupKey groupOf(const Row& r) { return {r.dataset, r.width, r.height, r.shading, r.tf, r.untunedTf}; }
+GroupKey groupOf(const PeerRow& q) { return {q.dataset, q.width, q.height, q.shading, q.tf, q.untunedTf}; }
 
 std::string f(const char* fmt, double v) {
   char buf[64];
@@ -265,8 +266,7 @@ void writeParetoSvg(const BenchResults& r, const std::string& path) {
         p.points.push_back({x.medianMs, x.psnr, label, x.group});
       }
     for (auto& q : r.peerRows)
-      if (q.dataset == std::get<0>(g) && q.width == std::get<1>(g) && q.height == std::get<2>(g) && q.shading == std::get<3>(g) &&
-          q.tf == std::get<4>(g) && q.untunedTf == std::get<5>(g))
+      if (groupOf(q) == g)
         p.points.push_back({q.peerMedianMs, q.peerPsnr, q.peer + " (" + std::to_string(q.threads) + "t)", "peer"});
     panels.push_back(std::move(p));
   }
@@ -274,7 +274,7 @@ void writeParetoSvg(const BenchResults& r, const std::string& path) {
   // beside our default settings at the same size and thread count.
   const std::size_t rowPanels = panels.size();
   for (auto& q : r.peerRows) {
-    const std::string title = groupTitle({q.dataset, q.width, q.height, q.shading, q.tf, q.untunedTf});
+    const std::string title = groupTitle(groupOf(q));
     auto same = [&](const ParetoPanel& p) { return p.title == title; };
     if (std::any_of(panels.begin(), panels.begin() + rowPanels, same)) continue;  // drawn with its rows
     auto it = std::find_if(panels.begin() + rowPanels, panels.end(), same);
