@@ -47,6 +47,7 @@ expect_failure(bad-window render -v builtin:efield --window 5,5 --out ${WORK}/ou
 expect_failure(nan-angle render -v builtin:efield --azimuth nan --out ${WORK}/out.png)
 expect_failure(bad-composite render -v builtin:efield --composite max --out ${WORK}/out.png)
 expect_failure(bad-preintegrate render -v builtin:efield --preintegrate maybe --out ${WORK}/out.png)
+expect_failure(bad-schedule render -v builtin:efield --schedule steal --out ${WORK}/out.png)
 foreach(crop "0.5:0.5,0:1,0:1" "0:1,0:1" "0:1.5,0:1,0:1" "-0.1:1,0:1,0:1" "a:b,0:1,0:1" "0:1,0:1,0:1,0:1" "0:nan,0:1,0:1" "0:1:2,0:1,0:1")
   expect_failure(bad-crop-${crop} render -v builtin:efield --crop ${crop} --out ${WORK}/out.png)
 endforeach()
