@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include <omp.h>
@@ -592,41 +593,55 @@ void castPixel(const Frame& F, const TraversalParams& p, const DepthBuffers* dep
   writePixel(acc, p.background, out);
 }
 
-// Row y in ray packets: the row's rays that take a sample, in pixel order, kPacketLanes at a
-// time (the lanes need not be adjacent pixels: every ray of the frame shares the lattice, and
-// a ray's result does not depend on its lane or its packet's other rays); the pixels without
-// one get the background as castPixel gives it. Packing only the live rays keeps the lanes of
-// a packet full at the silhouette and across holes, where 8 adjacent pixels would leave some
-// lanes idle for the whole packet.
-void castPacketRow(const Frame& F, const TraversalParams& p, const DepthBuffers* depth, int y, bool avx2, Image& out,
-                   Counts& cnt) {
-  const int W = p.camera.width;
-  PacketRays rays;
-  int xs[kPacketLanes];
-  int count = 0;
-  const bool u16 = p.grid->code == VoxelCode::U16;
-  auto flush = [&] {
-    castOptimalPacket(F, p.shading, u16, avx2, rays, cnt);
-    for (int l = 0; l < count; ++l) writePixel(rays.acc[l], p.background, out.pixel(xs[l], y));
-    rays = PacketRays{};
-    count = 0;
-  };
-  for (int x = 0; x < W; ++x) {
-    const PixelRay ray = pixelRay(F, p, depth, x, y, cnt);
+// Pixels cast in ray packets: the rays of the pixels added, in the order added, kPacketLanes
+// at a time (the lanes need not be adjacent pixels: every ray of the frame shares the
+// lattice, and a ray's result does not depend on its lane or its packet's other rays); a
+// pixel without a sample gets the background as castPixel gives it, at once. Packing only
+// the live rays keeps the lanes of a packet full at the silhouette, across holes and between
+// the corners adaptive image sampling casts, where 8 adjacent pixels would leave lanes idle.
+// A pixel's colour is written when its packet is cast: at the latest by flush(), which the
+// caller runs before anything reads the pixels it added.
+class PacketBatch {
+ public:
+  PacketBatch(const Frame& F, const TraversalParams& p, const DepthBuffers* depth, bool avx2, Counts& cnt)
+      : F_(F), p_(p), depth_(depth), avx2_(avx2), cnt_(cnt), u16_(p.grid->code == VoxelCode::U16) {}
+  PacketBatch(const PacketBatch&) = delete;
+  PacketBatch& operator=(const PacketBatch&) = delete;
+
+  void add(int x, int y, float* out) {
+    const PixelRay ray = pixelRay(F_, p_, depth_, x, y, cnt_);
     if (!ray.go) {
-      writePixel(Accum{}, p.background, out.pixel(x, y));
-      continue;
+      writePixel(Accum{}, p_.background, out);
+      return;
     }
-    rays.live[count] = true;
-    rays.o[count] = ray.o;
-    rays.tLo[count] = ray.tLo;
-    rays.tHi[count] = ray.tHi;
-    xs[count++] = x;
-    ++cnt.packed;
-    if (count == kPacketLanes) flush();
+    rays_.live[count_] = true;
+    rays_.o[count_] = ray.o;
+    rays_.tLo[count_] = ray.tLo;
+    rays_.tHi[count_] = ray.tHi;
+    out_[count_++] = out;
+    ++cnt_.packed;
+    if (count_ == kPacketLanes) flush();
   }
-  if (count) flush();
-}
+
+  void flush() {
+    if (!count_) return;
+    castOptimalPacket(F_, p_.shading, u16_, avx2_, rays_, cnt_);
+    for (int l = 0; l < count_; ++l) writePixel(rays_.acc[l], p_.background, out_[l]);
+    rays_ = PacketRays{};
+    count_ = 0;
+  }
+
+ private:
+  const Frame& F_;
+  const TraversalParams& p_;
+  const DepthBuffers* depth_;
+  bool avx2_;
+  Counts& cnt_;
+  bool u16_;
+  PacketRays rays_;
+  float* out_[kPacketLanes] = {};
+  int count_ = 0;
+};
 
 bool viableAt(const DepthBuffers* depth, int x, int y) {
   if (!depth) return true;
@@ -812,15 +827,18 @@ TraversalCounts traverseImage(const TraversalParams& p, const DepthBuffers* dept
   // (docs/renderer.md, "Ray packets").
   const bool avx2 = p.packets == Packets::Auto && packetAvx2Available();
   // Lane indices are 32-bit: grids of fewer than 2^31 voxels.
-  const bool packets = (avx2 || p.packets == Packets::Portable) && step == 1 && F.lat.optimal &&
+  const bool packets = (avx2 || p.packets == Packets::Portable) && F.lat.optimal &&
                        F.composite == Composite::Over && !F.clip && g.voxelCount() < (std::size_t(1) << 31);
   double busy1 = 0, busy2 = 0;
   Counts c1 = forRows(rows1, depth, W, threads, p.schedule, busy1, [&](int y, Counts& c) {
+    const bool fullRow = step == 1 || y > lastY;
     if (packets) {
-      castPacketRow(F, p, depth, y, avx2, out, c);
+      PacketBatch batch(F, p, depth, avx2, c);
+      for (int x = 0; x < W; ++x)
+        if (fullRow || isCorner(x, y)) batch.add(x, y, out.pixel(x, y));
+      batch.flush();
       return;
     }
-    const bool fullRow = step == 1 || y > lastY;
     for (int x = 0; x < W; ++x)
       if (fullRow || isCorner(x, y)) castPixel(F, p, depth, x, y, out.pixel(x, y), c);
   });
@@ -829,12 +847,20 @@ TraversalCounts traverseImage(const TraversalParams& p, const DepthBuffers* dept
     // Pass 2: every other pixel of a full region, decided by its region's corners only.
     c2 = forRows(rows2, depth, W, threads, p.schedule, busy2, [&](int y, Counts& c) {
       if (y > lastY) return;
+      // The pixels this pass casts go into packets where the frame takes them; pass 2 reads
+      // only pass 1's corners, so a pixel's colour may wait for its packet.
+      std::optional<PacketBatch> batch;
+      if (packets) batch.emplace(F, p, depth, avx2, c);
+      auto cast = [&](int x, float* q) {
+        if (batch) batch->add(x, y, q);
+        else castPixel(F, p, depth, x, y, q, c);
+      };
       const int ry = (y / step) * step, ly = y - ry;
       for (int x = 0; x < W; ++x) {
         if (isCorner(x, y)) {
           // Corners were cast in pass 1, and so was the strip right of the last full region on
           // corner rows; on the other rows that strip is cast here.
-          if (x > lastX && ly != 0) castPixel(F, p, depth, x, y, out.pixel(x, y), c);
+          if (x > lastX && ly != 0) cast(x, out.pixel(x, y));
           continue;
         }
         float* q = out.pixel(x, y);
@@ -867,9 +893,10 @@ TraversalCounts traverseImage(const TraversalParams& p, const DepthBuffers* dept
           }
           ++c.viable;
         } else {
-          castPixel(F, p, depth, x, y, q, c);
+          cast(x, q);
         }
       }
+      if (batch) batch->flush();
     });
   }
   TraversalCounts total;

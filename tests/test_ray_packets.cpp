@@ -241,14 +241,52 @@ TEST(RayPackets, OtherFramesAreCastOneRayAtATime) {
   s.composite = Composite::Mip;
   check(s, "MIP");
   s = base;
-  s.imageRegion = 3;
-  check(s, "adaptive image sampling");
-  s = base;
   s.clip.hi = {0.6, 1, 1};
   check(s, "clip region");
   FrameStats st;
   sc.render(base, "portable", st);
   EXPECT_EQ(st.packetRays, st.castPixels);
+}
+
+// Adaptive image sampling casts its region corners, and the pixels whose corners differ, in
+// packets too: every region side, colour threshold, view and thread count gives the one-ray
+// image bit for bit with the same counts, every cast pixel in a packet, and (with a threshold
+// above 0) fewer cast pixels than viable ones.
+TEST(RayPackets, AdaptiveImageSamplingEqualsOneRayPixels) {
+  const bool avx2 = traversal_detail::packetAvx2Available();
+  for (const char* name : {"spheres", "marschner-lobb", "efield"}) {
+    Scene sc(name);
+    int i = 0;
+    for (const CameraParams& v : kViews) {
+      for (const int region : {2, 3, 5}) {
+        Settings s;
+        s.width = 45;  // neither a multiple of the lanes nor of the regions' step
+        s.height = 38;
+        s.camera = v;
+        s.imageRegion = region;
+        s.colorThreshold = (i % 3 == 0) ? 0.0 : (i % 3 == 1) ? 0.03 : 0.2;
+        s.shading = i % 2 == 1;
+        s.threads = 1 + (i / 2) % 2;
+        s.preintegrate = i % 7 == 6;
+        ++i;
+        const std::string what = std::string(name) + " view " + std::to_string(i) + " region " + std::to_string(region) +
+                                 " threshold " + std::to_string(s.colorThreshold);
+        FrameStats one, portable, best;
+        const Image ref = sc.render(s, "off", one);
+        EXPECT_EQ(one.packetRays, 0u) << what;
+        EXPECT_TRUE(test::identical(sc.render(s, "portable", portable), ref)) << what << " (portable)";
+        expectSameCounts(portable, one, what + " (portable)");
+        EXPECT_EQ(portable.packetRays, portable.castPixels) << what;
+        EXPECT_GT(portable.packetRays, 0u) << what;
+        if (s.colorThreshold > 0) {
+          EXPECT_LT(portable.castPixels, portable.viablePixels) << what;
+        }
+        EXPECT_TRUE(test::identical(sc.render(s, nullptr, best), ref)) << what << (avx2 ? " (AVX2)" : " (portable)");
+        expectSameCounts(best, one, what + " (default)");
+        EXPECT_EQ(best.packetRays, avx2 ? best.castPixels : 0u) << what;
+      }
+    }
+  }
 }
 
 }  // namespace
