@@ -225,14 +225,17 @@ void castPacket(const Frame& F, PacketRays& R, Counts& cnt) {
   const bool up = F.dw[A] > 0;
   const double c0 = up ? 0.0 : N - 1.0;
   const long nMax = m * (N - 1);
-  // Each lane's sample range and in-plane start, as castOptimal computes them.
-  alignas(32) int first[L], last[L];
+  // Each lane's sample range [first, last] and in-plane start, as castOptimal computes them,
+  // and the samples it casts, [n0, n1]: the range narrowed by the clip region (the whole
+  // range without one). Adaptive depth and pre-integration decide on [first, last], as on the
+  // unclipped ray.
+  alignas(32) int first[L], last[L], n0[L], n1[L];
   alignas(32) float bu0[L], bv0[L];
   unsigned live = 0;
   long nStart = nMax + 1;
   for (int l = 0; l < L; ++l) {
-    first[l] = 1;
-    last[l] = 0;
+    first[l] = n0[l] = 1;
+    last[l] = n1[l] = 0;
     bu0[l] = bv0[l] = 0;
     if (!R.live[l]) continue;
     const glm::dvec3 p0 = (R.o[l] - F.origin) * F.invSpacing;
@@ -240,18 +243,27 @@ void castPacket(const Frame& F, PacketRays& R, Counts& cnt) {
     const long nFirst = std::max(0L, static_cast<long>(std::ceil((R.tLo[l] - tA) / d)));
     const long nLast = std::min(nMax, static_cast<long>(std::floor((R.tHi[l] - tA) / d)));
     if (nLast < nFirst) continue;
+    SampleSpan kept{nFirst, nLast};
+    if (F.clip) {
+      kept = keptSamples(*F.clip, F.halfExtent, R.o[l], F.w, tA, d, kept);
+      if (kept.empty()) continue;
+    }
     first[l] = static_cast<int>(nFirst);
     last[l] = static_cast<int>(nLast);
+    n0[l] = static_cast<int>(kept.first);
+    n1[l] = static_cast<int>(kept.last);
     bu0[l] = static_cast<float>(p0[U] + tA * F.dw[U]);
     bv0[l] = static_cast<float>(p0[V] + tA * F.dw[V]);
     live |= 1u << l;
-    nStart = std::min(nStart, nFirst);
+    nStart = std::min(nStart, kept.first);
   }
   if (!live) return;
-  v8i vFirst, vLast;
+  v8i vFirst, vLast, vN0, vN1;
   v8f bu, bv;
   __builtin_memcpy(&vFirst, first, 32);
   __builtin_memcpy(&vLast, last, 32);
+  __builtin_memcpy(&vN0, n0, 32);
+  __builtin_memcpy(&vN1, n1, 32);
   __builtin_memcpy(&bu, bu0, 32);
   __builtin_memcpy(&bv, bv0, 32);
   const float su = static_cast<float>(d * F.dw[U]), sv = static_cast<float>(d * F.dw[V]);
@@ -352,6 +364,38 @@ void castPacket(const Frame& F, PacketRays& R, Counts& cnt) {
     offsets();
   };
   enter(n);
+  if constexpr (Adaptive) {
+    // A lane cut by the clip region inside a layer interval: as castOptimal, the layer sample
+    // of that interval, where it is on the ray and in a non-empty block, decides the lane's
+    // samples after it.
+    alignas(32) int lN[L];
+    alignas(32) float lVal[L];
+    __builtin_memcpy(lN, &leftN, 32);
+    __builtin_memcpy(lVal, &leftVal, 32);
+    for (unsigned b = F.clip ? live : 0u; b; b &= b - 1) {
+      const int l = __builtin_ctz(b);
+      const long Ln = n0[l] - n0[l] % m;
+      if (Ln == n0[l] || Ln < first[l]) continue;
+      const long kL = Ln / m;
+      const long lay = up ? kL : N - 1 - kL;
+      const float fl = static_cast<float>(Ln);
+      int iu, iv;
+      float fu, fv;
+      cellOf(bu0[l] + fl * su, nU, iu, fu);
+      cellOf(bv0[l] + fl * sv, nV, iv, fv);
+      if constexpr (Skip) {
+        const std::size_t blk = static_cast<std::size_t>(std::min(lay, N - 2) >> kBlockShift) * dA;
+        if (dist[blk + static_cast<std::size_t>(iu >> kBlockShift) * dU + static_cast<std::size_t>(iv >> kBlockShift) * dV]) continue;
+      }
+      const std::size_t base = static_cast<std::size_t>(lay) * vA + static_cast<std::size_t>(iu) * vU + static_cast<std::size_t>(iv) * vV;
+      lVal[l] = bilinear(v, base, vU, vV, fu, fv);
+      lN[l] = static_cast<int>(Ln);
+      ++taken;
+      if constexpr (Shade) keepLayer(left[l], lay, iu, iv, fu, fv);
+    }
+    __builtin_memcpy(&leftN, lN, 32);
+    __builtin_memcpy(&leftVal, lVal, 32);
+  }
   for (;; ++n, ++r) {
     if (r == m) {
       ++k;
@@ -359,9 +403,9 @@ void castPacket(const Frame& F, PacketRays& R, Counts& cnt) {
       offsets();
     }
     const v8i vn = splati(static_cast<int>(n));
-    const unsigned alive = live & ~acc.done & bitsOf(vn <= vLast);
+    const unsigned alive = live & ~acc.done & bitsOf(vn <= vN1);
     if (!alive) break;
-    unsigned act = alive & bitsOf((vn >= vFirst) & (vn > skipUntil));
+    unsigned act = alive & bitsOf((vn >= vN0) & (vn > skipUntil));
     if (!act) {
       // No lane takes this sample: go to the first one a lane takes (its start, or the end of
       // its empty-space jump).
@@ -370,7 +414,7 @@ void castPacket(const Frame& F, PacketRays& R, Counts& cnt) {
       long next = nMax + 1;
       for (unsigned b = alive; b; b &= b - 1) {
         const int l = __builtin_ctz(b);
-        next = std::min(next, static_cast<long>(std::max(first[l], su0[l] + 1)));
+        next = std::min(next, static_cast<long>(std::max(n0[l], su0[l] + 1)));
       }
       n = next;
       enter(n);

@@ -821,14 +821,13 @@ TraversalCounts traverseImage(const TraversalParams& p, const DepthBuffers* dept
     if (step == 1 || y % step == 0 || y > lastY) rows1.push_back(y);
     if (step > 1) rows2.push_back(y);
   }
-  // Ray packets where they apply (renderer/ray_packet.h): every pixel cast, on the optimal
-  // lattice, composited, nothing clipped.
+  // Ray packets where they apply (renderer/ray_packet.h): on the optimal lattice, composited.
   // Auto takes them only with AVX2: the portable build is slower than one ray at a time
   // (docs/renderer.md, "Ray packets").
   const bool avx2 = p.packets == Packets::Auto && packetAvx2Available();
   // Lane indices are 32-bit: grids of fewer than 2^31 voxels.
   const bool packets = (avx2 || p.packets == Packets::Portable) && F.lat.optimal &&
-                       F.composite == Composite::Over && !F.clip && g.voxelCount() < (std::size_t(1) << 31);
+                       F.composite == Composite::Over && g.voxelCount() < (std::size_t(1) << 31);
   double busy1 = 0, busy2 = 0;
   Counts c1 = forRows(rows1, depth, W, threads, p.schedule, busy1, [&](int y, Counts& c) {
     const bool fullRow = step == 1 || y > lastY;

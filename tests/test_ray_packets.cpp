@@ -240,9 +240,6 @@ TEST(RayPackets, OtherFramesAreCastOneRayAtATime) {
   s = base;
   s.composite = Composite::Mip;
   check(s, "MIP");
-  s = base;
-  s.clip.hi = {0.6, 1, 1};
-  check(s, "clip region");
   FrameStats st;
   sc.render(base, "portable", st);
   EXPECT_EQ(st.packetRays, st.castPixels);
@@ -284,6 +281,54 @@ TEST(RayPackets, AdaptiveImageSamplingEqualsOneRayPixels) {
         EXPECT_TRUE(test::identical(sc.render(s, nullptr, best), ref)) << what << (avx2 ? " (AVX2)" : " (portable)");
         expectSameCounts(best, one, what + " (default)");
         EXPECT_EQ(best.packetRays, avx2 ? best.castPixels : 0u) << what;
+      }
+    }
+  }
+}
+
+// Clip regions (renderer/clip_region.h) in packets: a crop box, an oblique plane and both, every
+// view, shaded and not, adaptive depth on (the lanes cut inside a layer interval take that
+// interval's layer sample, as one ray does) and off, pre-integrated and not, ERT on and off,
+// empty skipping on and off, 1 and 2 threads: the one-ray image and counts bit for bit.
+TEST(RayPackets, ClipRegionsEqualOneRayPixels) {
+  const bool avx2 = traversal_detail::packetAvx2Available();
+  ClipRegion box;
+  box.lo = {0.12, 0.27, 0.0};
+  box.hi = {0.71, 1.0, 0.83};
+  ClipRegion oblique;
+  oblique.planeCount = 1;
+  oblique.planes[0] = {unitNormal({1, 2, -1.5}), 0.37};
+  ClipRegion both = box;
+  both.planeCount = 2;
+  both.planes[0] = {unitNormal({-0.3, 1, 0.2}), 0.9};
+  both.planes[1] = {unitNormal({0.1, -0.2, 1}), 1.3};
+  for (const char* name : {"spheres", "efield", "marschner-lobb"}) {
+    Scene sc(name);
+    int i = 0;
+    for (const CameraParams& v : kViews) {
+      for (const ClipRegion* clip : {&box, &oblique, &both}) {
+        Settings s;
+        s.width = 45;
+        s.height = 37;
+        s.camera = v;
+        s.clip = *clip;
+        s.shading = i % 2 == 1;
+        s.adaptiveDepth = i % 5 != 4;
+        s.preintegrate = i % 4 == 2;
+        s.ert = (i % 3 == 0) ? 1.0 : 0.99;
+        s.emptySkip = i % 7 != 6;
+        s.threads = 1 + (i / 2) % 2;
+        ++i;
+        const std::string what = std::string(name) + " view " + std::to_string(i);
+        FrameStats one, portable, best;
+        const Image ref = sc.render(s, "off", one);
+        EXPECT_EQ(one.packetRays, 0u) << what;
+        EXPECT_GT(one.castPixels, 0u) << what;
+        EXPECT_TRUE(test::identical(sc.render(s, "portable", portable), ref)) << what << " (portable)";
+        expectSameCounts(portable, one, what + " (portable)");
+        EXPECT_EQ(portable.packetRays, portable.castPixels) << what;
+        EXPECT_TRUE(test::identical(sc.render(s, nullptr, best), ref)) << what << (avx2 ? " (AVX2)" : " (portable)");
+        expectSameCounts(best, one, what + " (default)");
       }
     }
   }
