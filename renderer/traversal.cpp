@@ -425,12 +425,33 @@ void castOptimalFor(const Frame& F, bool shading, const glm::dvec3& o, double tL
 // the kept samples whose opacity is > 0, the largest (Max) or smallest value, in code units;
 // `found` whether any counted. The samples are those of the frame's lattice, valued as the
 // compositing path values them without adaptive depth (trilinear; bilinear on the layers of
-// the optimal lattice). A sample in an empty block has opacity zero: skipped.
+// the optimal lattice). A sample in an empty block has opacity zero: skipped. So is a sample
+// in cell c whose brick's codes all lie below the extreme found so far (MinIP: above), which
+// cannot change it: an interpolated value lies between its corners' codes up to float
+// rounding (a dozen roundings of magnitudes at most the brick's bound, relative error under
+// 2^-19 of it), so the bound is widened by 2^-18 of itself and 2^-18 before the comparison,
+// and skipping changes no bit of the pixel (docs/renderer.md, "MIP and MinIP").
 template <class T, bool Max>
 void castExtreme(const Frame& F, const glm::dvec3& o, double tLo, double tHi, double tIn, float& best, bool& found,
                  Counts& cnt) {
   const T* v = static_cast<const T*>(F.codes);
   std::uint64_t taken = 0;
+  constexpr int kBrickShift = 3;
+  static_assert(BrickRanges::kBrickCells == 1 << kBrickShift);
+  auto cannotChange = [&](int i, int j, int k) {
+    if (!found || !F.brickHi) return false;
+    const std::size_t b = static_cast<std::size_t>((i - F.brickOff[0]) >> kBrickShift) * F.bs[0] +
+                          static_cast<std::size_t>((j - F.brickOff[1]) >> kBrickShift) * F.bs[1] +
+                          static_cast<std::size_t>((k - F.brickOff[2]) >> kBrickShift) * F.bs[2];
+    constexpr float kRel = 0x1p-18f;
+    if constexpr (Max) {
+      const float hi = static_cast<float>(F.brickHi[b]);
+      return hi + (hi * kRel + kRel) < best;
+    } else {
+      const float lo = static_cast<float>(F.brickLo[b]);
+      return lo - (lo * kRel + kRel) > best;
+    }
+  };
   auto consider = [&](float val) {
     ++taken;
     const float* e;
@@ -449,6 +470,7 @@ void castExtreme(const Frame& F, const glm::dvec3& o, double tLo, double tHi, do
       cellOf(ray.b[1] + fn * ray.s[1], F.n[1], j, fy);
       cellOf(ray.b[2] + fn * ray.s[2], F.n[2], k, fz);
       if (F.dist && F.dist[blockOf(F, i, j, k)]) continue;
+      if (cannotChange(i, j, k)) continue;
       const std::size_t base = i + F.vs[1] * j + F.vs[2] * k;
       const float s0 = bilinear(v, base, 1, F.vs[1], fx, fy);
       const float s1 = bilinear(v, base + F.vs[2], 1, F.vs[1], fx, fy);
@@ -470,6 +492,34 @@ void castExtreme(const Frame& F, const glm::dvec3& o, double tLo, double tHi, do
     const std::size_t vA = F.vs[A], vU = F.vs[U], vV = F.vs[V];
     const float invM = 1.f / static_cast<float>(m);
     long k = span.first / m, r = span.first - k * m;
+    // Continue at sample e (the loop's ++n, ++r land on it).
+    auto jumpTo = [&](long& n, long e) {
+      n = e - 1;
+      k = n / m;
+      r = n - k * m;
+    };
+    // The first sample after n that may lie outside the brick of cell c (n's cell): along the
+    // reference axis exactly from the layer index; in the plane from the position, less a
+    // margin of 1/32 cell and 2^-20 of the position for its float rounding.
+    auto brickExit = [&](long n, const int c[3], float pu, float pv) {
+      constexpr int kB = BrickRanges::kBrickCells;
+      auto lowOf = [&](int a) { return (((c[a] - F.brickOff[a]) >> 3) << 3) + F.brickOff[a]; };
+      const long loA = lowOf(A);
+      long e = up ? (loA + kB) * m : (N - 1 - loA) * m + 1;
+      auto inPlane = [&](int a, double p, double s) {
+        if (s == 0) return;
+        const double lo = lowOf(a), margin = 1.0 / 32 + std::abs(p) * 0x1p-20;
+        const double dist = (s > 0 ? lo + kB - p : p - lo) - margin;
+        if (dist <= 0) {
+          e = std::min(e, n + 1);
+          return;
+        }
+        e = std::min(e, n + 1 + static_cast<long>(std::floor(dist / std::abs(s))));
+      };
+      inPlane(U, pu, su);
+      inPlane(V, pv, sv);
+      return e;
+    };
     for (long n = span.first; n <= span.last; ++n, ++r) {
       if (r == m) {
         ++k;
@@ -478,8 +528,9 @@ void castExtreme(const Frame& F, const glm::dvec3& o, double tLo, double tHi, do
       const float fn = static_cast<float>(n);
       int iu, iv;
       float fu, fv;
-      cellOf(bu + fn * su, F.n[U], iu, fu);
-      cellOf(bv + fn * sv, F.n[V], iv, fv);
+      const float pu = bu + fn * su, pv = bv + fn * sv;
+      cellOf(pu, F.n[U], iu, fu);
+      cellOf(pv, F.n[V], iv, fv);
       // The sample's layer (r == 0), else the lower layer of its cell.
       const long L = r == 0 ? (up ? k : N - 1 - k) : (up ? k : N - 2 - k);
       if (F.dist) {
@@ -487,7 +538,17 @@ void castExtreme(const Frame& F, const glm::dvec3& o, double tLo, double tHi, do
         c[A] = static_cast<int>(std::min(L, N - 2));
         c[U] = iu;
         c[V] = iv;
-        if (F.dist[blockOf(F, c[0], c[1], c[2])]) continue;
+        if (const int D = F.dist[blockOf(F, c[0], c[1], c[2])]) {
+          // As castOptimal: at empty distance D >= 2 the next m ((D - 1) b - 1) samples are
+          // in empty cells too.
+          if (D >= 2) jumpTo(n, n + 1 + m * ((D - 1) * BoundaryCells::kBlockCells - 1));
+          continue;
+        }
+        if (cannotChange(c[0], c[1], c[2])) {
+          const long e = brickExit(n, c, pu, pv);
+          if (e > n + 1) jumpTo(n, e);
+          continue;
+        }
       }
       const std::size_t base = static_cast<std::size_t>(L) * vA + iu * vU + iv * vV;
       const float s0 = bilinear(v, base, vU, vV, fu, fv);
@@ -801,6 +862,14 @@ TraversalCounts traverseImage(const TraversalParams& p, const DepthBuffers* dept
   F.dens = p.densityThreshold / g.scale;  // in code units, like the interpolated values
   F.clip = p.clip.clipsNothing() ? nullptr : &p.clip;
   F.composite = p.composite;
+  if (p.composite != Composite::Over && F.dist && g.summarised() && !g.bricks.hi.empty()) {
+    F.brickLo = g.bricks.lo.data();
+    F.brickHi = g.bricks.hi.data();
+    F.bs[0] = 1;
+    F.bs[1] = static_cast<std::size_t>(g.bricks.bx);
+    F.bs[2] = static_cast<std::size_t>(g.bricks.bx) * g.bricks.by;
+    for (int a = 0; a < 3; ++a) F.brickOff[a] = g.isPart() ? g.offset[a] : 0;
+  }
   if (p.preintegration && p.composite == Composite::Over) {
     if (!p.opaqueBins || p.preintegration->size < 1) throw Error("internal: pre-integration without its table or bins");
     F.pre = p.preintegration->rgba.data();

@@ -42,6 +42,12 @@ struct Frame {
   bool simd;
   const ClipRegion* clip;  // null: nothing clipped
   Composite composite;
+  // MIP / MinIP: the grid's brick ranges (Grid::bricks; null: no brick skipping), their
+  // strides, and the grid's offset in the whole grid (a part's bricks are its own).
+  const std::uint16_t* brickLo = nullptr;
+  const std::uint16_t* brickHi = nullptr;
+  std::size_t bs[3] = {0, 0, 0};
+  int brickOff[3] = {0, 0, 0};
   // Pre-integrated classification (renderer/preintegration.h): the (preN + 1)^2 table, null
   // when the frame post-classifies; `opaque` the prefix count of the TF table's opaque
   // entries (OpacityBins::prefix).

@@ -4,6 +4,7 @@
 // empty-space skipping change no bit; the clip region applies.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <utility>
 #include <memory>
@@ -263,6 +264,82 @@ TEST(Mip, LodLevelsStayCloseToTheReference) {
     std::printf("MEASURE lod %d %.2f dB, %d outline\n", level, e.psnr, e.mismatched);
     EXPECT_GE(e.psnr, 35) << "level " << level;
     EXPECT_EQ(e.offOutline, 0) << "level " << level;
+  }
+}
+
+// Brick skipping (renderer/traversal.cpp, castExtreme): samples in bricks whose codes cannot
+// beat the extreme found so far are skipped, and jumped over to the brick's end. Under a TF
+// with opacity everywhere (no empty blocks, so only the bricks skip), on noisy u8 and u16
+// grids and a smooth built-in, MIP and MinIP, both lattices, clipped and not, 1 and 2 threads:
+// bitwise brute force's image (which skips nothing) with fewer samples on the optimal lattice.
+TEST(Mip, BrickSkippingChangesNoBitAndTakesFewerSamples) {
+  auto noisy = [](VoxelType type, std::uint32_t seed) {
+    Volume vol(type, {37, 29, 23});
+    std::uint32_t x = seed;
+    const double top = type == VoxelType::U8 ? 255 : 65535;
+    for (int k = 0; k < 23; ++k)
+      for (int j = 0; j < 29; ++j)
+        for (int i = 0; i < 37; ++i) {
+          x = x * 1103515245u + 12345u;
+          // A smooth bump plus noise: bricks of very different ranges, with plateaus at the top.
+          const double bump = std::exp(-((i - 18.0) * (i - 18.0) + (j - 14.0) * (j - 14.0) + (k - 11.0) * (k - 11.0)) / 60.0);
+          const double val = std::min(top, std::floor(top * (0.7 * bump + 0.35 * ((x >> 8) % 1000) / 1000.0)));
+          vol.setRaw(vol.index(i, j, k), val);
+        }
+    vol.updateStatistics();
+    return vol;
+  };
+  struct Case {
+    const char* name;
+    Volume vol;
+  };
+  std::vector<Case> cases;
+  cases.push_back({"noisy-u8", noisy(VoxelType::U8, 7u)});
+  cases.push_back({"noisy-u16", noisy(VoxelType::U16, 8u)});
+  cases.push_back({"efield", makeBuiltin("efield")});
+  const TransferFunction everywhere = window(0, 1, 0.05);
+  int k = 0;
+  for (Case& c : cases) {
+    std::uint64_t taken[2] = {0, 0}, all[2] = {0, 0};  // [MinIP, MIP], optimal lattice
+    auto grid = std::make_shared<Grid>(normalisedGrid(c.vol));
+    FastRenderer fast(grid);
+    fast.setTransferFunction(everywhere);
+    for (const CameraParams v : {CameraParams{0, 0, 0, 1, 0, 0}, CameraParams{37, 21, 0, 1, 0, 0},
+                                 CameraParams{-120, -50, 30, 1.4, 3, -2}, CameraParams{90, 89, 0, 1, 0, 0}}) {
+      for (Composite comp : {Composite::Mip, Composite::MinIp}) {
+        for (bool optimal : {true, false}) {
+          Settings s;
+          s.width = 41;
+          s.height = 33;
+          s.camera = v;
+          s.composite = comp;
+          s.optimalInterpolation = optimal;
+          s.threads = 1 + k % 2;
+          if (k % 3 == 2) {
+            s.clip.lo = {0.1, 0.2, 0};
+            s.clip.hi = {0.9, 1, 0.7};
+          }
+          const std::string tag = std::string(c.name) + (comp == Composite::Mip ? " mip " : " minip ") +
+                                  (optimal ? "optimal " : "plain ") + std::to_string(k++);
+          const Camera cam = Camera::make(s.camera, c.vol.halfExtent(), s.width, s.height);
+          Image def, brute;
+          const FrameStats sd = fast.render(s, cam, def);
+          Settings bs = s;
+          bs.mode = RenderMode::Brute;
+          const FrameStats sb = fast.render(bs, cam, brute);
+          EXPECT_TRUE(test::identical(def, brute)) << tag;
+          EXPECT_GT(sd.samples, 0u) << tag;
+          EXPECT_LE(sd.samples, sb.samples) << tag;
+          if (optimal) {
+            taken[comp == Composite::Mip] += sd.samples;
+            all[comp == Composite::Mip] += sb.samples;
+          }
+        }
+      }
+    }
+    // Over the views (a MinIP brick of noise often holds a code as low as the ray's minimum).
+    EXPECT_LT(taken[1], all[1]) << c.name << " mip";
+    EXPECT_LT(taken[0], all[0]) << c.name << " minip";
   }
 }
 
