@@ -175,6 +175,11 @@ int runRenderOnRanks(Ranks& R, const SceneOptions& opt, Settings s, int frames, 
     // Adaptive image sampling interpolates a pixel from its region's corners when they are
     // alike: each rank would decide that from its own part, not from the composited image.
     if (s.imageRegion > 1 && R.size() > 1) throw Error("--image-region > 1 does not run on several processes (docs/parallel-ranks.md)");
+    // IceT blends the partials front to back; a MIP / MinIP pixel is the extreme over the
+    // whole ray, which blending the parts' extremes does not give.
+    if (s.composite != Composite::Over && R.size() > 1)
+      throw Error(std::string("--composite ") + compositeName(s.composite) +
+                  " does not run on several processes (docs/parallel-ranks.md)");
     if (root)
       for (const std::string* p : {&png, &pfm, &statsPath})
         if (!p->empty()) checkWritable(*p);
