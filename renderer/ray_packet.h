@@ -31,9 +31,10 @@ struct PacketRays {
 // Whether the CPU runs the AVX2 build of the kernel.
 bool packetAvx2Available();
 
-// Casts the live lanes of `rays` on the optimal lattice with front-to-back compositing and no
-// clip region (the frames the packet path takes; others are cast one ray at a time). T is
-// the grid's code type; avx2: the AVX2 build (only where packetAvx2Available()).
+// Casts the live lanes of `rays` on the optimal lattice (the frames the packet path takes;
+// the plain lattice is cast one ray at a time): front-to-back compositing, or MIP / MinIP
+// (F.composite), within F's clip region. u16: the grid's code type; avx2: the AVX2 build
+// (only where packetAvx2Available()).
 void castOptimalPacket(const Frame& F, bool shading, bool u16, bool avx2, PacketRays& rays, Counts& cnt);
 
 }  // namespace tcvol::traversal_detail

@@ -98,8 +98,9 @@ struct Lanes {
 
 // composite() for the lanes in `act`: classify, shade (grad(l, g) fills lane l's gradient),
 // composite; lanes reaching the ERT are added to done.
-template <bool Shade, class Grad>
-[[gnu::always_inline]] inline void compositeLanes(const Frame& F, unsigned act, v8f val, Grad&& grad, Lanes& acc) {
+// classify() lane by lane: the opacity at `val`; bin[l] the table offset of lane l's entry
+// (entry 0 for the lanes not in act), bf the fraction toward the next.
+[[gnu::always_inline]] inline v8f classify8(const Frame& F, unsigned act, v8f val, v8f& bf, int* bin) {
   const v8f zero = splat(0.f), one = splat(1.f);
   v8f tv = val * F.scale;
   tv = tv < zero ? zero : tv;
@@ -108,14 +109,22 @@ template <bool Shade, class Grad>
   v8i bi = __builtin_convertvector(tv, v8i);
   const v8i lastBin = splati(TfTable::kBins - 1);
   bi = bi > lastBin ? lastBin : bi;
-  const v8f bf = tv - __builtin_convertvector(bi, v8f);
-  alignas(32) int bin[L];
+  bf = tv - __builtin_convertvector(bi, v8f);
   const v8i at = maskOf(act) ? bi * 4 : splati(0);  // lanes not taking the sample read entry 0
   __builtin_memcpy(bin, &at, 32);
   const float* t = F.tf;
   const v8f lo3 = {t[bin[0] + 3], t[bin[1] + 3], t[bin[2] + 3], t[bin[3] + 3], t[bin[4] + 3], t[bin[5] + 3], t[bin[6] + 3], t[bin[7] + 3]};
   const v8f hi3 = {t[bin[0] + 7], t[bin[1] + 7], t[bin[2] + 7], t[bin[3] + 7], t[bin[4] + 7], t[bin[5] + 7], t[bin[6] + 7], t[bin[7] + 7]};
-  const v8f alpha = lo3 + bf * (hi3 - lo3);
+  return lo3 + bf * (hi3 - lo3);
+}
+
+template <bool Shade, class Grad>
+[[gnu::always_inline]] inline void compositeLanes(const Frame& F, unsigned act, v8f val, Grad&& grad, Lanes& acc) {
+  const v8f zero = splat(0.f), one = splat(1.f);
+  v8f bf;
+  alignas(32) int bin[L];
+  const v8f alpha = classify8(F, act, val, bf, bin);
+  const float* t = F.tf;
   const unsigned vis = act & bitsOf(alpha > zero);
   if (!vis) return;
   v8f gx = {}, gy = {}, gz = {};
@@ -564,6 +573,174 @@ void castPacket(const Frame& F, PacketRays& R, Counts& cnt) {
   cnt.needed += needed;
 }
 
+// castExtreme (renderer/traversal.cpp) on the optimal lattice for the live lanes: each lane's
+// extreme over its kept samples with opacity > 0, skipping empty blocks and (once the lane
+// has an extreme) the bricks that cannot beat it, in castExtreme's order and with its bounds;
+// acc[l] is lane l's pixel as castPixel colours it (the TF's colour at the extreme, opaque).
+template <class T, bool Max>
+void castExtremePacket(const Frame& F, PacketRays& R, Counts& cnt) {
+  const T* v = static_cast<const T*>(F.codes);
+  const int A = F.lat.axis, U = (A + 1) % 3, V = (A + 2) % 3;
+  const long m = F.lat.perLayer;
+  const long N = F.n[A];
+  const double d = F.lat.delta;
+  const bool up = F.dw[A] > 0;
+  const long nMax = m * (N - 1);
+  alignas(32) int first[L], last[L];
+  alignas(32) float bu0[L], bv0[L];
+  unsigned live = 0;
+  long nStart = nMax + 1;
+  for (int l = 0; l < L; ++l) {
+    first[l] = 1;
+    last[l] = 0;
+    bu0[l] = bv0[l] = 0;
+    if (!R.live[l]) continue;
+    const glm::dvec3 p0 = (R.o[l] - F.origin) * F.invSpacing;
+    const double tA = ((up ? 0.0 : N - 1.0) - p0[A]) / F.dw[A];
+    SampleSpan span{std::max(0L, static_cast<long>(std::ceil((R.tLo[l] - tA) / d))),
+                    std::min(nMax, static_cast<long>(std::floor((R.tHi[l] - tA) / d)))};
+    if (span.empty()) continue;
+    if (F.clip) span = keptSamples(*F.clip, F.halfExtent, R.o[l], F.w, tA, d, span);
+    if (span.empty()) continue;
+    first[l] = static_cast<int>(span.first);
+    last[l] = static_cast<int>(span.last);
+    bu0[l] = static_cast<float>(p0[U] + tA * F.dw[U]);
+    bv0[l] = static_cast<float>(p0[V] + tA * F.dw[V]);
+    live |= 1u << l;
+    nStart = std::min(nStart, span.first);
+  }
+  alignas(32) float best[L] = {};
+  unsigned found = 0;
+  std::uint64_t taken = 0;
+  if (live) {
+    v8i vFirst, vLast;
+    v8f bu, bv;
+    __builtin_memcpy(&vFirst, first, 32);
+    __builtin_memcpy(&vLast, last, 32);
+    __builtin_memcpy(&bu, bu0, 32);
+    __builtin_memcpy(&bv, bv0, 32);
+    const float su = static_cast<float>(d * F.dw[U]), sv = static_cast<float>(d * F.dw[V]);
+    const std::size_t vA = F.vs[A], vU = F.vs[U], vV = F.vs[V];
+    const int viU = static_cast<int>(vU), viV = static_cast<int>(vV);
+    const int nU = F.n[U], nV = F.n[V];
+    const float invM = 1.f / static_cast<float>(m);
+    const std::size_t dA = F.ds[A];
+    const int diU = static_cast<int>(F.ds[U]), diV = static_cast<int>(F.ds[V]);
+    const int bsU = static_cast<int>(F.bs[U]), bsV = static_cast<int>(F.bs[V]);
+    v8i skipUntil = splati(-1);
+    long n = nStart, k = n / m, r = n - k * m;
+    for (;; ++n, ++r) {
+      if (r == m) {
+        ++k;
+        r = 0;
+      }
+      const v8i vn = splati(static_cast<int>(n));
+      const unsigned alive = live & bitsOf(vn <= vLast);
+      if (!alive) break;
+      unsigned act = alive & bitsOf((vn >= vFirst) & (vn > skipUntil));
+      if (!act) {
+        alignas(32) int su0[L];
+        __builtin_memcpy(su0, &skipUntil, 32);
+        long next = nMax + 1;
+        for (unsigned b = alive; b; b &= b - 1) {
+          const int l = __builtin_ctz(b);
+          next = std::min(next, static_cast<long>(std::max(first[l], su0[l] + 1)));
+        }
+        n = next - 1;  // the loop's ++n, ++r land on next
+        k = n / m;
+        r = n - k * m;
+        continue;
+      }
+      const float fn = static_cast<float>(n);
+      const v8f pu = bu + fn * su, pv = bv + fn * sv;
+      v8i iu, iv;
+      v8f fu, fv;
+      cellOf8(pu, nU, iu, fu);
+      cellOf8(pv, nV, iv, fv);
+      // The sample's layer (r == 0), else the lower layer of its cell.
+      const long Lr = r == 0 ? (up ? k : N - 1 - k) : (up ? k : N - 2 - k);
+      if (F.dist) {
+        // Empty blocks: as the compositing kernel, the block's empty distance lane by lane.
+        const int cA = static_cast<int>(std::min(Lr, N - 2));
+        const v8i bidx = (iu >> kBlockShift) * diU + (iv >> kBlockShift) * diV + static_cast<int>((cA >> kBlockShift) * dA);
+        alignas(32) int bi[L];
+        __builtin_memcpy(bi, &bidx, 32);
+        const v8i d8 = {F.dist[bi[0]], F.dist[bi[1]], F.dist[bi[2]], F.dist[bi[3]],
+                        F.dist[bi[4]], F.dist[bi[5]], F.dist[bi[6]], F.dist[bi[7]]};
+        const v8i vD = maskOf(act) ? d8 : splati(0);
+        const unsigned empty = bitsOf(vD != 0);
+        if (empty) {
+          const v8i jump = splati(static_cast<int>(n)) + static_cast<int>(m) * ((vD - 1) * BoundaryCells::kBlockCells - 1);
+          skipUntil = (vD >= 2) & maskOf(empty) ? jump : skipUntil;
+          act &= ~empty;
+        }
+        // Bricks that cannot beat the lane's extreme (extremeCannotChange, lane by lane).
+        const unsigned check = act & found;
+        if (check && F.brickHi) {
+          const v8i bu3 = (iu - splati(F.brickOff[U])) >> 3, bv3 = (iv - splati(F.brickOff[V])) >> 3;
+          const v8i brk = bu3 * bsU + bv3 * bsV + static_cast<int>(((cA - F.brickOff[A]) >> 3) * F.bs[A]);
+          alignas(32) int bk[L];
+          __builtin_memcpy(bk, &brk, 32);
+          const std::uint16_t* bound = Max ? F.brickHi : F.brickLo;
+          const v8f bnd = {float(bound[bk[0]]), float(bound[bk[1]]), float(bound[bk[2]]), float(bound[bk[3]]),
+                           float(bound[bk[4]]), float(bound[bk[5]]), float(bound[bk[6]]), float(bound[bk[7]])};
+          const v8f kRel = splat(0x1p-18f);
+          v8f bestV;
+          __builtin_memcpy(&bestV, best, 32);
+          const v8i no = Max ? bnd + (bnd * kRel + kRel) < bestV : bnd - (bnd * kRel + kRel) > bestV;
+          const unsigned skip = check & bitsOf(no);
+          if (skip) {
+            alignas(32) int su0[L], iuA[L], ivA[L];
+            __builtin_memcpy(su0, &skipUntil, 32);
+            __builtin_memcpy(iuA, &iu, 32);
+            __builtin_memcpy(ivA, &iv, 32);
+            int c[3];
+            c[A] = cA;
+            for (unsigned b = skip; b; b &= b - 1) {
+              const int l = __builtin_ctz(b);
+              c[U] = iuA[l];
+              c[V] = ivA[l];
+              su0[l] = static_cast<int>(extremeBrickExit(F, A, up, m, N, n, c, pu[l], pv[l], su, sv) - 1);
+            }
+            __builtin_memcpy(&skipUntil, su0, 32);
+            act &= ~skip;
+          }
+        }
+        if (!act) continue;
+      }
+      const v8i inPlane = iu * viU + iv * viV;
+      v8f val = bilinear8(v, inPlane + static_cast<int>(Lr * vA), vU, vV, fu, fv);
+      if (r != 0) {
+        const v8f s1 = bilinear8(v, inPlane + static_cast<int>((Lr + 1) * vA), vU, vV, fu, fv);
+        const float fr = static_cast<float>(r) * invM;
+        const float f = up ? fr : 1.f - fr;
+        val = val + f * (s1 - val);
+      }
+      taken += static_cast<unsigned>(__builtin_popcount(act));
+      v8f bf;
+      alignas(32) int bin[L];
+      const unsigned vis = act & bitsOf(classify8(F, act, val, bf, bin) > splat(0.f));
+      for (unsigned b = vis; b; b &= b - 1) {
+        const int l = __builtin_ctz(b);
+        if (!(found >> l & 1) || (Max ? val[l] > best[l] : val[l] < best[l])) best[l] = val[l];
+        found |= 1u << l;
+      }
+    }
+  }
+  for (int l = 0; l < L; ++l) {
+    R.acc[l] = Accum{};
+    if (!(found >> l & 1)) continue;
+    const float* e;
+    float bf;
+    classify(F, best[l], e, bf);
+    const v4 c = colourAt(e, bf);
+    __builtin_memcpy(R.acc[l].C, &c, 16);
+    R.acc[l].A = 1;
+  }
+  cnt.samples += taken;
+  cnt.needed += taken;
+}
+
 template <class T, bool Adaptive, bool Skip>
 void castWith(const Frame& F, bool shading, PacketRays& R, Counts& cnt) {
   if (F.pre) {
@@ -588,6 +765,12 @@ void castFor(const Frame& F, bool shading, PacketRays& R, Counts& cnt) {
 }
 
 void cast(const Frame& F, bool shading, bool u16, PacketRays& R, Counts& cnt) {
+  if (F.composite != Composite::Over) {
+    const bool max = F.composite == Composite::Mip;
+    if (u16) (max ? castExtremePacket<std::uint16_t, true> : castExtremePacket<std::uint16_t, false>)(F, R, cnt);
+    else (max ? castExtremePacket<std::uint8_t, true> : castExtremePacket<std::uint8_t, false>)(F, R, cnt);
+    return;
+  }
   if (u16) castFor<std::uint16_t>(F, shading, R, cnt);
   else castFor<std::uint8_t>(F, shading, R, cnt);
 }

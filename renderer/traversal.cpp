@@ -427,30 +427,18 @@ void castOptimalFor(const Frame& F, bool shading, const glm::dvec3& o, double tL
 // compositing path values them without adaptive depth (trilinear; bilinear on the layers of
 // the optimal lattice). A sample in an empty block has opacity zero: skipped. So is a sample
 // in cell c whose brick's codes all lie below the extreme found so far (MinIP: above), which
-// cannot change it: an interpolated value lies between its corners' codes up to float
-// rounding (a dozen roundings of magnitudes at most the brick's bound, relative error under
-// 2^-19 of it), so the bound is widened by 2^-18 of itself and 2^-18 before the comparison,
-// and skipping changes no bit of the pixel (docs/renderer.md, "MIP and MinIP").
+// cannot change it (extremeCannotChange: an interpolated value lies between its corners'
+// codes up to float rounding, a dozen roundings of magnitudes at most the brick's bound, so
+// relative error under 2^-19 of it, and the bound is widened by more): skipping changes no
+// bit of the pixel (docs/renderer.md, "MIP / MinIP").
 template <class T, bool Max>
 void castExtreme(const Frame& F, const glm::dvec3& o, double tLo, double tHi, double tIn, float& best, bool& found,
                  Counts& cnt) {
   const T* v = static_cast<const T*>(F.codes);
   std::uint64_t taken = 0;
-  constexpr int kBrickShift = 3;
-  static_assert(BrickRanges::kBrickCells == 1 << kBrickShift);
   auto cannotChange = [&](int i, int j, int k) {
-    if (!found || !F.brickHi) return false;
-    const std::size_t b = static_cast<std::size_t>((i - F.brickOff[0]) >> kBrickShift) * F.bs[0] +
-                          static_cast<std::size_t>((j - F.brickOff[1]) >> kBrickShift) * F.bs[1] +
-                          static_cast<std::size_t>((k - F.brickOff[2]) >> kBrickShift) * F.bs[2];
-    constexpr float kRel = 0x1p-18f;
-    if constexpr (Max) {
-      const float hi = static_cast<float>(F.brickHi[b]);
-      return hi + (hi * kRel + kRel) < best;
-    } else {
-      const float lo = static_cast<float>(F.brickLo[b]);
-      return lo - (lo * kRel + kRel) > best;
-    }
+    const int c[3] = {i, j, k};
+    return found && extremeCannotChange<Max>(F, c, best);
   };
   auto consider = [&](float val) {
     ++taken;
@@ -498,28 +486,6 @@ void castExtreme(const Frame& F, const glm::dvec3& o, double tLo, double tHi, do
       k = n / m;
       r = n - k * m;
     };
-    // The first sample after n that may lie outside the brick of cell c (n's cell): along the
-    // reference axis exactly from the layer index; in the plane from the position, less a
-    // margin of 1/32 cell and 2^-20 of the position for its float rounding.
-    auto brickExit = [&](long n, const int c[3], float pu, float pv) {
-      constexpr int kB = BrickRanges::kBrickCells;
-      auto lowOf = [&](int a) { return (((c[a] - F.brickOff[a]) >> 3) << 3) + F.brickOff[a]; };
-      const long loA = lowOf(A);
-      long e = up ? (loA + kB) * m : (N - 1 - loA) * m + 1;
-      auto inPlane = [&](int a, double p, double s) {
-        if (s == 0) return;
-        const double lo = lowOf(a), margin = 1.0 / 32 + std::abs(p) * 0x1p-20;
-        const double dist = (s > 0 ? lo + kB - p : p - lo) - margin;
-        if (dist <= 0) {
-          e = std::min(e, n + 1);
-          return;
-        }
-        e = std::min(e, n + 1 + static_cast<long>(std::floor(dist / std::abs(s))));
-      };
-      inPlane(U, pu, su);
-      inPlane(V, pv, sv);
-      return e;
-    };
     for (long n = span.first; n <= span.last; ++n, ++r) {
       if (r == m) {
         ++k;
@@ -545,7 +511,7 @@ void castExtreme(const Frame& F, const glm::dvec3& o, double tLo, double tHi, do
           continue;
         }
         if (cannotChange(c[0], c[1], c[2])) {
-          const long e = brickExit(n, c, pu, pv);
+          const long e = extremeBrickExit(F, A, up, m, N, n, c, pu, pv, su, sv);
           if (e > n + 1) jumpTo(n, e);
           continue;
         }
@@ -890,13 +856,12 @@ TraversalCounts traverseImage(const TraversalParams& p, const DepthBuffers* dept
     if (step == 1 || y % step == 0 || y > lastY) rows1.push_back(y);
     if (step > 1) rows2.push_back(y);
   }
-  // Ray packets where they apply (renderer/ray_packet.h): on the optimal lattice, composited.
+  // Ray packets where they apply (renderer/ray_packet.h): on the optimal lattice.
   // Auto takes them only with AVX2: the portable build is slower than one ray at a time
   // (docs/renderer.md, "Ray packets").
   const bool avx2 = p.packets == Packets::Auto && packetAvx2Available();
   // Lane indices are 32-bit: grids of fewer than 2^31 voxels.
-  const bool packets = (avx2 || p.packets == Packets::Portable) && F.lat.optimal &&
-                       F.composite == Composite::Over && g.voxelCount() < (std::size_t(1) << 31);
+  const bool packets = (avx2 || p.packets == Packets::Portable) && F.lat.optimal && g.voxelCount() < (std::size_t(1) << 31);
   double busy1 = 0, busy2 = 0;
   Counts c1 = forRows(rows1, depth, W, threads, p.schedule, busy1, [&](int y, Counts& c) {
     const bool fullRow = step == 1 || y > lastY;

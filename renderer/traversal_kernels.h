@@ -331,6 +331,53 @@ struct FaceTable {
   }
 };
 
+// MIP / MinIP (castExtreme, renderer/traversal.cpp): whether no sample of cell c (whole-grid
+// cell indices) can beat the extreme `best` found so far: the cell's brick's codes all lie
+// below it (MinIP: above), the bound widened by 2^-18 of itself and 2^-18 code, more than the
+// float rounding of an interpolated value beyond its corners' codes.
+template <bool Max>
+inline bool extremeCannotChange(const Frame& F, const int c[3], float best) {
+  if (!F.brickHi) return false;
+  constexpr int kShift = 3;
+  static_assert(BrickRanges::kBrickCells == 1 << kShift);
+  const std::size_t b = static_cast<std::size_t>((c[0] - F.brickOff[0]) >> kShift) * F.bs[0] +
+                        static_cast<std::size_t>((c[1] - F.brickOff[1]) >> kShift) * F.bs[1] +
+                        static_cast<std::size_t>((c[2] - F.brickOff[2]) >> kShift) * F.bs[2];
+  constexpr float kRel = 0x1p-18f;
+  if constexpr (Max) {
+    const float hi = static_cast<float>(F.brickHi[b]);
+    return hi + (hi * kRel + kRel) < best;
+  } else {
+    const float lo = static_cast<float>(F.brickLo[b]);
+    return lo - (lo * kRel + kRel) > best;
+  }
+}
+
+// The first sample after n, on the optimal lattice (reference axis A, m samples a layer
+// interval, N layers), that may lie outside the brick of n's cell c: along the reference axis
+// exactly from the layer index; in the plane from n's position (pu, pv) and the steps (su,
+// sv), less a margin of 1/32 cell and 2^-20 of the position for its float rounding.
+inline long extremeBrickExit(const Frame& F, int A, bool up, long m, long N, long n, const int c[3], float pu, float pv,
+                             float su, float sv) {
+  constexpr int kB = BrickRanges::kBrickCells;
+  auto lowOf = [&](int a) { return ((c[a] - F.brickOff[a]) / kB) * kB + F.brickOff[a]; };
+  const long loA = lowOf(A);
+  long e = up ? (loA + kB) * m : (N - 1 - loA) * m + 1;
+  auto inPlane = [&](int a, double p, double s) {
+    if (s == 0) return;
+    const double lo = lowOf(a), margin = 1.0 / 32 + std::abs(p) * 0x1p-20;
+    const double dist = (s > 0 ? lo + kB - p : p - lo) - margin;
+    if (dist <= 0) {
+      e = std::min(e, n + 1);
+      return;
+    }
+    e = std::min(e, n + 1 + static_cast<long>(std::floor(dist / std::abs(s))));
+  };
+  inPlane((A + 1) % 3, pu, su);
+  inPlane((A + 2) % 3, pv, sv);
+  return e;
+}
+
 template <bool Simd>
 inline void lerp4(const float* a, const float* b, float f, float* out) {
   if constexpr (Simd) {

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -237,9 +238,9 @@ TEST(RayPackets, OtherFramesAreCastOneRayAtATime) {
   Settings s = base;
   s.optimalInterpolation = false;
   check(s, "plain lattice");
-  s = base;
   s.composite = Composite::Mip;
-  check(s, "MIP");
+  check(s, "MIP on the plain lattice");
+  s = base;
   FrameStats st;
   sc.render(base, "portable", st);
   EXPECT_EQ(st.packetRays, st.castPixels);
@@ -328,6 +329,62 @@ TEST(RayPackets, ClipRegionsEqualOneRayPixels) {
         expectSameCounts(portable, one, what + " (portable)");
         EXPECT_EQ(portable.packetRays, portable.castPixels) << what;
         EXPECT_TRUE(test::identical(sc.render(s, nullptr, best), ref)) << what << (avx2 ? " (AVX2)" : " (portable)");
+        expectSameCounts(best, one, what + " (default)");
+      }
+    }
+  }
+}
+
+// MIP and MinIP in packets (castExtremePacket): the built-ins under their presets and a noisy
+// u8 / u16 grid under a grey window with opacity everywhere (no empty blocks: the bricks that
+// cannot beat a lane's extreme are what it skips), every view, clipped and not, empty
+// skipping on and off (off: no brick skipping either), 1 and 2 threads: the one-ray image and
+// counts bit for bit, every cast pixel in a packet.
+TEST(RayPackets, MipAndMinIpEqualOneRayPixels) {
+  const bool avx2 = traversal_detail::packetAvx2Available();
+  std::vector<std::pair<std::string, std::unique_ptr<Scene>>> scenes;
+  for (const char* name : {"efield", "spheres", "marschner-lobb"}) scenes.emplace_back(name, std::make_unique<Scene>(name));
+  const TransferFunction window(std::vector<TfPoint>{{0, 0.2, 0.4, 0.6, 0.05}, {1, 1, 0.9, 0.8, 0.05}});
+  for (const VoxelType type : {VoxelType::U8, VoxelType::U16}) {
+    Volume vol(type, {23, 19, 17});
+    const std::size_t count = vol.voxelCount();
+    if (type == VoxelType::U8) {
+      const auto c = packetTestCodes<std::uint8_t>(count, 41u);
+      for (std::size_t i = 0; i < count; ++i) vol.setRaw(i, c[i] / 2 + (i % 23) * 5);  // a ramp along x under the noise
+    } else {
+      const auto c = packetTestCodes<std::uint16_t>(count, 42u);
+      for (std::size_t i = 0; i < count; ++i) vol.setRaw(i, c[i] / 2 + (i % 23) * 1400);
+    }
+    vol.updateStatistics();
+    scenes.emplace_back(type == VoxelType::U8 ? "noisy-u8" : "noisy-u16", std::make_unique<Scene>(std::move(vol), window));
+  }
+  for (auto& [name, sc] : scenes) {
+    int i = 0;
+    for (const CameraParams& v : kViews) {
+      for (const Composite comp : {Composite::Mip, Composite::MinIp}) {
+        Settings s;
+        s.width = 45;
+        s.height = 37;
+        s.camera = v;
+        s.composite = comp;
+        s.threads = 1 + i % 2;
+        s.emptySkip = i % 5 != 4;
+        if (i % 3 == 1) {
+          s.clip.lo = {0.1, 0.15, 0};
+          s.clip.hi = {1, 0.8, 0.9};
+          s.clip.planeCount = 1;
+          s.clip.planes[0] = {unitNormal({0.3, -1, 0.4}), 0.6};
+        }
+        ++i;
+        const std::string what = name + (comp == Composite::Mip ? " mip" : " minip") + " view " + std::to_string(i);
+        FrameStats one, portable, best;
+        const Image ref = sc->render(s, "off", one);
+        EXPECT_EQ(one.packetRays, 0u) << what;
+        EXPECT_GT(one.castPixels, 0u) << what;
+        EXPECT_TRUE(test::identical(sc->render(s, "portable", portable), ref)) << what << " (portable)";
+        expectSameCounts(portable, one, what + " (portable)");
+        EXPECT_EQ(portable.packetRays, portable.castPixels) << what;
+        EXPECT_TRUE(test::identical(sc->render(s, nullptr, best), ref)) << what << (avx2 ? " (AVX2)" : " (portable)");
         expectSameCounts(best, one, what + " (default)");
       }
     }
