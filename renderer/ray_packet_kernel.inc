@@ -53,10 +53,14 @@ constexpr int L = kPacketLanes;
 }
 
 // cellOf() lane by lane: std::min(p, hi) is (hi < p ? hi : p), std::max(c, 0) is (c < 0 ? 0 : c).
-[[gnu::always_inline]] inline void cellOf8(v8f p, int n, v8i& i, v8f& f) {
-  const v8f hi = splat(static_cast<float>(n - 2)), zero = splat(0.f);
-  v8f c = hi < p ? hi : p;
-  c = c < zero ? zero : c;
+// The cells are clamped to the grid's own, [lo, hi] (Frame::cellLo / cellHi): the whole grid's
+// [0, n - 2], or a part's, so that a lane that takes no sample at this step (finished, not yet
+// started, or idle) still reads only codes the grid holds; a lane taking a sample lies in the
+// grid's cells, where the clamp is castOptimal's.
+[[gnu::always_inline]] inline void cellOf8(v8f p, float lo, float hi, v8i& i, v8f& f) {
+  const v8f h = splat(hi), l = splat(lo);
+  v8f c = h < p ? h : p;
+  c = c < l ? l : c;
   i = __builtin_convertvector(c, v8i);
   f = p - __builtin_convertvector(i, v8f);
 }
@@ -302,8 +306,8 @@ void castPacket(const Frame& F, PacketRays& R, Counts& cnt) {
     const float fq = static_cast<float>(nn);
     v8i ju, jv;
     v8f gu, gv;
-    cellOf8(bu + fq * su, nU, ju, gu);
-    cellOf8(bv + fq * sv, nV, jv, gv);
+    cellOf8(bu + fq * su, F.cellLo[U], F.cellHi[U], ju, gu);
+    cellOf8(bv + fq * sv, F.cellLo[V], F.cellHi[V], jv, gv);
     const v8i inPl = ju * viU + jv * viV;
     if (rr == 0) return bilinear8(v, inPl + static_cast<int>((up ? kk : N - 1 - kk) * vA), vU, vV, gu, gv);
     const v8i b0 = inPl + static_cast<int>((up ? kk : N - 2 - kk) * vA);
@@ -434,8 +438,8 @@ void castPacket(const Frame& F, PacketRays& R, Counts& cnt) {
     const float fn = static_cast<float>(n);
     v8i iu, iv;
     v8f fu, fv;
-    cellOf8(bu + fn * su, nU, iu, fu);
-    cellOf8(bv + fn * sv, nV, iv, fv);
+    cellOf8(bu + fn * su, F.cellLo[U], F.cellHi[U], iu, fu);
+    cellOf8(bv + fn * sv, F.cellLo[V], F.cellHi[V], iv, fv);
     alignas(32) int iuA[L], ivA[L];
     __builtin_memcpy(iuA, &iu, 32);
     __builtin_memcpy(ivA, &iv, 32);
@@ -508,8 +512,8 @@ void castPacket(const Frame& F, PacketRays& R, Counts& cnt) {
           const float fnl = static_cast<float>(nextLayer);
           v8i ju, jv;
           v8f gu, gv;
-          cellOf8(bu + fnl * su, nU, ju, gu);
-          cellOf8(bv + fnl * sv, nV, jv, gv);
+          cellOf8(bu + fnl * su, F.cellLo[U], F.cellHi[U], ju, gu);
+          cellOf8(bv + fnl * sv, F.cellLo[V], F.cellHi[V], jv, gv);
           alignas(32) int juA[L], jvA[L];
           __builtin_memcpy(juA, &ju, 32);
           __builtin_memcpy(jvA, &jv, 32);
@@ -622,7 +626,6 @@ void castExtremePacket(const Frame& F, PacketRays& R, Counts& cnt) {
     const float su = static_cast<float>(d * F.dw[U]), sv = static_cast<float>(d * F.dw[V]);
     const std::size_t vA = F.vs[A], vU = F.vs[U], vV = F.vs[V];
     const int viU = static_cast<int>(vU), viV = static_cast<int>(vV);
-    const int nU = F.n[U], nV = F.n[V];
     const float invM = 1.f / static_cast<float>(m);
     const std::size_t dA = F.ds[A];
     const int diU = static_cast<int>(F.ds[U]), diV = static_cast<int>(F.ds[V]);
@@ -655,8 +658,8 @@ void castExtremePacket(const Frame& F, PacketRays& R, Counts& cnt) {
       const v8f pu = bu + fn * su, pv = bv + fn * sv;
       v8i iu, iv;
       v8f fu, fv;
-      cellOf8(pu, nU, iu, fu);
-      cellOf8(pv, nV, iv, fv);
+      cellOf8(pu, F.cellLo[U], F.cellHi[U], iu, fu);
+      cellOf8(pv, F.cellLo[V], F.cellHi[V], iv, fv);
       // The sample's layer (r == 0), else the lower layer of its cell.
       const long Lr = r == 0 ? (up ? k : N - 1 - k) : (up ? k : N - 2 - k);
       if (F.dist) {

@@ -802,6 +802,14 @@ TraversalCounts traverseImage(const TraversalParams& p, const DepthBuffers* dept
   F.vs[1] = static_cast<std::size_t>(g.nx);
   F.vs[2] = static_cast<std::size_t>(g.nx) * g.ny;
   F.origin = g.wholeOrigin();
+  {
+    const std::array<int, 3> own{g.nx, g.ny, g.nz};
+    for (int a = 0; a < 3; ++a) {
+      const int off = g.isPart() ? g.offset[a] : 0;
+      F.cellLo[a] = static_cast<float>(off);
+      F.cellHi[a] = static_cast<float>(off + own[a] - 2);
+    }
+  }
   if (g.isPart()) {
     // A part of a larger grid (renderer/grid.h): the frame indexes the whole grid's voxels
     // and blocks, its codes and empty distances seen through the part's offset (even, so that

@@ -44,6 +44,9 @@ struct Frame {
   Composite composite;
   // MIP / MinIP: the grid's brick ranges (Grid::bricks; null: no brick skipping), their
   // strides, and the grid's offset in the whole grid (a part's bricks are its own).
+  // The grid's own cells in whole-grid indices, per axis: [0, n - 2] for a whole grid, the
+  // part's cells for a part (the packet kernel clamps its idle lanes to them).
+  float cellLo[3] = {0, 0, 0}, cellHi[3] = {0, 0, 0};
   const std::uint16_t* brickLo = nullptr;
   const std::uint16_t* brickHi = nullptr;
   std::size_t bs[3] = {0, 0, 0};
