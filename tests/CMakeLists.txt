@@ -77,6 +77,12 @@ target_include_directories(tcvol_tests PRIVATE ${CMAKE_SOURCE_DIR})
 target_compile_definitions(tcvol_tests PRIVATE
   TCVOL_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output"
   TCVOL_BINARY="$<TARGET_FILE:tcvol>")
+# LeakSanitizer and a dlopened module's thread-locals (tests/test_sanitizer_defaults.cpp).
+if(TCVOL_SANITIZE OR TCVOL_FUZZ)
+  add_library(tcvol_dynamic_tls_module MODULE dynamic_tls_module.cpp)
+  add_dependencies(tcvol_tests tcvol_dynamic_tls_module)
+  target_compile_definitions(tcvol_tests PRIVATE TCVOL_DYNAMIC_TLS_MODULE="$<TARGET_FILE:tcvol_dynamic_tls_module>")
+endif()
 # The VolPack peer's glue is tested when libvolpack1-dev is installed.
 if(TARGET tcvol_volpack)
   target_link_libraries(tcvol_tests PRIVATE tcvol_volpack)

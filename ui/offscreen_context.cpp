@@ -99,4 +99,9 @@ void* OffscreenContext::getProc(const char* name) { return reinterpret_cast<void
 // process): not our leak, so LeakSanitizer skips allocations made inside libOSMesa.
 // LLVM's OpenMP runtime (the clang sanitizer build) keeps its thread teams past exit too.
 extern "C" const char* __lsan_default_suppressions() { return "leak:libOSMesa.so\nleak:libomp.so\n"; }
+// Mesa's libLLVM-15, dlopened with libOSMesa, has thread-locals: where malloc places a thread's
+// block of them 16 bytes past a page boundary, LLVM 14's LeakSanitizer crashes at exit unless
+// it leaves __tls_get_addr alone (README.md, "The sanitizer leg"; the test binary sets the
+// same and tests it).
+extern "C" const char* __lsan_default_options() { return "intercept_tls_get_addr=0"; }
 #endif
