@@ -374,7 +374,8 @@ inline long extremeBrickExit(const Frame& F, int A, bool up, long m, long N, lon
       e = std::min(e, n + 1);
       return;
     }
-    e = std::min(e, n + 1 + static_cast<long>(std::floor(dist / std::abs(s))));
+    const double steps = std::floor(dist / std::abs(s));  // huge for a step nearly 0: no limit then
+    if (steps < static_cast<double>(e - n - 1)) e = n + 1 + static_cast<long>(steps);
   };
   inPlane((A + 1) % 3, pu, su);
   inPlane((A + 2) % 3, pv, sv);
