@@ -224,28 +224,18 @@ template <bool Shade, class Grad>
   acc.done |= vis & bitsOf(acc.A >= F.ert);
 }
 
-// Pre: each lane as castOptimal's pre-integrated ray (renderer/traversal.cpp): the segment from
-// the lane's previous sample, or from the value interpolated at n - 1 where the lane did not
-// compute it; a lane's sample in an empty block is skipped unless its previous sample was
-// computed in a non-empty block.
-template <class T, bool Shade, bool Adaptive, bool Skip, bool Pre>
-void castPacket(const Frame& F, PacketRays& R, Counts& cnt) {
-  const T* v = static_cast<const T*>(F.codes);
-  const int A = F.lat.axis, U = (A + 1) % 3, V = (A + 2) % 3;
-  const long m = F.lat.perLayer;
-  const long N = F.n[A];
+// Each live lane's sample range [first, last] and in-plane start, as castOptimal computes
+// them, and the samples it casts, [n0, n1]: the range narrowed by the clip region (the whole
+// range without one; adaptive depth and pre-integration decide on [first, last], as on the
+// unclipped ray). Returns the lanes with a sample to cast; nStart: the first n0 among them.
+inline unsigned laneSpans(const Frame& F, const PacketRays& R, int A, bool up, long N, long m, int* first, int* last,
+                          int* n0, int* n1, float* bu0, float* bv0, long& nStart) {
+  const int U = (A + 1) % 3, V = (A + 2) % 3;
   const double d = F.lat.delta;
-  const bool up = F.dw[A] > 0;
   const double c0 = up ? 0.0 : N - 1.0;
   const long nMax = m * (N - 1);
-  // Each lane's sample range [first, last] and in-plane start, as castOptimal computes them,
-  // and the samples it casts, [n0, n1]: the range narrowed by the clip region (the whole
-  // range without one). Adaptive depth and pre-integration decide on [first, last], as on the
-  // unclipped ray.
-  alignas(32) int first[L], last[L], n0[L], n1[L];
-  alignas(32) float bu0[L], bv0[L];
   unsigned live = 0;
-  long nStart = nMax + 1;
+  nStart = nMax + 1;
   for (int l = 0; l < L; ++l) {
     first[l] = n0[l] = 1;
     last[l] = n1[l] = 0;
@@ -270,6 +260,39 @@ void castPacket(const Frame& F, PacketRays& R, Counts& cnt) {
     live |= 1u << l;
     nStart = std::min(nStart, kept.first);
   }
+  return live;
+}
+
+// No lane of `alive` takes sample n: the first sample one of them takes (its start n0, or the
+// end of its jump, skipUntil + 1).
+inline long nextTaken(unsigned alive, const int* n0, v8i skipUntil, long nMax) {
+  alignas(32) int su0[L];
+  __builtin_memcpy(su0, &skipUntil, 32);
+  long next = nMax + 1;
+  for (unsigned b = alive; b; b &= b - 1) {
+    const int l = __builtin_ctz(b);
+    next = std::min(next, static_cast<long>(std::max(n0[l], su0[l] + 1)));
+  }
+  return next;
+}
+
+// Pre: each lane as castOptimal's pre-integrated ray (renderer/traversal.cpp): the segment from
+// the lane's previous sample, or from the value interpolated at n - 1 where the lane did not
+// compute it; a lane's sample in an empty block is skipped unless its previous sample was
+// computed in a non-empty block.
+template <class T, bool Shade, bool Adaptive, bool Skip, bool Pre>
+void castPacket(const Frame& F, PacketRays& R, Counts& cnt) {
+  const T* v = static_cast<const T*>(F.codes);
+  const int A = F.lat.axis, U = (A + 1) % 3, V = (A + 2) % 3;
+  const long m = F.lat.perLayer;
+  const long N = F.n[A];
+  const double d = F.lat.delta;
+  const bool up = F.dw[A] > 0;
+  const long nMax = m * (N - 1);
+  alignas(32) int first[L], last[L], n0[L], n1[L];
+  alignas(32) float bu0[L], bv0[L];
+  long nStart;
+  const unsigned live = laneSpans(F, R, A, up, N, m, first, last, n0, n1, bu0, bv0, nStart);
   if (!live) return;
   v8i vFirst, vLast, vN0, vN1;
   v8f bu, bv;
@@ -420,16 +443,8 @@ void castPacket(const Frame& F, PacketRays& R, Counts& cnt) {
     if (!alive) break;
     unsigned act = alive & bitsOf((vn >= vN0) & (vn > skipUntil));
     if (!act) {
-      // No lane takes this sample: go to the first one a lane takes (its start, or the end of
-      // its empty-space jump).
-      alignas(32) int su0[L];
-      __builtin_memcpy(su0, &skipUntil, 32);
-      long next = nMax + 1;
-      for (unsigned b = alive; b; b &= b - 1) {
-        const int l = __builtin_ctz(b);
-        next = std::min(next, static_cast<long>(std::max(n0[l], su0[l] + 1)));
-      }
-      n = next;
+      // No lane takes this sample: go to the first one a lane takes.
+      n = nextTaken(alive, n0, skipUntil, nMax);
       enter(n);
       --n;  // the loop's ++n, ++r land on it
       --r;
@@ -590,37 +605,19 @@ void castExtremePacket(const Frame& F, PacketRays& R, Counts& cnt) {
   const double d = F.lat.delta;
   const bool up = F.dw[A] > 0;
   const long nMax = m * (N - 1);
-  alignas(32) int first[L], last[L];
+  // Each lane's kept samples [n0, n1] (MIP has no adaptive depth: the unclipped range is unused).
+  alignas(32) int first[L], last[L], n0[L], n1[L];
   alignas(32) float bu0[L], bv0[L];
-  unsigned live = 0;
-  long nStart = nMax + 1;
-  for (int l = 0; l < L; ++l) {
-    first[l] = 1;
-    last[l] = 0;
-    bu0[l] = bv0[l] = 0;
-    if (!R.live[l]) continue;
-    const glm::dvec3 p0 = (R.o[l] - F.origin) * F.invSpacing;
-    const double tA = ((up ? 0.0 : N - 1.0) - p0[A]) / F.dw[A];
-    SampleSpan span{std::max(0L, static_cast<long>(std::ceil((R.tLo[l] - tA) / d))),
-                    std::min(nMax, static_cast<long>(std::floor((R.tHi[l] - tA) / d)))};
-    if (span.empty()) continue;
-    if (F.clip) span = keptSamples(*F.clip, F.halfExtent, R.o[l], F.w, tA, d, span);
-    if (span.empty()) continue;
-    first[l] = static_cast<int>(span.first);
-    last[l] = static_cast<int>(span.last);
-    bu0[l] = static_cast<float>(p0[U] + tA * F.dw[U]);
-    bv0[l] = static_cast<float>(p0[V] + tA * F.dw[V]);
-    live |= 1u << l;
-    nStart = std::min(nStart, span.first);
-  }
+  long nStart;
+  const unsigned live = laneSpans(F, R, A, up, N, m, first, last, n0, n1, bu0, bv0, nStart);
   alignas(32) float best[L] = {};
   unsigned found = 0;
   std::uint64_t taken = 0;
   if (live) {
-    v8i vFirst, vLast;
+    v8i vN0, vN1;
     v8f bu, bv;
-    __builtin_memcpy(&vFirst, first, 32);
-    __builtin_memcpy(&vLast, last, 32);
+    __builtin_memcpy(&vN0, n0, 32);
+    __builtin_memcpy(&vN1, n1, 32);
     __builtin_memcpy(&bu, bu0, 32);
     __builtin_memcpy(&bv, bv0, 32);
     const float su = static_cast<float>(d * F.dw[U]), sv = static_cast<float>(d * F.dw[V]);
@@ -638,18 +635,11 @@ void castExtremePacket(const Frame& F, PacketRays& R, Counts& cnt) {
         r = 0;
       }
       const v8i vn = splati(static_cast<int>(n));
-      const unsigned alive = live & bitsOf(vn <= vLast);
+      const unsigned alive = live & bitsOf(vn <= vN1);
       if (!alive) break;
-      unsigned act = alive & bitsOf((vn >= vFirst) & (vn > skipUntil));
+      unsigned act = alive & bitsOf((vn >= vN0) & (vn > skipUntil));
       if (!act) {
-        alignas(32) int su0[L];
-        __builtin_memcpy(su0, &skipUntil, 32);
-        long next = nMax + 1;
-        for (unsigned b = alive; b; b &= b - 1) {
-          const int l = __builtin_ctz(b);
-          next = std::min(next, static_cast<long>(std::max(first[l], su0[l] + 1)));
-        }
-        n = next - 1;  // the loop's ++n, ++r land on next
+        n = nextTaken(alive, n0, skipUntil, nMax) - 1;  // the loop's ++n, ++r land on it
         k = n / m;
         r = n - k * m;
         continue;

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstdint>
 #include <memory>
-#include <optional>
 #include <vector>
 
 #include <omp.h>
@@ -620,22 +619,27 @@ void castPixel(const Frame& F, const TraversalParams& p, const DepthBuffers* dep
   writePixel(acc, p.background, out);
 }
 
-// Pixels cast in ray packets: the rays of the pixels added, in the order added, kPacketLanes
-// at a time (the lanes need not be adjacent pixels: every ray of the frame shares the
-// lattice, and a ray's result does not depend on its lane or its packet's other rays); a
-// pixel without a sample gets the background as castPixel gives it, at once. Packing only
-// the live rays keeps the lanes of a packet full at the silhouette, across holes and between
-// the corners adaptive image sampling casts, where 8 adjacent pixels would leave lanes idle.
-// A pixel's colour is written when its packet is cast: at the latest by flush(), which the
-// caller runs before anything reads the pixels it added.
-class PacketBatch {
+// The pixels of one row cast one ray at a time (castPixel) or, where the frame takes them, in
+// ray packets: the rays of the pixels added, in the order added, kPacketLanes at a time (the
+// lanes need not be adjacent pixels: every ray of the frame shares the lattice, and a ray's
+// result does not depend on its lane or its packet's other rays); a pixel without a sample
+// gets the background as castPixel gives it, at once. Packing only the live rays keeps the
+// lanes of a packet full at the silhouette, across holes and between the corners adaptive
+// image sampling casts, where 8 adjacent pixels would leave lanes idle. A packet pixel's
+// colour is written when its packet is cast: at the latest by flush(), which the caller runs
+// before anything reads the pixels it added.
+class PixelCaster {
  public:
-  PacketBatch(const Frame& F, const TraversalParams& p, const DepthBuffers* depth, bool avx2, Counts& cnt)
-      : F_(F), p_(p), depth_(depth), avx2_(avx2), cnt_(cnt), u16_(p.grid->code == VoxelCode::U16) {}
-  PacketBatch(const PacketBatch&) = delete;
-  PacketBatch& operator=(const PacketBatch&) = delete;
+  PixelCaster(const Frame& F, const TraversalParams& p, const DepthBuffers* depth, bool packets, bool avx2, Counts& cnt)
+      : F_(F), p_(p), depth_(depth), packets_(packets), avx2_(avx2), cnt_(cnt), u16_(p.grid->code == VoxelCode::U16) {}
+  PixelCaster(const PixelCaster&) = delete;
+  PixelCaster& operator=(const PixelCaster&) = delete;
 
   void add(int x, int y, float* out) {
+    if (!packets_) {
+      castPixel(F_, p_, depth_, x, y, out, cnt_);
+      return;
+    }
     const PixelRay ray = pixelRay(F_, p_, depth_, x, y, cnt_);
     if (!ray.go) {
       writePixel(Accum{}, p_.background, out);
@@ -662,7 +666,7 @@ class PacketBatch {
   const Frame& F_;
   const TraversalParams& p_;
   const DepthBuffers* depth_;
-  bool avx2_;
+  bool packets_, avx2_;
   Counts& cnt_;
   bool u16_;
   PacketRays rays_;
@@ -802,13 +806,11 @@ TraversalCounts traverseImage(const TraversalParams& p, const DepthBuffers* dept
   F.vs[1] = static_cast<std::size_t>(g.nx);
   F.vs[2] = static_cast<std::size_t>(g.nx) * g.ny;
   F.origin = g.wholeOrigin();
-  {
-    const std::array<int, 3> own{g.nx, g.ny, g.nz};
-    for (int a = 0; a < 3; ++a) {
-      const int off = g.isPart() ? g.offset[a] : 0;
-      F.cellLo[a] = static_cast<float>(off);
-      F.cellHi[a] = static_cast<float>(off + own[a] - 2);
-    }
+  // This grid's voxel (0,0,0) in the whole grid's indices (a part's offset; 0 for a whole).
+  const std::array<int, 3> own{g.nx, g.ny, g.nz}, off = g.isPart() ? g.offset : std::array<int, 3>{0, 0, 0};
+  for (int a = 0; a < 3; ++a) {
+    F.cellLo[a] = static_cast<float>(off[a]);
+    F.cellHi[a] = static_cast<float>(off[a] + own[a] - 2);
   }
   if (g.isPart()) {
     // A part of a larger grid (renderer/grid.h): the frame indexes the whole grid's voxels
@@ -842,7 +844,7 @@ TraversalCounts traverseImage(const TraversalParams& p, const DepthBuffers* dept
     F.bs[0] = 1;
     F.bs[1] = static_cast<std::size_t>(g.bricks.bx);
     F.bs[2] = static_cast<std::size_t>(g.bricks.bx) * g.bricks.by;
-    for (int a = 0; a < 3; ++a) F.brickOff[a] = g.isPart() ? g.offset[a] : 0;
+    for (int a = 0; a < 3; ++a) F.brickOff[a] = off[a];
   }
   if (p.preintegration && p.composite == Composite::Over) {
     if (!p.opaqueBins || p.preintegration->size < 1) throw Error("internal: pre-integration without its table or bins");
@@ -873,35 +875,24 @@ TraversalCounts traverseImage(const TraversalParams& p, const DepthBuffers* dept
   double busy1 = 0, busy2 = 0;
   Counts c1 = forRows(rows1, depth, W, threads, p.schedule, busy1, [&](int y, Counts& c) {
     const bool fullRow = step == 1 || y > lastY;
-    if (packets) {
-      PacketBatch batch(F, p, depth, avx2, c);
-      for (int x = 0; x < W; ++x)
-        if (fullRow || isCorner(x, y)) batch.add(x, y, out.pixel(x, y));
-      batch.flush();
-      return;
-    }
+    PixelCaster cast(F, p, depth, packets, avx2, c);
     for (int x = 0; x < W; ++x)
-      if (fullRow || isCorner(x, y)) castPixel(F, p, depth, x, y, out.pixel(x, y), c);
+      if (fullRow || isCorner(x, y)) cast.add(x, y, out.pixel(x, y));
+    cast.flush();
   });
   Counts c2;
   if (step > 1) {
     // Pass 2: every other pixel of a full region, decided by its region's corners only.
     c2 = forRows(rows2, depth, W, threads, p.schedule, busy2, [&](int y, Counts& c) {
       if (y > lastY) return;
-      // The pixels this pass casts go into packets where the frame takes them; pass 2 reads
-      // only pass 1's corners, so a pixel's colour may wait for its packet.
-      std::optional<PacketBatch> batch;
-      if (packets) batch.emplace(F, p, depth, avx2, c);
-      auto cast = [&](int x, float* q) {
-        if (batch) batch->add(x, y, q);
-        else castPixel(F, p, depth, x, y, q, c);
-      };
+      // Pass 2 reads only pass 1's corners, so a pixel's colour may wait for its packet.
+      PixelCaster cast(F, p, depth, packets, avx2, c);
       const int ry = (y / step) * step, ly = y - ry;
       for (int x = 0; x < W; ++x) {
         if (isCorner(x, y)) {
           // Corners were cast in pass 1, and so was the strip right of the last full region on
           // corner rows; on the other rows that strip is cast here.
-          if (x > lastX && ly != 0) cast(x, out.pixel(x, y));
+          if (x > lastX && ly != 0) cast.add(x, y, out.pixel(x, y));
           continue;
         }
         float* q = out.pixel(x, y);
@@ -934,10 +925,10 @@ TraversalCounts traverseImage(const TraversalParams& p, const DepthBuffers* dept
           }
           ++c.viable;
         } else {
-          cast(x, q);
+          cast.add(x, y, q);
         }
       }
-      if (batch) batch->flush();
+      cast.flush();
     });
   }
   TraversalCounts total;
